@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(soc VERSION 0.1.0 DESCRIPTION "Sense of control: frustration-regulated exploration and learning" LANGUAGES CXX)
+
+if(PROJECT_IS_TOP_LEVEL)
+  option(SOC_BUILD_TESTS "Build the GoogleTest suite" ON)
+  option(SOC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+  option(SOC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+endif()
+
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
+
+add_library(soc_core STATIC
+  src/core/frustration.cpp
+  src/core/validate.cpp
+  src/core/controller.cpp
+  src/core/regime.cpp
+  src/core/temperature.cpp
+  src/core/softmax.cpp
+  src/core/random.cpp
+  src/core/stats.cpp
+  src/agents/q_table.cpp
+  src/agents/agent.cpp
+  src/envs/maze.cpp
+  src/experiments/registry.cpp
+  src/experiments/replicate.cpp
+  src/experiments/runner.cpp
+  src/experiments/claims.cpp
+  src/experiments/common.cpp
+  src/experiments/agent_config.cpp
+  src/experiments/maze_experiment.cpp
+  src/io/config.cpp
+  src/io/csv.cpp
+  src/io/output_dir.cpp
+  src/io/plot.cpp
+  src/io/progress.cpp
+)
+add_library(soc::core ALIAS soc_core)
+target_compile_features(soc_core PUBLIC cxx_std_20)
+target_include_directories(soc_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+target_include_directories(soc_core SYSTEM PUBLIC ${PCG_INCLUDE_DIR})
+target_link_libraries(soc_core
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE tomlplusplus::tomlplusplus)
+target_compile_options(soc_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${SOC_WARNINGS_AS_ERRORS}>:-Werror>)
+
+configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/version.hpp @ONLY)
+# The data the command line finds when it is run from the build tree or the source tree.
+target_compile_definitions(soc_core PUBLIC SOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(soc apps/soc/main.cpp)
+target_link_libraries(soc PRIVATE soc::core CLI11::CLI11)
+target_compile_options(soc PRIVATE -Wall -Wextra -Wpedantic)
+
+if(PROJECT_IS_TOP_LEVEL AND SOC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PROJECT_IS_TOP_LEVEL AND SOC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

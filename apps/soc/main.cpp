@@ -1,0 +1,138 @@
+// soc: the command line. Subcommands only parse and dispatch; the work is in soc_core.
+//
+// Exit codes: 0 success; 1 the run finished but a claim failed; 2 bad command
+// line, configuration or input file (nothing is written); 3 any other failure.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/experiments/registry.hpp"
+#include "soc/experiments/replicate.hpp"
+#include "soc/version.hpp"
+
+namespace {
+
+struct Cli {
+  soc::RunOptions options;
+  std::string config;
+  std::int64_t runs = 0;
+  std::int64_t seed = 0;
+  std::string plot_dir;
+};
+
+void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
+  if (full) {
+    cmd->add_option("--config", cli.config, "TOML configuration (default: the experiment's paper configuration)")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--set", cli.options.sets, "override a configuration key: --set agents.frustration.leak=0.5")
+        ->type_name("KEY=VALUE")
+        ->allow_extra_args(false);
+  }
+  cmd->add_option("--runs", cli.runs, "independent runs (seeds) per agent")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", cli.seed, "root seed; a run's stream derives from (seed, experiment, agent, run)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", cli.options.threads, "worker threads (default: every core); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", cli.options.out, "output folder (written whole at the end, or not at all)");
+  cmd->add_flag("--quiet,-q", cli.options.quiet, "no progress line on stderr");
+}
+
+void finish_options(CLI::App* cmd, Cli& cli) {
+  if (!cli.config.empty()) cli.options.config = cli.config;
+  if (cmd->count("--runs") > 0) cli.options.runs = cli.runs;
+  if (cmd->count("--seed") > 0) cli.options.seed = cli.seed;
+}
+
+int report(const soc::ExperimentResult& r) {
+  fmt::print("{}: wrote {} in {:.1f} s\n", r.experiment, r.out.string(), r.wall_seconds);
+  fmt::print("claims:\n{}", soc::format_claims(r.claims));
+  const std::size_t failed = r.failed_claims();
+  if (failed > 0) {
+    fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv)\n", r.experiment, failed, r.claims.size(),
+               r.out.string());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"soc: sense of control. Frustration-regulated exploration and learning (Grzyb et al. 2011)."};
+  app.set_version_flag("--version,-V", std::string("soc ") + soc::kVersion);
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success, 1 a claim failed, 2 bad command line, configuration or input, 3 other failure.\n"
+      "Docs: README.md, docs/model.md (the model as implemented), docs/results.md (figures and claims).");
+
+  Cli cli;
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+  cli.options.command_line = command_line;
+
+  std::vector<std::pair<CLI::App*, const soc::ExperimentDef*>> experiment_cmds;
+  for (const soc::ExperimentDef& e : soc::experiments()) {
+    CLI::App* cmd = app.add_subcommand(e.name, e.summary);
+    add_run_options(cmd, cli, true);
+    cmd->footer(fmt::format("Default configuration: {}. Outputs: CSV tables, claims.csv, manifest.json, figures.",
+                            e.default_config));
+    experiment_cmds.emplace_back(cmd, &e);
+  }
+  CLI::App* replicate = app.add_subcommand("replicate", "every experiment of the paper, its figures and report.md");
+  add_run_options(replicate, cli, false);
+  CLI::App* plot = app.add_subcommand("plot", "redraw the figures of an output folder from its CSV files");
+  plot->add_option("dir", cli.plot_dir, "an output folder of soc")->required()->check(CLI::ExistingDirectory);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "soc: {}\nRun 'soc --help' for the usage.\n", e.what());
+    return 2;
+  }
+
+  try {
+    for (auto& [cmd, def] : experiment_cmds) {
+      if (cmd->parsed()) {
+        finish_options(cmd, cli);
+        return report(def->run(cli.options));
+      }
+    }
+    if (replicate->parsed()) {
+      finish_options(replicate, cli);
+      return soc::replicate(cli.options);
+    }
+    if (plot->parsed()) {
+      const std::filesystem::path dir(cli.plot_dir);
+      std::ifstream in(dir / "manifest.json");
+      if (!in) throw soc::ConfigError(fmt::format("{}: no manifest.json; not a soc output folder", dir.string()));
+      const auto manifest = nlohmann::json::parse(in, nullptr, false);
+      if (manifest.is_discarded() || !manifest.contains("experiment")) {
+        throw soc::ConfigError(fmt::format("{}/manifest.json: not a soc manifest", dir.string()));
+      }
+      const soc::ExperimentDef& e = soc::find_experiment(manifest["experiment"].get<std::string>());
+      if (!e.plot(dir)) return 3;
+      fmt::print("redrew the figures in {}\n", dir.string());
+      return 0;
+    }
+  } catch (const soc::ConfigError& e) {
+    fmt::print(stderr, "soc: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "soc: failed: {}\n", e.what());
+    return 3;
+  }
+  return 2;
+}

@@ -1,0 +1,57 @@
+#pragma once
+// Explicit random streams.
+//
+// Every stochastic object in soc takes an `Rng&`; nothing draws from a global
+// generator. A run's stream is derived from (seed, experiment, agent, run index)
+// by hashing, so a run's numbers do not depend on which thread runs it or in
+// what order, and results are bit-identical whatever the thread count.
+//
+// The engine is PCG64 (pcg-cpp's pcg64, O'Neill 2014). Conversions to doubles and
+// bounded integers are written here because std::uniform_*_distribution differ
+// between standard libraries:
+//   uniform()  : the top 53 bits / 2^53, in [0, 1)
+//   below(n)   : Lemire's multiply-and-reject method, exactly uniform on [0, n)
+#include <cstdint>
+#include <string_view>
+
+#include <pcg_random.hpp>
+
+namespace soc {
+
+class Rng {
+ public:
+  using result_type = std::uint64_t;
+
+  /// A stream from a 64-bit key; different keys give independent-looking streams.
+  explicit Rng(std::uint64_t key = 0);
+
+  std::uint64_t next() noexcept { return engine_(); }
+  std::uint64_t operator()() noexcept { return engine_(); }
+  static constexpr std::uint64_t min() noexcept { return 0; }
+  static constexpr std::uint64_t max() noexcept { return ~std::uint64_t{0}; }
+
+  /// Uniform double in [0, 1) with 53 random bits.
+  double uniform() noexcept { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  /// Uniform integer in [0, n); n must be > 0.
+  std::uint64_t below(std::uint64_t n) noexcept;
+
+  bool operator==(const Rng& other) const noexcept { return engine_ == other.engine_; }
+
+ private:
+  pcg64 engine_;
+};
+
+/// SplitMix64 finaliser (Steele et al. 2014): a bijective 64-bit mixer.
+std::uint64_t mix64(std::uint64_t x) noexcept;
+/// FNV-1a 64-bit hash of a name, stable across platforms.
+std::uint64_t hash_name(std::string_view name) noexcept;
+/// The key of a run's stream: a hash of (seed, experiment, agent, run).
+std::uint64_t stream_key(std::uint64_t seed, std::string_view experiment, std::string_view agent,
+                         std::uint64_t run) noexcept;
+/// The stream of one run of one agent in one experiment.
+inline Rng make_stream(std::uint64_t seed, std::string_view experiment, std::string_view agent,
+                       std::uint64_t run) {
+  return Rng(stream_key(seed, experiment, agent, run));
+}
+
+}  // namespace soc

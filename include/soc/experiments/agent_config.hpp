@@ -1,0 +1,40 @@
+#pragma once
+// Reads a Q-softmax agent from its configuration table, e.g.
+//
+//   [agents."annealed-0.05"]          [agents.frustration]
+//   temperature = "annealed"          temperature = "frustration"
+//   tau0 = 9.0                        floor = 0.001      # tau = max(floor, scale*f)
+//   decay = 0.9                       scale = 1.0
+//   floor = 0.05                      leak = 1.0         # L
+//   gamma = 0.99                      dt = 1.0
+//   alpha = 1.0                       scheme = "exact"
+//                                     outcomes = { move = 0.1, bump = -0.5, goal = 10.0 }
+//
+// Keys common to all: gamma, alpha, q_init. constant: value. frustration also:
+// initial, learning_rate ("constant" | "frustration"), k, and a [regimes] table.
+// A key that does not belong to the agent's temperature kind is an unknown key.
+#include <string>
+#include <vector>
+
+#include "soc/agents/agent.hpp"
+#include "soc/io/config.hpp"
+
+namespace soc {
+
+struct NamedAgent {
+  std::string name;
+  QSoftmaxSpec spec;
+};
+
+/// `event_names[i]` is the outcome key of event index i (e.g. move, bump, goal);
+/// `default_outcomes[i]` its default.
+QSoftmaxSpec parse_q_softmax(ConfigSection agent, const std::vector<std::string>& event_names,
+                             const std::vector<double>& default_outcomes);
+
+/// Every table under [agents], in key order; at least one.
+std::vector<NamedAgent> parse_agents(ConfigSection agents, const std::vector<std::string>& event_names,
+                                     const std::vector<double>& default_outcomes);
+
+RegimeParams parse_regimes(ConfigSection regimes, const RegimeParams& defaults);
+
+}  // namespace soc

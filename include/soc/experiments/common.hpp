@@ -1,0 +1,57 @@
+#pragma once
+// What every experiment shares: the options of the command line, loading the
+// configuration with its overrides, finding the shipped data, and the manifest.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "soc/experiments/claims.hpp"
+#include "soc/io/config.hpp"
+
+namespace soc {
+
+struct RunOptions {
+  std::optional<std::filesystem::path> config;  ///< --config; the experiment's default otherwise
+  std::vector<std::string> sets;                ///< --set key=value, in order
+  std::optional<std::int64_t> runs;             ///< --runs (run.runs)
+  std::optional<std::int64_t> seed;             ///< --seed (run.seed)
+  int threads = 0;                              ///< --threads, 0 = every core
+  std::filesystem::path out;                    ///< --out
+  bool quiet = false;                           ///< no progress line
+  std::string command_line;                     ///< recorded in the manifest
+};
+
+struct ExperimentResult {
+  std::string experiment;
+  std::filesystem::path out;
+  std::vector<Claim> claims;
+  std::vector<std::string> figures;  ///< file names of the figures drawn (SVG)
+  double wall_seconds = 0.0;
+  [[nodiscard]] std::size_t failed_claims() const;
+};
+
+/// Finds a file shipped with soc (configs/..., data/...): under $SOC_DATA_DIR,
+/// next to the executable's parent folder, or in the source tree it was built from.
+std::filesystem::path find_data_file(const std::filesystem::path& relative);
+
+/// Loads --config (or the default config), then applies --runs, --seed and every --set.
+Config load_config(const RunOptions& options, const std::filesystem::path& default_config);
+
+struct RunSettings {
+  std::int64_t runs = 100;
+  std::uint64_t seed = 0;
+  int bootstrap = 1000;     ///< bootstrap resamples for confidence intervals
+  double confidence = 0.95; ///< level of the intervals
+};
+/// Reads [run] runs, seed, bootstrap, confidence.
+RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs);
+
+/// Writes manifest.json: experiment, version, command line, seed, runs, threads,
+/// wall time, start time (UTC), the resolved configuration, the files and the claims.
+void write_manifest(const std::filesystem::path& dir, const std::string& experiment, const Config& config,
+                    const RunSettings& settings, int threads, double wall_seconds, const std::vector<Claim>& claims,
+                    const std::string& command_line);
+
+}  // namespace soc

@@ -1,0 +1,76 @@
+#pragma once
+// The paper's changing-maze experiment (Grzyb et al. 2011, "Frustration and
+// exploration", Figs. 4 and 5).
+//
+// Each agent learns a maze for `epochs` epochs; an epoch ends at the goal or
+// after `cap` steps, recorded as cap + 1. The layout switches by the schedule
+// (paper: M1, then M2 after epoch 80; 140 epochs; cap 5000). Every (agent, run)
+// is an independent task with its own random stream, derived from
+// (seed, "maze", agent name, run index).
+//
+// Claims (checked from the data; shortest paths from the maze files):
+//   M1  every agent's mean steps over the 20 epochs before the switch <= 1.5 x shortest(M1)
+//   M2  annealed-0.001 hits the cap in >= 90% of the epochs after the switch
+//   M3  frustration's mean steps over the last 20 epochs <= 2 x shortest(M2)
+//   M4  frustration's mean steps after the switch <= annealed-0.05's
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "soc/core/regime.hpp"
+#include "soc/envs/maze.hpp"
+#include "soc/experiments/agent_config.hpp"
+#include "soc/experiments/common.hpp"
+
+namespace soc {
+
+class Progress;
+
+struct MazeExperimentConfig {
+  MazeSchedule schedule;
+  int epochs = 140;
+  int cap = 5000;
+  MazeRewards rewards{};
+  std::vector<NamedAgent> agents;
+  RunSettings run{};
+};
+
+/// Reads the whole configuration and rejects unknown keys (soc::ConfigError).
+MazeExperimentConfig parse_maze_config(Config& config);
+
+/// One run of one agent: per epoch, the steps recorded (cap + 1 when capped),
+/// and for frustration agents the mean frustration over the epoch's steps and
+/// the regime it spent most steps in.
+struct MazeRun {
+  std::vector<int> steps;
+  std::vector<double> frustration_mean;  ///< empty for agents without frustration
+  std::vector<Regime> regime;            ///< empty for agents without frustration
+};
+
+MazeRun run_maze_once(const MazeExperimentConfig& config, const NamedAgent& agent, std::uint64_t run_index);
+
+struct MazeResults {
+  std::vector<std::vector<MazeRun>> runs;  ///< [agent][run]
+};
+
+MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* progress = nullptr);
+
+/// Mean steps of one agent over epochs [first, last] (1-based, inclusive), over all runs.
+double mean_steps(const MazeResults& r, std::size_t agent, int first, int last);
+/// Fraction of (run, epoch) pairs in [first, last] that hit the cap.
+double capped_fraction(const MazeResults& r, std::size_t agent, int first, int last, int cap);
+
+std::vector<Claim> maze_claims(const MazeExperimentConfig& config, const MazeResults& results);
+
+/// Writes steps.csv and summary.csv into `dir`.
+void write_maze_tables(const std::filesystem::path& dir, const MazeExperimentConfig& config,
+                       const MazeResults& results);
+
+/// Draws fig5.svg and fig5.png from dir/summary.csv and dir/manifest.json (or
+/// from `config` when given). Returns false when gnuplot is missing.
+bool plot_maze(const std::filesystem::path& dir);
+
+/// The `soc maze` command.
+ExperimentResult maze_experiment(const RunOptions& options);
+
+}  // namespace soc

@@ -1,0 +1,117 @@
+#pragma once
+// Strict TOML configuration with a resolved record.
+//
+// A Config is a TOML document (a file, plus --set overrides) read through typed
+// getters that name their default and valid range. Every value handed out,
+// given or defaulted, is recorded in resolved(), which goes into manifest.json.
+// After reading, check_unknown() rejects every key nobody asked for and lists
+// the valid keys of its table: a misspelt key is an error, not a silent default.
+//
+// Every error is a soc::ConfigError whose message starts with where the value
+// came from ("configs/maze.toml:12" or "--set") and names the key:
+//
+//   configs/maze.toml:12: agents.frustration.leak = -1 is out of range: must be >= 0
+//   --set maze.cap: expected an integer, got string "abc"
+//   configs/maze.toml:3: unknown key maze.epoch; valid keys in [maze]: cap, epochs, layouts, ...
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace soc {
+
+/// An interval for a numeric key; open ends exclude the bound.
+struct Range {
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  bool low_open = false;
+  bool high_open = false;
+
+  static Range at_least(double v) { return {v, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range above(double v) { return {v, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static Range half_open(double lo, double hi) { return {lo, hi, true, false}; }  ///< (lo, hi]
+  [[nodiscard]] bool contains(double v) const;
+  [[nodiscard]] std::string describe() const;
+};
+
+class Config;
+
+/// Joins key parts into a dotted TOML key, quoting the parts that need it.
+std::string dotted_key(const std::vector<std::string>& parts);
+
+/// A table of the document (possibly absent, then every getter returns its default).
+class ConfigSection {
+ public:
+  double number(std::string_view key, double fallback, Range range = {});
+  std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t low, std::int64_t high);
+  bool boolean(std::string_view key, bool fallback);
+  /// A string; when `choices` is not empty the value must be one of them.
+  std::string string(std::string_view key, std::string_view fallback,
+                     const std::vector<std::string>& choices = {});
+  std::vector<std::string> strings(std::string_view key, const std::vector<std::string>& fallback);
+  std::vector<std::int64_t> integers(std::string_view key, const std::vector<std::int64_t>& fallback,
+                                     std::int64_t low, std::int64_t high);
+  /// A file path; a relative one is taken relative to the folder of the file
+  /// that set it (the working directory for --set).
+  std::filesystem::path path(std::string_view key, std::string_view fallback);
+  /// An array of file paths, each resolved as path() does. Recorded as absolute paths.
+  std::vector<std::filesystem::path> paths(std::string_view key, const std::vector<std::string>& fallback);
+  /// A sub-table (the section is empty when the table is absent).
+  ConfigSection section(std::string_view key);
+  /// The keys of this table that hold tables (e.g. the agent names under [agents]),
+  /// in key order.
+  [[nodiscard]] std::vector<std::string> table_keys() const;
+  [[nodiscard]] bool has(std::string_view key) const;
+
+  /// "file:line" of the key (or of this table when the key is absent).
+  [[nodiscard]] std::string where(std::string_view key) const;
+  /// The key's full dotted name, e.g. agents."annealed-0.001".floor
+  [[nodiscard]] std::string name(std::string_view key) const;
+  /// This table's dotted name, e.g. agents.frustration
+  [[nodiscard]] std::string dotted() const { return dotted_key(path_); }
+  /// Throws ConfigError "<where>: <name>: <message>".
+  [[noreturn]] void fail(std::string_view key, std::string_view message) const;
+
+ private:
+  friend class Config;
+  ConfigSection(Config* config, std::vector<std::string> path) : config_(config), path_(std::move(path)) {}
+  nlohmann::json& record(std::string_view key);
+  Config* config_;
+  std::vector<std::string> path_;
+};
+
+class Config {
+ public:
+  static Config from_file(const std::filesystem::path& file);
+  static Config from_string(std::string_view text, const std::string& source);
+  Config(Config&&) noexcept;
+  Config& operator=(Config&&) noexcept;
+  ~Config();
+
+  /// Applies one "key=value" override (value in TOML syntax; a bare word is a string).
+  void set(std::string_view assignment);
+  ConfigSection root() { return ConfigSection(this, {}); }
+  /// Throws ConfigError listing every key that no getter asked for.
+  void check_unknown() const;
+  [[nodiscard]] const nlohmann::json& resolved() const noexcept { return resolved_; }
+  [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
+
+ private:
+  friend class ConfigSection;
+  struct Impl;
+  Config();
+  std::unique_ptr<Impl> impl_;
+  std::filesystem::path file_;
+  nlohmann::json resolved_ = nlohmann::json::object();
+  std::map<std::vector<std::string>, std::set<std::string>> requested_;
+};
+
+}  // namespace soc

@@ -1,0 +1,22 @@
+#pragma once
+// Figures with gnuplot. A figure is a gnuplot script plus its data file, kept in
+// the output folder next to the SVG and PNG it draws, so a figure can be
+// restyled by editing the script and running `gnuplot fig5.gp` there.
+#include <filesystem>
+#include <string>
+
+namespace soc {
+
+/// True when a gnuplot executable is on the PATH.
+bool gnuplot_available();
+
+/// Writes `script` to dir/<name>.gp and runs gnuplot in `dir`. The script must
+/// set its own terminals and outputs. Returns false (and prints a warning on
+/// stderr) when gnuplot is missing or fails; figures are then absent.
+bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, const std::string& script);
+
+/// The terminal settings soc's figures share, for an SVG and a PNG of one plot:
+/// the script body is emitted twice, once per output.
+std::string svg_and_png(const std::string& name, const std::string& body, int width = 900, int height = 540);
+
+}  // namespace soc

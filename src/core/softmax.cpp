@@ -1,0 +1,50 @@
+#include "soc/core/softmax.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace soc {
+
+namespace detail {
+void bad_temperature(double tau) {
+  throw std::invalid_argument(fmt::format("softmax temperature must be finite and > 0, got {}", tau));
+}
+
+std::size_t softmax_sample_large(std::span<const double> values, double tau, Rng& rng) {
+  std::vector<double> p(values.size());
+  softmax_probabilities(values, tau, p);
+  double u = rng.uniform();
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    u -= p[i];
+    if (u < 0.0) return i;
+  }
+  std::size_t last = p.size() - 1;
+  while (last > 0 && p[last] == 0.0) --last;
+  return last;
+}
+}  // namespace detail
+
+void softmax_probabilities(std::span<const double> values, double tau, std::span<double> out) {
+  if (!(tau > 0.0) || !std::isfinite(tau)) detail::bad_temperature(tau);
+  if (values.empty()) throw std::invalid_argument("softmax needs at least one value");
+  if (out.size() != values.size()) throw std::invalid_argument("softmax output size differs from input");
+  for (double v : values) {
+    if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("softmax value must be finite, got {}", v));
+  }
+  const double m = *std::max_element(values.begin(), values.end());
+  double total = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    out[i] = std::exp((values[i] - m) / tau);
+    total += out[i];
+  }
+  for (double& p : out) p /= total;
+}
+
+std::vector<double> softmax_probabilities(std::span<const double> values, double tau) {
+  std::vector<double> out(values.size());
+  softmax_probabilities(values, tau, out);
+  return out;
+}
+
+}  // namespace soc

@@ -1,0 +1,71 @@
+#include "soc/experiments/agent_config.hpp"
+
+#include <stdexcept>
+
+#include "soc/core/error.hpp"
+
+namespace soc {
+
+RegimeParams parse_regimes(ConfigSection r, const RegimeParams& d) {
+  RegimeParams p;
+  p.optimal_low = r.number("optimal_low", d.optimal_low);
+  p.frustrated_above = r.number("frustrated_above", d.frustrated_above, Range::at_least(p.optimal_low));
+  p.helpless_above = r.number("helpless_above", d.helpless_above, Range::at_least(p.frustrated_above));
+  p.helpless_after = r.integer("helpless_after", d.helpless_after, 1, 1'000'000'000);
+  p.elation_drop = r.number("elation_drop", d.elation_drop, Range::above(0.0));
+  p.elation_after = r.integer("elation_after", d.elation_after, 1, 1'000'000'000);
+  p.elation_max = r.integer("elation_max", d.elation_max, 1, 1'000'000'000);
+  return p;
+}
+
+QSoftmaxSpec parse_q_softmax(ConfigSection a, const std::vector<std::string>& event_names,
+                             const std::vector<double>& default_outcomes) {
+  QSoftmaxSpec s;
+  const std::string kind = a.string("temperature", "annealed", {"constant", "annealed", "frustration"});
+  s.q.gamma = a.number("gamma", 0.99, Range::closed(0.0, 1.0));
+  s.q.alpha = a.number("alpha", 1.0, Range::half_open(0.0, 1.0));
+  s.q.initial = a.number("q_init", 0.0);
+  if (kind == "constant") {
+    s.temperature.kind = TemperatureKind::kConstant;
+    s.temperature.value = a.number("value", 1.0, Range::above(0.0));
+  } else if (kind == "annealed") {
+    s.temperature.kind = TemperatureKind::kAnnealed;
+    s.temperature.tau0 = a.number("tau0", 9.0, Range::above(0.0));
+    s.temperature.decay = a.number("decay", 0.9, Range::half_open(0.0, 1.0));
+    s.temperature.floor = a.number("floor", 0.001, Range::above(0.0));
+  } else {
+    ControllerParams c;
+    c.temperature.floor = a.number("floor", 0.001, Range::above(0.0));
+    c.temperature.scale = a.number("scale", 1.0, Range::at_least(0.0));
+    c.frustration.leak = a.number("leak", 1.0, Range::at_least(0.0));
+    c.frustration.dt = a.number("dt", 1.0, Range::above(0.0));
+    c.frustration.initial = a.number("initial", 0.0);
+    c.frustration.scheme = parse_scheme(a.string("scheme", "exact", {"exact", "euler"}));
+    c.learning_rate.kind = parse_learning_rate_kind(a.string("learning_rate", "constant", {"constant", "frustration"}));
+    c.learning_rate.alpha = s.q.alpha;
+    if (c.learning_rate.kind == LearningRateKind::kFrustration) c.learning_rate.k = a.number("k", 2.0, Range::above(0.0));
+    c.regimes = parse_regimes(a.section("regimes"), RegimeParams{});
+    ConfigSection out = a.section("outcomes");
+    for (std::size_t i = 0; i < event_names.size(); ++i) s.outcomes[i] = out.number(event_names[i], default_outcomes[i]);
+    s.controller = c;
+  }
+  try {
+    // Construct once so that every cross-parameter check runs now, with the place named.
+    QSoftmaxAgent probe(s, 1, 1);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(a.where("temperature") + ": [" + a.dotted() + "]: " + e.what());
+  }
+  return s;
+}
+
+std::vector<NamedAgent> parse_agents(ConfigSection agents, const std::vector<std::string>& event_names,
+                                     const std::vector<double>& default_outcomes) {
+  std::vector<NamedAgent> out;
+  for (const std::string& name : agents.table_keys()) {
+    out.push_back({name, parse_q_softmax(agents.section(name), event_names, default_outcomes)});
+  }
+  if (out.empty()) throw ConfigError(agents.where("") + ": no agents: add at least one [agents.NAME] table");
+  return out;
+}
+
+}  // namespace soc

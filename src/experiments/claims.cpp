@@ -1,0 +1,37 @@
+#include "soc/experiments/claims.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "soc/io/csv.hpp"
+
+namespace soc {
+
+std::string_view to_string(Comparison c) { return c == Comparison::kAtMost ? "<=" : ">="; }
+
+bool Claim::pass() const {
+  if (std::isnan(value)) return false;
+  return comparison == Comparison::kAtMost ? value <= threshold : value >= threshold;
+}
+
+void write_claims(const std::filesystem::path& file, const std::vector<Claim>& claims) {
+  CsvWriter csv(file, {"id", "description", "value", "comparison", "threshold", "pass"});
+  for (const Claim& c : claims) {
+    csv.row(c.id, c.description, c.value, to_string(c.comparison), c.threshold, c.pass() ? "true" : "false");
+  }
+  csv.close();
+}
+
+std::string format_claims(const std::vector<Claim>& claims) {
+  std::size_t width = 2;
+  for (const Claim& c : claims) width = std::max(width, c.id.size());
+  std::string out;
+  for (const Claim& c : claims) {
+    out += fmt::format("  {:<{}}  {}  {:>10.4g} {} {:<8.4g}  {}\n", c.id, width, c.pass() ? "PASS" : "FAIL", c.value,
+                       to_string(c.comparison), c.threshold, c.description);
+  }
+  return out;
+}
+
+}  // namespace soc

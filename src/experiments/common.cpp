@@ -1,0 +1,100 @@
+#include "soc/experiments/common.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/version.hpp"
+
+namespace soc {
+
+namespace fs = std::filesystem;
+
+std::size_t ExperimentResult::failed_claims() const {
+  std::size_t n = 0;
+  for (const Claim& c : claims) n += c.pass() ? 0 : 1;
+  return n;
+}
+
+namespace {
+fs::path executable_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+}  // namespace
+
+fs::path find_data_file(const fs::path& relative) {
+  std::vector<fs::path> roots;
+  if (const char* env = std::getenv("SOC_DATA_DIR")) roots.emplace_back(env);
+  if (const fs::path exe = executable_dir(); !exe.empty()) {
+    roots.push_back(exe.parent_path());
+    roots.push_back(exe.parent_path() / "share" / "soc");
+  }
+  roots.emplace_back(SOC_SOURCE_DIR);
+  std::error_code ec;
+  for (const fs::path& root : roots) {
+    if (fs::exists(root / relative, ec)) return (root / relative).lexically_normal();
+  }
+  throw ConfigError(fmt::format("cannot find {} (looked under $SOC_DATA_DIR, the install and the source tree)",
+                                relative.string()));
+}
+
+Config load_config(const RunOptions& options, const fs::path& default_config) {
+  Config config = Config::from_file(options.config ? *options.config : find_data_file(default_config));
+  if (options.runs) config.set(fmt::format("run.runs={}", *options.runs));
+  if (options.seed) config.set(fmt::format("run.seed={}", *options.seed));
+  for (const std::string& s : options.sets) config.set(s);
+  return config;
+}
+
+RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs) {
+  RunSettings s;
+  s.runs = run.integer("runs", default_runs, 1, 10'000'000);
+  s.seed = static_cast<std::uint64_t>(run.integer("seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+  s.bootstrap = static_cast<int>(run.integer("bootstrap", 1000, 1, 1'000'000));
+  s.confidence = run.number("confidence", 0.95, {0.0, 1.0, true, true});
+  return s;
+}
+
+void write_manifest(const fs::path& dir, const std::string& experiment, const Config& config,
+                    const RunSettings& settings, int threads, double wall_seconds, const std::vector<Claim>& claims,
+                    const std::string& command_line) {
+  nlohmann::json m;
+  m["experiment"] = experiment;
+  m["version"] = kVersion;
+  m["command"] = command_line;
+  m["seed"] = settings.seed;
+  m["runs"] = settings.runs;
+  m["threads"] = threads;
+  m["wall_time_s"] = wall_seconds;
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  m["finished_utc"] = stamp;
+  m["config_file"] = config.file().string();
+  m["config"] = config.resolved();
+  nlohmann::json cl = nlohmann::json::array();
+  for (const Claim& c : claims) {
+    cl.push_back({{"id", c.id}, {"value", c.value}, {"comparison", to_string(c.comparison)},
+                  {"threshold", c.threshold}, {"pass", c.pass()}});
+  }
+  m["claims"] = cl;
+  nlohmann::json files = nlohmann::json::array();
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  names.push_back("manifest.json");
+  std::sort(names.begin(), names.end());
+  m["files"] = names;
+  std::ofstream out(dir / "manifest.json", std::ios::binary | std::ios::trunc);
+  out << m.dump(2) << '\n';
+  if (!out) throw std::runtime_error("cannot write manifest.json");
+}
+
+}  // namespace soc

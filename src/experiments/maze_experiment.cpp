@@ -1,0 +1,353 @@
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/core/stats.hpp"
+#include "soc/experiments/maze.hpp"
+#include "soc/experiments/runner.hpp"
+#include "soc/io/csv.hpp"
+#include "soc/io/output_dir.hpp"
+#include "soc/io/plot.hpp"
+#include "soc/io/progress.hpp"
+
+namespace soc {
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::vector<std::string> kEventNames = {"move", "bump", "goal"};
+const std::vector<double> kPaperOutcomes = {0.1, -0.5, 10.0};
+constexpr std::string_view kExperiment = "maze";
+constexpr int kWindow = 20;  // epochs in the before-switch and final windows of the claims
+}  // namespace
+
+MazeExperimentConfig parse_maze_config(Config& config) {
+  MazeExperimentConfig c;
+  ConfigSection root = config.root();
+  c.run = read_run_settings(root.section("run"), 100);
+  ConfigSection maze = root.section("maze");
+  c.epochs = static_cast<int>(maze.integer("epochs", 140, 1, 1'000'000));
+  c.cap = static_cast<int>(maze.integer("cap", 5000, 1, 1'000'000'000));
+  const std::vector<std::filesystem::path> layouts = maze.paths(
+      "layouts", {find_data_file("data/mazes/m1.txt").string(), find_data_file("data/mazes/m2.txt").string()});
+  if (layouts.empty()) maze.fail("layouts", "needs at least one maze file");
+  for (const auto& p : layouts) c.schedule.layouts.push_back(MazeLayout::load(p));
+  for (std::int64_t e : maze.integers("switch_after", {80}, 1, c.epochs)) c.schedule.switch_after.push_back(static_cast<int>(e));
+  try {
+    c.schedule.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {}: {}", maze.where("switch_after"), maze.name("switch_after"), e.what()));
+  }
+  ConfigSection rewards = maze.section("rewards");
+  c.rewards.move = rewards.number("move", 0.0);
+  c.rewards.bump = rewards.number("bump", -0.5);
+  c.rewards.goal = rewards.number("goal", 10.0);
+  c.agents = parse_agents(root.section("agents"), kEventNames, kPaperOutcomes);
+  config.check_unknown();
+  return c;
+}
+
+namespace {
+
+template <class AgentT>
+void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, int epochs, Rng& rng, MazeRun& out) {
+  out.steps.resize(static_cast<std::size_t>(epochs));
+  if (ctl != nullptr) {
+    out.frustration_mean.resize(static_cast<std::size_t>(epochs));
+    out.regime.resize(static_cast<std::size_t>(epochs));
+  }
+  for (int e = 0; e < epochs; ++e) {
+    int s = env.reset().observation;
+    double f_sum = 0.0;
+    std::array<int, 4> in_regime{};
+    bool reached = false;
+    while (true) {
+      const int a = agent.act(s, rng);
+      const MazeStep st = env.step(a);
+      agent.observe({s, a, st.reward, st.observation, st.terminated, static_cast<int>(st.event)});
+      if (ctl != nullptr) {
+        f_sum += ctl->frustration();
+        ++in_regime[static_cast<std::size_t>(ctl->regime())];
+      }
+      s = st.observation;
+      if (st.terminated) {
+        reached = true;
+        break;
+      }
+      if (st.truncated) break;
+    }
+    const auto ei = static_cast<std::size_t>(e);
+    out.steps[ei] = reached ? env.steps() : env.cap() + 1;
+    if (ctl != nullptr) {
+      out.frustration_mean[ei] = f_sum / env.steps();
+      out.regime[ei] = static_cast<Regime>(std::max_element(in_regime.begin(), in_regime.end()) - in_regime.begin());
+    }
+  }
+}
+
+}  // namespace
+
+MazeRun run_maze_once(const MazeExperimentConfig& config, const NamedAgent& agent, std::uint64_t run_index) {
+  MazeEnv env(config.schedule, config.cap, config.rewards);
+  QSoftmaxAgent a(agent.spec, env.states(), env.actions());
+  Rng rng = make_stream(config.run.seed, kExperiment, agent.name, run_index);
+  MazeRun out;
+  run_epochs(env, a, a.controller(), config.epochs, rng, out);
+  return out;
+}
+
+MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* progress) {
+  const auto runs = static_cast<std::size_t>(config.run.runs);
+  MazeResults r;
+  r.runs.assign(config.agents.size(), std::vector<MazeRun>(runs));
+  parallel_for(
+      config.agents.size() * runs, threads,
+      [&](std::size_t task) {
+        const std::size_t agent = task / runs;
+        const std::size_t run = task % runs;
+        r.runs[agent][run] = run_maze_once(config, config.agents[agent], run);
+      },
+      progress);
+  return r;
+}
+
+double mean_steps(const MazeResults& r, std::size_t agent, int first, int last) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const MazeRun& run : r.runs[agent]) {
+    for (int e = first; e <= last; ++e) {
+      sum += run.steps[static_cast<std::size_t>(e - 1)];
+      ++n;
+    }
+  }
+  return n == 0 ? std::nan("") : sum / static_cast<double>(n);
+}
+
+double capped_fraction(const MazeResults& r, std::size_t agent, int first, int last, int cap) {
+  std::size_t capped = 0;
+  std::size_t n = 0;
+  for (const MazeRun& run : r.runs[agent]) {
+    for (int e = first; e <= last; ++e) {
+      capped += run.steps[static_cast<std::size_t>(e - 1)] > cap ? 1 : 0;
+      ++n;
+    }
+  }
+  return n == 0 ? std::nan("") : static_cast<double>(capped) / static_cast<double>(n);
+}
+
+std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults& r) {
+  std::vector<Claim> claims;
+  auto index_of = [&](std::string_view name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < c.agents.size(); ++i) {
+      if (c.agents[i].name == name) return i;
+    }
+    return std::nullopt;
+  };
+  const int switch_epoch = c.schedule.switch_after.empty() ? c.epochs : c.schedule.switch_after.front();
+  const int before_first = std::max(1, switch_epoch - kWindow + 1);
+  const double sp1 = c.schedule.layouts.front().shortest_path();
+  for (std::size_t i = 0; i < c.agents.size(); ++i) {
+    claims.push_back({fmt::format("M1[{}]", c.agents[i].name),
+                      fmt::format("{}: mean steps over epochs {}-{} at most 1.5x the shortest path of the first "
+                                  "layout ({})",
+                                  c.agents[i].name, before_first, switch_epoch, sp1),
+                      mean_steps(r, i, before_first, switch_epoch), Comparison::kAtMost, 1.5 * sp1});
+  }
+  if (c.schedule.switch_after.empty() || switch_epoch >= c.epochs) return claims;
+  const int after_first = switch_epoch + 1;
+  const int last_first = std::max(after_first, c.epochs - kWindow + 1);
+  const double sp2 = c.schedule.layouts[1].shortest_path();
+  const auto low = index_of("annealed-0.001");
+  const auto mid = index_of("annealed-0.05");
+  const auto fru = index_of("frustration");
+  if (low) {
+    claims.push_back({"M2",
+                      fmt::format("annealed-0.001 hits the cap in at least 90% of epochs {}-{}", after_first, c.epochs),
+                      capped_fraction(r, *low, after_first, c.epochs, c.cap), Comparison::kAtLeast, 0.9});
+  }
+  if (fru) {
+    claims.push_back({"M3",
+                      fmt::format("frustration: mean steps over epochs {}-{} at most 2x the shortest path of the "
+                                  "second layout ({})",
+                                  last_first, c.epochs, sp2),
+                      mean_steps(r, *fru, last_first, c.epochs), Comparison::kAtMost, 2.0 * sp2});
+  }
+  if (fru && mid) {
+    claims.push_back({"M4",
+                      fmt::format("frustration: mean steps over epochs {}-{} no higher than annealed-0.05's",
+                                  after_first, c.epochs),
+                      mean_steps(r, *fru, after_first, c.epochs), Comparison::kAtMost,
+                      mean_steps(r, *mid, after_first, c.epochs)});
+  }
+  return claims;
+}
+
+void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const MazeResults& r) {
+  CsvWriter steps(dir / "steps.csv", {"agent", "run", "epoch", "steps", "reached", "frustration_mean", "regime"});
+  for (std::size_t a = 0; a < c.agents.size(); ++a) {
+    for (std::size_t run = 0; run < r.runs[a].size(); ++run) {
+      const MazeRun& m = r.runs[a][run];
+      for (std::size_t e = 0; e < m.steps.size(); ++e) {
+        const int reached = m.steps[e] <= c.cap ? 1 : 0;
+        if (m.frustration_mean.empty()) {
+          steps.row(c.agents[a].name, run, e + 1, m.steps[e], reached, "", "");
+        } else {
+          steps.row(c.agents[a].name, run, e + 1, m.steps[e], reached, m.frustration_mean[e], to_string(m.regime[e]));
+        }
+      }
+    }
+  }
+  steps.close();
+
+  // Summary statistics per agent and epoch; every (agent, epoch) has its own bootstrap stream.
+  CsvWriter summary(dir / "summary.csv", {"agent", "epoch", "mean", "ci_low", "ci_high", "median", "capped_fraction"});
+  std::vector<double> xs;
+  for (std::size_t a = 0; a < c.agents.size(); ++a) {
+    for (int e = 1; e <= c.epochs; ++e) {
+      xs.clear();
+      std::size_t capped = 0;
+      for (const MazeRun& m : r.runs[a]) {
+        const int s = m.steps[static_cast<std::size_t>(e - 1)];
+        xs.push_back(s);
+        capped += s > c.cap ? 1 : 0;
+      }
+      Rng rng = make_stream(c.run.seed, "maze/bootstrap", c.agents[a].name, static_cast<std::uint64_t>(e));
+      const Interval ci = bootstrap_mean_ci(xs, c.run.bootstrap, c.run.confidence, rng);
+      summary.row(c.agents[a].name, e, mean(xs), ci.low, ci.high, median(xs),
+                  static_cast<double>(capped) / static_cast<double>(xs.size()));
+    }
+  }
+  summary.close();
+}
+
+namespace {
+
+struct PlotInputs {
+  std::vector<std::string> agents;
+  std::vector<int> switch_after;
+  std::vector<int> shortest;  // per layout; empty when the layouts cannot be read
+  int epochs = 0;
+};
+
+bool draw_fig5(const fs::path& dir, const CsvTable& summary, const PlotInputs& in) {
+  const std::size_t c_agent = summary.column("agent");
+  const std::size_t c_epoch = summary.column("epoch");
+  const std::size_t c_mean = summary.column("mean");
+  const std::size_t c_lo = summary.column("ci_low");
+  const std::size_t c_hi = summary.column("ci_high");
+  std::ofstream dat(dir / "fig5.dat", std::ios::binary | std::ios::trunc);
+  dat << "# epoch mean ci_low ci_high, one block per agent (from summary.csv)\n";
+  for (const std::string& agent : in.agents) {
+    dat << "# " << agent << "\n";
+    for (const auto& row : summary.rows) {
+      if (row[c_agent] == agent) dat << row[c_epoch] << ' ' << row[c_mean] << ' ' << row[c_lo] << ' ' << row[c_hi] << '\n';
+    }
+    dat << "\n\n";
+  }
+  // The shortest path of each layout, as a step line.
+  dat << "# shortest path\n";
+  if (!in.shortest.empty()) {
+    int from = 1;
+    for (std::size_t l = 0; l < in.shortest.size(); ++l) {
+      const int to = l < in.switch_after.size() ? in.switch_after[l] : in.epochs;
+      dat << from << ' ' << in.shortest[l] << "\n" << to << ' ' << in.shortest[l] << '\n';
+      from = to + 1;
+    }
+  }
+  dat.close();
+
+  static const std::array<const char*, 8> colours = {"#c0392b", "#2471a3", "#229954", "#8e44ad",
+                                                     "#d68910", "#17a589", "#5d6d7e", "#a04000"};
+  std::string body =
+      "set datafile commentschars '#'\n"
+      "set logscale y\n"
+      "set format y '10^{%T}'\n"
+      "set xlabel 'epoch'\n"
+      "set ylabel 'steps to the goal (mean and 95% CI over runs)'\n"
+      "set key top left box opaque\n"
+      "set grid ytics lc rgb '#dddddd'\n"
+      "set style fill transparent solid 0.22 noborder\n";
+  body += fmt::format("set xrange [1:{}]\n", in.epochs);
+  for (int s : in.switch_after) {
+    body += fmt::format(
+        "set arrow from {0}.5, graph 0 to {0}.5, graph 1 nohead dt 2 lw 1.5 lc rgb '#444444'\n"
+        "set label 'maze changes' at {0}.5, graph 0.96 offset 0.8,0 font ',11' tc rgb '#444444'\n",
+        s);
+  }
+  std::string plots;
+  for (std::size_t i = 0; i < in.agents.size(); ++i) {
+    const char* col = colours[i % colours.size()];
+    plots += fmt::format("'fig5.dat' index {0} using 1:3:4 with filledcurves lc rgb '{1}' notitle, ", i, col);
+    plots += fmt::format("'fig5.dat' index {0} using 1:2 with lines lw 2 lc rgb '{1}' title '{2}', ", i, col,
+                         in.agents[i]);
+  }
+  if (!in.shortest.empty()) {
+    plots += fmt::format("'fig5.dat' index {} using 1:2 with lines dt 3 lw 1.5 lc rgb 'black' title 'shortest path'",
+                         in.agents.size());
+  } else if (!plots.empty()) {
+    plots.resize(plots.size() - 2);
+  }
+  body += "plot " + plots + "\n";
+  return run_gnuplot(dir, "fig5", svg_and_png("fig5", body));
+}
+
+}  // namespace
+
+bool plot_maze(const fs::path& dir) {
+  std::ifstream in(dir / "manifest.json");
+  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc maze output?)", dir.string()));
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError(fmt::format("{}: {}", (dir / "manifest.json").string(), e.what()));
+  }
+  PlotInputs p;
+  const nlohmann::json& cfg = m.at("config");
+  p.epochs = cfg.at("maze").at("epochs").get<int>();
+  p.switch_after = cfg.at("maze").at("switch_after").get<std::vector<int>>();
+  for (const auto& [name, _] : cfg.at("agents").items()) p.agents.push_back(name);
+  try {
+    for (const auto& file : cfg.at("maze").at("layouts")) {
+      p.shortest.push_back(MazeLayout::load(file.get<std::string>()).shortest_path());
+    }
+  } catch (const ConfigError&) {
+    p.shortest.clear();  // the layouts moved; draw without the shortest-path line
+  }
+  return draw_fig5(dir, read_csv(dir / "summary.csv"), p);
+}
+
+ExperimentResult maze_experiment(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Config config = load_config(options, "configs/maze.toml");
+  MazeExperimentConfig c = parse_maze_config(config);
+  const int threads = resolve_threads(options.threads);
+  OutputDir out(options.out.empty() ? fs::path("results/maze") : options.out);
+
+  Progress progress("maze runs", c.agents.size() * static_cast<std::size_t>(c.run.runs), !options.quiet);
+  const MazeResults results = run_maze(c, threads, &progress);
+  progress.finish();
+
+  write_maze_tables(out.staging(), c, results);
+  ExperimentResult er;
+  er.experiment = std::string(kExperiment);
+  er.claims = maze_claims(c, results);
+  write_claims(out / "claims.csv", er.claims);
+  er.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_manifest(out.staging(), er.experiment, config, c.run, threads, er.wall_seconds, er.claims,
+                 options.command_line);
+  if (plot_maze(out.staging())) er.figures.push_back("fig5.svg");
+  er.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_manifest(out.staging(), er.experiment, config, c.run, threads, er.wall_seconds, er.claims,
+                 options.command_line);  // again, now that the figures are there
+  out.commit();
+  er.out = out.final_path();
+  return er;
+}
+
+}  // namespace soc

@@ -1,0 +1,27 @@
+#include "soc/experiments/registry.hpp"
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/experiments/maze.hpp"
+
+namespace soc {
+
+const std::vector<ExperimentDef>& experiments() {
+  static const std::vector<ExperimentDef> all = {
+      {"maze", "the changing maze of the paper's Fig. 5: annealed Q agents against the frustration agent",
+       "configs/maze.toml", maze_experiment, plot_maze},
+  };
+  return all;
+}
+
+const ExperimentDef& find_experiment(std::string_view name) {
+  std::string known;
+  for (const ExperimentDef& e : experiments()) {
+    if (e.name == name) return e;
+    known += (known.empty() ? "" : ", ") + e.name;
+  }
+  throw ConfigError(fmt::format("unknown experiment \"{}\"; known: {}", name, known));
+}
+
+}  // namespace soc

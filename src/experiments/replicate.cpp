@@ -1,0 +1,87 @@
+#include "soc/experiments/replicate.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "soc/experiments/registry.hpp"
+#include "soc/io/output_dir.hpp"
+#include "soc/version.hpp"
+
+namespace soc {
+
+namespace fs = std::filesystem;
+
+int replicate(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  OutputDir out(options.out.empty() ? fs::path("results/replicate") : options.out);
+  std::vector<ExperimentResult> results;
+  for (const ExperimentDef& e : experiments()) {
+    RunOptions o = options;
+    o.out = out.staging() / e.name;
+    o.config.reset();
+    o.sets.clear();
+    if (!options.quiet) fmt::print(stderr, "replicate: {}\n", e.name);
+    results.push_back(e.run(o));
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::ofstream md(out / "report.md", std::ios::binary | std::ios::trunc);
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::size_t total = 0;
+  std::size_t failed = 0;
+  for (const auto& r : results) {
+    total += r.claims.size();
+    failed += r.failed_claims();
+  }
+  md << "# soc replicate: the paper's results\n\n";
+  md << fmt::format("soc {} · {} · `{}` · {:.1f} s in all · {} of {} claims pass\n\n", kVersion, stamp,
+                    options.command_line, wall, total - failed, total);
+  md << "Grzyb, Boedecker, Asada, del Pobil & Smith (2011), *Between Frustration and Elation: Sense of Control "
+        "Regulates the Intrinsic Motivation for Motor Learning*. How each equation is implemented and every choice "
+        "the paper leaves open: `docs/model.md`.\n\n";
+  md << "| experiment | claims passed | wall time | folder |\n|---|---|---|---|\n";
+  for (const auto& r : results) {
+    md << fmt::format("| {} | {}/{} | {:.1f} s | [{}/]({}/) |\n", r.experiment, r.claims.size() - r.failed_claims(),
+                      r.claims.size(), r.wall_seconds, r.experiment, r.experiment);
+  }
+  for (const auto& r : results) {
+    md << fmt::format("\n## {}\n\n", r.experiment);
+    for (const auto& fig : r.figures) {
+      const std::string png = fs::path(fig).replace_extension(".png").string();
+      md << fmt::format("![{0}]({1}/{2})\n\n", fig, r.experiment, png);
+    }
+    md << "| claim | measured | | threshold | result | what it says |\n|---|---|---|---|---|---|\n";
+    for (const Claim& c : r.claims) {
+      md << fmt::format("| {} | {:.4g} | {} | {:.4g} | {} | {} |\n", c.id, c.value, to_string(c.comparison),
+                        c.threshold, c.pass() ? "PASS" : "**FAIL**", c.description);
+    }
+    md << fmt::format("\nConfiguration: the resolved values are in [`{0}/manifest.json`]({0}/manifest.json); "
+                      "data in `{0}/*.csv`.\n",
+                      r.experiment);
+  }
+  md.close();
+  out.commit();
+
+  fmt::print("replicate: {} of {} claims pass; report: {}\n", total - failed, total,
+             (out.final_path() / "report.md").string());
+  if (failed > 0) {
+    fmt::print(stderr, "replicate: failing claims:\n");
+    for (const auto& r : results) {
+      for (const Claim& c : r.claims) {
+        if (!c.pass()) {
+          fmt::print(stderr, "  {}/{}: measured {:.4g}, needs {} {:.4g}: {}\n", r.experiment, c.id, c.value,
+                     to_string(c.comparison), c.threshold, c.description);
+        }
+      }
+    }
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace soc

@@ -1,0 +1,372 @@
+#include "soc/io/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <toml++/toml.h>
+
+#include "soc/core/error.hpp"
+
+namespace soc {
+
+struct Config::Impl {
+  toml::table doc;
+  std::set<std::vector<std::string>> opened;  // sections asked for
+};
+
+namespace {
+
+bool is_bare(std::string_view k) {
+  if (k.empty()) return false;
+  for (char c : k) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string location(const toml::source_region& src) {
+  const std::string file = src.path ? *src.path : std::string("?");
+  if (file == "--set") return "--set";
+  if (src.begin.line == 0) return file;
+  return fmt::format("{}:{}", file, src.begin.line);
+}
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "table";
+    case toml::node_type::array: return "array";
+    case toml::node_type::string: return fmt::format("string \"{}\"", n.as_string()->get());
+    case toml::node_type::integer: return fmt::format("integer {}", n.as_integer()->get());
+    case toml::node_type::floating_point: return fmt::format("number {}", n.as_floating_point()->get());
+    case toml::node_type::boolean: return fmt::format("boolean {}", n.as_boolean()->get());
+    default: return "date/time";
+  }
+}
+
+const toml::table* find_table(const toml::table& doc, const std::vector<std::string>& path) {
+  const toml::table* t = &doc;
+  for (const auto& part : path) {
+    const toml::node* n = t->get(part);
+    if (n == nullptr || !n->is_table()) return nullptr;
+    t = n->as_table();
+  }
+  return t;
+}
+
+void merge(toml::table& into, const toml::table& from) {
+  for (auto&& [k, v] : from) {
+    toml::node* existing = into.get(k.str());
+    if (v.is_table() && existing != nullptr && existing->is_table()) {
+      merge(*existing->as_table(), *v.as_table());
+    } else {
+      v.visit([&, key = std::string(k.str())](auto&& node) { into.insert_or_assign(key, node); });
+    }
+  }
+}
+
+std::string quote_toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string dotted_key(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const auto& p : parts) {
+    if (!out.empty()) out += '.';
+    out += is_bare(p) ? p : quote_toml_string(p);
+  }
+  return out;
+}
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  const bool lo_ok = low_open ? v > low : v >= low;
+  const bool hi_ok = high_open ? v < high : v <= high;
+  return lo_ok && hi_ok;
+}
+
+std::string Range::describe() const {
+  const bool lo_inf = std::isinf(low);
+  const bool hi_inf = std::isinf(high);
+  if (lo_inf && hi_inf) return "a finite number";
+  if (hi_inf) return fmt::format("{} {}", low_open ? ">" : ">=", low);
+  if (lo_inf) return fmt::format("{} {}", high_open ? "<" : "<=", high);
+  return fmt::format("in {}{}, {}{}", low_open ? "(" : "[", low, high, high_open ? ")" : "]");
+}
+
+// --- Config ------------------------------------------------------------------------------------
+
+Config::Config() : impl_(std::make_unique<Impl>()) {}
+Config::Config(Config&&) noexcept = default;
+Config& Config::operator=(Config&&) noexcept = default;
+Config::~Config() = default;
+
+Config Config::from_string(std::string_view text, const std::string& source) {
+  Config c;
+  try {
+    c.impl_->doc = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(fmt::format("{}: {}", location(e.source()), e.description()));
+  }
+  c.file_ = source;
+  return c;
+}
+
+Config Config::from_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(fmt::format("{}: cannot open the configuration file", file.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_string(text.str(), file.string());
+}
+
+void Config::set(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ConfigError(fmt::format("--set expects key=value, got \"{}\"", assignment));
+  }
+  const std::string key(assignment.substr(0, eq));
+  const std::string value(assignment.substr(eq + 1));
+  toml::table parsed;
+  try {
+    parsed = toml::parse(std::string_view(key + " = " + value), std::string_view("--set"));
+  } catch (const toml::parse_error&) {
+    try {
+      parsed = toml::parse(std::string_view(key + " = " + quote_toml_string(value)), std::string_view("--set"));
+    } catch (const toml::parse_error& e) {
+      throw ConfigError(fmt::format("--set {}: not a valid key ({})", assignment, e.description()));
+    }
+  }
+  merge(impl_->doc, parsed);
+}
+
+void Config::check_unknown() const {
+  std::vector<std::string> errors;
+  auto walk = [&](auto&& self, const toml::table& table, const std::vector<std::string>& path) -> void {
+    const auto req = requested_.find(path);
+    for (auto&& [k, v] : table) {
+      std::vector<std::string> child = path;
+      child.emplace_back(k.str());
+      const bool known = req != requested_.end() && req->second.count(std::string(k.str())) > 0;
+      if (!known) {
+        std::string valid = req == requested_.end() || req->second.empty()
+                                ? std::string("(none)")
+                                : fmt::format("{}", fmt::join(req->second, ", "));
+        errors.push_back(fmt::format("{}: unknown key {}; valid keys in [{}]: {}", location(v.source()),
+                                     dotted_key(child), path.empty() ? "top level" : dotted_key(path), valid));
+        continue;
+      }
+      if (v.is_table() && impl_->opened.count(child) > 0) self(self, *v.as_table(), child);
+    }
+  };
+  walk(walk, impl_->doc, {});
+  if (!errors.empty()) throw ConfigError(fmt::format("{}", fmt::join(errors, "\n")));
+}
+
+// --- ConfigSection -----------------------------------------------------------------------------
+
+namespace {
+const toml::node* lookup(const toml::table& doc, const std::vector<std::string>& path, std::string_view key) {
+  const toml::table* t = find_table(doc, path);
+  return t == nullptr ? nullptr : t->get(key);
+}
+}  // namespace
+
+std::string ConfigSection::name(std::string_view key) const {
+  std::vector<std::string> parts = path_;
+  parts.emplace_back(key);
+  return dotted_key(parts);
+}
+
+std::string ConfigSection::where(std::string_view key) const {
+  const toml::table& doc = config_->impl_->doc;
+  if (const toml::node* n = lookup(doc, path_, key)) return location(n->source());
+  if (const toml::table* t = find_table(doc, path_); t != nullptr && t->source().begin.line > 0) {
+    return location(t->source());
+  }
+  return config_->file_.string();
+}
+
+void ConfigSection::fail(std::string_view key, std::string_view message) const {
+  throw ConfigError(fmt::format("{}: {}: {}", where(key), name(key), message));
+}
+
+nlohmann::json& ConfigSection::record(std::string_view key) {
+  config_->requested_[path_].insert(std::string(key));
+  nlohmann::json* j = &config_->resolved_;
+  for (const auto& part : path_) j = &(*j)[part];
+  return (*j)[std::string(key)];
+}
+
+bool ConfigSection::has(std::string_view key) const {
+  return lookup(config_->impl_->doc, path_, key) != nullptr;
+}
+
+double ConfigSection::number(std::string_view key, double fallback, Range range) {
+  double v = fallback;
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key)) {
+    if (n->is_integer()) {
+      v = static_cast<double>(n->as_integer()->get());
+    } else if (n->is_floating_point()) {
+      v = n->as_floating_point()->get();
+    } else {
+      fail(key, fmt::format("expected a number, got {}", type_name(*n)));
+    }
+  }
+  if (!range.contains(v)) {
+    throw ConfigError(fmt::format("{}: {} = {} is out of range: must be {}", where(key), name(key), v,
+                                  range.describe()));
+  }
+  record(key) = v;
+  return v;
+}
+
+std::int64_t ConfigSection::integer(std::string_view key, std::int64_t fallback, std::int64_t low,
+                                    std::int64_t high) {
+  std::int64_t v = fallback;
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key)) {
+    if (!n->is_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*n)));
+    v = n->as_integer()->get();
+  }
+  if (v < low || v > high) {
+    throw ConfigError(fmt::format("{}: {} = {} is out of range: must be in [{}, {}]", where(key), name(key), v,
+                                  low, high));
+  }
+  record(key) = v;
+  return v;
+}
+
+bool ConfigSection::boolean(std::string_view key, bool fallback) {
+  bool v = fallback;
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key)) {
+    if (!n->is_boolean()) fail(key, fmt::format("expected true or false, got {}", type_name(*n)));
+    v = n->as_boolean()->get();
+  }
+  record(key) = v;
+  return v;
+}
+
+std::string ConfigSection::string(std::string_view key, std::string_view fallback,
+                                  const std::vector<std::string>& choices) {
+  std::string v(fallback);
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key)) {
+    if (!n->is_string()) fail(key, fmt::format("expected a string, got {}", type_name(*n)));
+    v = n->as_string()->get();
+  }
+  if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    fail(key, fmt::format("\"{}\" is not one of: {}", v, fmt::join(choices, ", ")));
+  }
+  record(key) = v;
+  return v;
+}
+
+std::vector<std::string> ConfigSection::strings(std::string_view key, const std::vector<std::string>& fallback) {
+  std::vector<std::string> v = fallback;
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key)) {
+    if (!n->is_array()) fail(key, fmt::format("expected an array of strings, got {}", type_name(*n)));
+    v.clear();
+    for (const toml::node& e : *n->as_array()) {
+      if (!e.is_string()) fail(key, fmt::format("expected an array of strings, got an element {}", type_name(e)));
+      v.push_back(e.as_string()->get());
+    }
+  }
+  record(key) = v;
+  return v;
+}
+
+std::vector<std::int64_t> ConfigSection::integers(std::string_view key, const std::vector<std::int64_t>& fallback,
+                                                  std::int64_t low, std::int64_t high) {
+  std::vector<std::int64_t> v = fallback;
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key)) {
+    if (!n->is_array()) fail(key, fmt::format("expected an array of integers, got {}", type_name(*n)));
+    v.clear();
+    for (const toml::node& e : *n->as_array()) {
+      if (!e.is_integer()) fail(key, fmt::format("expected an array of integers, got an element {}", type_name(e)));
+      v.push_back(e.as_integer()->get());
+    }
+  }
+  for (std::int64_t x : v) {
+    if (x < low || x > high) fail(key, fmt::format("element {} is out of range: must be in [{}, {}]", x, low, high));
+  }
+  record(key) = v;
+  return v;
+}
+
+namespace {
+std::filesystem::path resolve_against(const toml::node* n, const std::filesystem::path& config_file,
+                                      const std::string& text) {
+  std::filesystem::path base = config_file.parent_path();
+  if (n != nullptr) {
+    const auto& src = n->source().path;
+    base = (src && *src == "--set") ? std::filesystem::path() : std::filesystem::path(src ? *src : "").parent_path();
+  }
+  std::filesystem::path p(text);
+  if (p.is_relative() && !base.empty()) p = base / p;
+  return std::filesystem::absolute(p).lexically_normal();
+}
+}  // namespace
+
+std::filesystem::path ConfigSection::path(std::string_view key, std::string_view fallback) {
+  const toml::node* n = lookup(config_->impl_->doc, path_, key);
+  std::string text(fallback);
+  if (n != nullptr) {
+    if (!n->is_string()) fail(key, fmt::format("expected a path string, got {}", type_name(*n)));
+    text = n->as_string()->get();
+  }
+  std::filesystem::path p = resolve_against(n, config_->file_, text);
+  record(key) = p.string();
+  return p;
+}
+
+std::vector<std::filesystem::path> ConfigSection::paths(std::string_view key, const std::vector<std::string>& fallback) {
+  const toml::node* n = lookup(config_->impl_->doc, path_, key);
+  std::vector<std::filesystem::path> out;
+  if (n == nullptr) {
+    for (const auto& f : fallback) out.push_back(resolve_against(nullptr, config_->file_, f));
+  } else {
+    if (!n->is_array()) fail(key, fmt::format("expected an array of path strings, got {}", type_name(*n)));
+    for (const toml::node& e : *n->as_array()) {
+      if (!e.is_string()) fail(key, fmt::format("expected an array of path strings, got an element {}", type_name(e)));
+      out.push_back(resolve_against(n, config_->file_, e.as_string()->get()));
+    }
+  }
+  nlohmann::json& j = record(key);
+  j = nlohmann::json::array();
+  for (const auto& p : out) j.push_back(p.string());
+  return out;
+}
+
+ConfigSection ConfigSection::section(std::string_view key) {
+  std::vector<std::string> child = path_;
+  child.emplace_back(key);
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key); n != nullptr && !n->is_table()) {
+    fail(key, fmt::format("expected a table, got {}", type_name(*n)));
+  }
+  config_->requested_[path_].insert(std::string(key));
+  config_->impl_->opened.insert(child);
+  return ConfigSection(config_, child);
+}
+
+std::vector<std::string> ConfigSection::table_keys() const {
+  std::vector<std::string> keys;
+  if (const toml::table* t = find_table(config_->impl_->doc, path_)) {
+    for (auto&& [k, v] : *t) {
+      if (v.is_table()) keys.emplace_back(k.str());
+    }
+  }
+  return keys;
+}
+
+}  // namespace soc

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(SOC_TEST_SOURCES
+  core/frustration_test.cpp
+  core/regime_test.cpp
+  core/softmax_test.cpp
+  core/temperature_test.cpp
+  core/random_test.cpp
+  core/stats_test.cpp
+  agents/q_table_test.cpp
+  agents/agent_test.cpp
+  envs/maze_test.cpp
+  io/config_test.cpp
+  io/output_dir_test.cpp
+  experiments/maze_experiment_test.cpp
+)
+add_executable(soc_tests ${SOC_TEST_SOURCES})
+target_link_libraries(soc_tests PRIVATE soc::core GTest::gtest_main)
+target_compile_definitions(soc_tests PRIVATE SOC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(soc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The command line, end to end: exit codes, messages, outputs, determinism across thread counts.
+add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc> SOC_SOURCE=${PROJECT_SOURCE_DIR}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+set_tests_properties(cli PROPERTIES TIMEOUT 900)
