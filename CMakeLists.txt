@@ -51,7 +51,7 @@ target_include_directories(soc_core SYSTEM PUBLIC ${PCG_INCLUDE_DIR})
 target_link_libraries(soc_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE tomlplusplus::tomlplusplus)
-target_compile_options(soc_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+target_compile_options(soc_core PRIVATE -fno-math-errno -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<BOOL:${SOC_WARNINGS_AS_ERRORS}>:-Werror>)
 
 configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/version.hpp @ONLY)

@@ -41,7 +41,7 @@ Regime RegimeClassifier::update(double f) noexcept {
   previous_ = f;
   has_previous_ = true;
 
-  if (sudden_fall && long_spell && f <= params_.frustrated_above) {
+  if (sudden_fall && long_spell && f < params_.optimal_low) {
     regime_ = Regime::kElation;
     in_elation_ = 0;
     return regime_;

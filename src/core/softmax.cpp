@@ -14,14 +14,15 @@ void bad_temperature(double tau) {
 std::size_t softmax_sample_large(std::span<const double> values, double tau, Rng& rng) {
   std::vector<double> p(values.size());
   softmax_probabilities(values, tau, p);
-  double u = rng.uniform();
+  const double u = rng.uniform();
+  double cumulative = 0.0;
+  std::size_t index = 0;
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    u -= p[i];
-    if (u < 0.0) return i;
+    cumulative += p[i];
+    index += cumulative <= u ? 1 : 0;
   }
-  std::size_t last = p.size() - 1;
-  while (last > 0 && p[last] == 0.0) --last;
-  return last;
+  while (index > 0 && p[index] == 0.0) --index;
+  return index;
 }
 }  // namespace detail
 

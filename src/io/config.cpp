@@ -149,7 +149,28 @@ void Config::set(std::string_view assignment) {
       throw ConfigError(fmt::format("--set {}: not a valid key ({})", assignment, e.description()));
     }
   }
+  auto note = [&](auto&& self, const toml::table& t, std::vector<std::string> prefix) -> void {
+    for (auto&& [k, v] : t) {
+      std::vector<std::string> child = prefix;
+      child.emplace_back(k.str());
+      if (v.is_table()) {
+        self(self, *v.as_table(), child);
+      } else {
+        overridden_.insert(child);
+      }
+    }
+  };
+  note(note, parsed, {});
   merge(impl_->doc, parsed);
+}
+
+bool Config::from_set(const std::vector<std::string>& parts) const {
+  std::vector<std::string> prefix;
+  for (const auto& p : parts) {
+    prefix.push_back(p);
+    if (overridden_.count(prefix) > 0) return true;
+  }
+  return false;
 }
 
 void Config::check_unknown() const {
@@ -164,7 +185,8 @@ void Config::check_unknown() const {
         std::string valid = req == requested_.end() || req->second.empty()
                                 ? std::string("(none)")
                                 : fmt::format("{}", fmt::join(req->second, ", "));
-        errors.push_back(fmt::format("{}: unknown key {}; valid keys in [{}]: {}", location(v.source()),
+        errors.push_back(fmt::format("{}: unknown key {}; valid keys in [{}]: {}",
+                                     from_set(child) ? std::string("--set") : location(v.source()),
                                      dotted_key(child), path.empty() ? "top level" : dotted_key(path), valid));
         continue;
       }
@@ -178,6 +200,12 @@ void Config::check_unknown() const {
 // --- ConfigSection -----------------------------------------------------------------------------
 
 namespace {
+std::vector<std::string> child_parts(const std::vector<std::string>& path, std::string_view key) {
+  std::vector<std::string> parts = path;
+  parts.emplace_back(key);
+  return parts;
+}
+
 const toml::node* lookup(const toml::table& doc, const std::vector<std::string>& path, std::string_view key) {
   const toml::table* t = find_table(doc, path);
   return t == nullptr ? nullptr : t->get(key);
@@ -192,6 +220,9 @@ std::string ConfigSection::name(std::string_view key) const {
 
 std::string ConfigSection::where(std::string_view key) const {
   const toml::table& doc = config_->impl_->doc;
+  std::vector<std::string> parts = path_;
+  parts.emplace_back(key);
+  if (config_->from_set(parts)) return "--set";
   if (const toml::node* n = lookup(doc, path_, key)) return location(n->source());
   if (const toml::table* t = find_table(doc, path_); t != nullptr && t->source().begin.line > 0) {
     return location(t->source());
@@ -305,13 +336,10 @@ std::vector<std::int64_t> ConfigSection::integers(std::string_view key, const st
 }
 
 namespace {
-std::filesystem::path resolve_against(const toml::node* n, const std::filesystem::path& config_file,
+std::filesystem::path resolve_against(bool from_set, const std::filesystem::path& config_file,
                                       const std::string& text) {
-  std::filesystem::path base = config_file.parent_path();
-  if (n != nullptr) {
-    const auto& src = n->source().path;
-    base = (src && *src == "--set") ? std::filesystem::path() : std::filesystem::path(src ? *src : "").parent_path();
-  }
+  // A path from the file is relative to the file's folder; one from --set to the working directory.
+  const std::filesystem::path base = from_set ? std::filesystem::path() : config_file.parent_path();
   std::filesystem::path p(text);
   if (p.is_relative() && !base.empty()) p = base / p;
   return std::filesystem::absolute(p).lexically_normal();
@@ -325,7 +353,7 @@ std::filesystem::path ConfigSection::path(std::string_view key, std::string_view
     if (!n->is_string()) fail(key, fmt::format("expected a path string, got {}", type_name(*n)));
     text = n->as_string()->get();
   }
-  std::filesystem::path p = resolve_against(n, config_->file_, text);
+  std::filesystem::path p = resolve_against(n != nullptr && config_->from_set(child_parts(path_, key)), config_->file_, text);
   record(key) = p.string();
   return p;
 }
@@ -334,12 +362,12 @@ std::vector<std::filesystem::path> ConfigSection::paths(std::string_view key, co
   const toml::node* n = lookup(config_->impl_->doc, path_, key);
   std::vector<std::filesystem::path> out;
   if (n == nullptr) {
-    for (const auto& f : fallback) out.push_back(resolve_against(nullptr, config_->file_, f));
+    for (const auto& f : fallback) out.push_back(resolve_against(false, config_->file_, f));
   } else {
     if (!n->is_array()) fail(key, fmt::format("expected an array of path strings, got {}", type_name(*n)));
     for (const toml::node& e : *n->as_array()) {
       if (!e.is_string()) fail(key, fmt::format("expected an array of path strings, got an element {}", type_name(e)));
-      out.push_back(resolve_against(n, config_->file_, e.as_string()->get()));
+      out.push_back(resolve_against(config_->from_set(child_parts(path_, key)), config_->file_, e.as_string()->get()));
     }
   }
   nlohmann::json& j = record(key);

@@ -20,7 +20,7 @@
 //   helpless    | f > helpless_above for >= helpless_after       | f <= helpless_above
 //   elation     | f drops by >= elation_drop in one update after | f >= optimal_low, or
 //               | a spell of >= elation_after updates above      | elation_max updates passed
-//               | frustrated_above, and lands below it           |
+//               | frustrated_above, and lands below optimal_low  |
 //
 // Parameters (validated: thresholds finite with optimal_low <= frustrated_above <=
 // helpless_above; durations >= 1; elation_drop > 0).

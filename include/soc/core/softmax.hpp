@@ -31,31 +31,52 @@ namespace detail {
 std::size_t softmax_sample_large(std::span<const double> values, double tau, Rng& rng);
 }  // namespace detail
 
+namespace detail {
+// The sampler for a compile-time number of values N <= 16 (the loops unroll).
+template <std::size_t N>
+inline std::size_t softmax_sample_fixed(const double* values, double tau, Rng& rng) {
+  std::size_t arg = 0;
+  for (std::size_t i = 1; i < N; ++i) arg = values[i] > values[arg] ? i : arg;
+  const double m = values[arg];
+  const double inv = 1.0 / tau;
+  double w[N];
+  double total = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    // exp(0) = 1 at the maximum, and exp(x) is exactly 0 for x < -745.2: both
+    // skip the call without changing a bit of the result.
+    const double x = (values[i] - m) * inv;
+    w[i] = i == arg ? 1.0 : x < -746.0 ? 0.0 : std::exp(x);
+    total += w[i];
+  }
+  // Inverse-CDF draw without data-dependent branches: the index is the number
+  // of cumulative weights at or below u (those branches mispredict at high tau).
+  const double u = rng.uniform() * total;
+  double cumulative = 0.0;
+  std::size_t index = 0;
+  for (std::size_t i = 0; i + 1 < N; ++i) {
+    cumulative += w[i];
+    index += cumulative <= u ? 1 : 0;
+  }
+  // Rounding can put u at or above the sum of all but zero-weight trailing
+  // entries; the last index with non-zero weight takes it.
+  while (index > 0 && w[index] == 0.0) --index;
+  return index;
+}
+}  // namespace detail
+
 /// Draws an index with probability P(a). Uses one uniform draw.
 inline std::size_t softmax_sample(std::span<const double> values, double tau, Rng& rng) {
   if (!(tau > 0.0) || !std::isfinite(tau)) detail::bad_temperature(tau);
-  constexpr std::size_t kStack = 16;
-  const std::size_t n = values.size();
-  if (n > kStack) return detail::softmax_sample_large(values, tau, rng);
-  double m = values[0];
-  for (std::size_t i = 1; i < n; ++i) m = values[i] > m ? values[i] : m;
-  const double inv = 1.0 / tau;
-  double w[kStack];
-  double total = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    w[i] = std::exp((values[i] - m) * inv);
-    total += w[i];
+  switch (values.size()) {
+    case 1: return detail::softmax_sample_fixed<1>(values.data(), tau, rng);
+    case 2: return detail::softmax_sample_fixed<2>(values.data(), tau, rng);
+    case 3: return detail::softmax_sample_fixed<3>(values.data(), tau, rng);
+    case 4: return detail::softmax_sample_fixed<4>(values.data(), tau, rng);
+    case 5: return detail::softmax_sample_fixed<5>(values.data(), tau, rng);
+    case 6: return detail::softmax_sample_fixed<6>(values.data(), tau, rng);
+    case 8: return detail::softmax_sample_fixed<8>(values.data(), tau, rng);
+    default: return detail::softmax_sample_large(values, tau, rng);
   }
-  double u = rng.uniform() * total;
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    u -= w[i];
-    if (u < 0.0) return i;
-  }
-  // Rounding can leave u a hair above 0 after the last subtraction; the last
-  // index with non-zero weight takes it.
-  std::size_t last = n - 1;
-  while (last > 0 && w[last] == 0.0) --last;
-  return last;
 }
 
 }  // namespace soc

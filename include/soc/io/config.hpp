@@ -112,6 +112,9 @@ class Config {
   std::filesystem::path file_;
   nlohmann::json resolved_ = nlohmann::json::object();
   std::map<std::vector<std::string>, std::set<std::string>> requested_;
+  std::set<std::vector<std::string>> overridden_;  // keys given with --set (and everything under them)
+  /// "--set" when the key (or a table above it) came from --set.
+  [[nodiscard]] bool from_set(const std::vector<std::string>& parts) const;
 };
 
 }  // namespace soc

@@ -1,0 +1,142 @@
+#include "soc/experiments/maze.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "soc/core/error.hpp"
+#include "soc/io/csv.hpp"
+
+namespace soc {
+namespace {
+
+MazeExperimentConfig paper(std::int64_t runs, std::uint64_t seed = 0) {
+  Config c = Config::from_file(find_data_file("configs/maze.toml"));
+  c.set("run.runs=" + std::to_string(runs));
+  c.set("run.seed=" + std::to_string(seed));
+  return parse_maze_config(c);
+}
+
+std::size_t agent_index(const MazeExperimentConfig& c, const std::string& name) {
+  for (std::size_t i = 0; i < c.agents.size(); ++i) {
+    if (c.agents[i].name == name) return i;
+  }
+  ADD_FAILURE() << "no agent " << name;
+  return 0;
+}
+
+TEST(MazeExperiment, PaperConfigurationIsWhatThePaperSays) {
+  const MazeExperimentConfig c = paper(1);
+  EXPECT_EQ(c.epochs, 140);
+  EXPECT_EQ(c.cap, 5000);
+  EXPECT_EQ(c.schedule.switch_after, std::vector<int>{80});
+  ASSERT_EQ(c.agents.size(), 3u);
+  EXPECT_EQ(c.agents[0].name, "annealed-0.001");
+  EXPECT_EQ(c.agents[0].spec.temperature.floor, 0.001);
+  EXPECT_EQ(c.agents[1].spec.temperature.floor, 0.05);
+  EXPECT_EQ(c.agents[0].spec.temperature.tau0, 9.0);
+  EXPECT_EQ(c.agents[0].spec.temperature.decay, 0.9);
+  const auto& f = c.agents[2];
+  EXPECT_EQ(f.name, "frustration");
+  ASSERT_TRUE(f.spec.controller.has_value());
+  EXPECT_EQ(f.spec.controller->frustration.leak, 1.0);
+  EXPECT_EQ(f.spec.outcomes[0], 0.1);
+  EXPECT_EQ(f.spec.outcomes[1], -0.5);
+  EXPECT_EQ(f.spec.outcomes[2], 10.0);
+  EXPECT_EQ(f.spec.q.gamma, 0.99);
+}
+
+TEST(MazeExperiment, SameSeedSameResultsWhateverTheThreadCount) {
+  const MazeExperimentConfig c = paper(6);
+  const MazeResults one = run_maze(c, 1);
+  const MazeResults two = run_maze(c, 2);
+  const MazeResults three = run_maze(c, 3);
+  for (std::size_t a = 0; a < c.agents.size(); ++a) {
+    for (std::size_t r = 0; r < 6; ++r) {
+      EXPECT_EQ(one.runs[a][r].steps, two.runs[a][r].steps);
+      EXPECT_EQ(one.runs[a][r].steps, three.runs[a][r].steps);
+      EXPECT_EQ(one.runs[a][r].frustration_mean, two.runs[a][r].frustration_mean);
+    }
+  }
+  const MazeResults other = run_maze(paper(6, 1), 2);
+  EXPECT_NE(one.runs[2][0].steps, other.runs[2][0].steps);
+  // A run does not depend on how many runs there are.
+  EXPECT_EQ(run_maze_once(c, c.agents[2], 4).steps, one.runs[2][4].steps);
+}
+
+TEST(MazeExperiment, EveryAgentLearnsTheFirstMaze) {
+  const MazeExperimentConfig c = paper(10);
+  const MazeResults r = run_maze(c, 2);
+  for (std::size_t a = 0; a < c.agents.size(); ++a) {
+    // Early epochs are long, the last epochs before the switch near the shortest path (12).
+    EXPECT_GT(mean_steps(r, a, 1, 3), 60.0) << c.agents[a].name;
+    EXPECT_LT(mean_steps(r, a, 61, 80), 18.0) << c.agents[a].name;
+  }
+}
+
+TEST(MazeExperiment, FrustrationAgentRelearnsAfterTheSwitch) {
+  const MazeExperimentConfig c = paper(10);
+  const MazeResults r = run_maze(c, 2);
+  const std::size_t f = agent_index(c, "frustration");
+  const std::size_t low = agent_index(c, "annealed-0.001");
+  // The switch blocks the learned path: the first epochs after it are long ...
+  EXPECT_GT(mean_steps(r, f, 81, 83), 1000.0);
+  // ... and the frustration agent finds the new path, near the shortest (12).
+  EXPECT_LT(mean_steps(r, f, 121, 140), 24.0);
+  // The almost greedy annealed agent stays stuck.
+  EXPECT_GT(capped_fraction(r, low, 81, 140, c.cap), 0.9);
+}
+
+TEST(MazeExperiment, ClaimsAtAReducedRunCount) {
+  const MazeExperimentConfig c = paper(30);
+  const std::vector<Claim> claims = maze_claims(c, run_maze(c, 2));
+  ASSERT_EQ(claims.size(), 6u);  // M1 for each agent, M2, M3, M4
+  for (const Claim& claim : claims) {
+    EXPECT_TRUE(claim.pass()) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+  }
+}
+
+TEST(MazeExperiment, TablesHaveOneRowPerObservation) {
+  const MazeExperimentConfig c = paper(3);
+  const MazeResults r = run_maze(c, 2);
+  const auto dir = std::filesystem::temp_directory_path() / ("soc_tables_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_maze_tables(dir, c, r);
+  const CsvTable steps = read_csv(dir / "steps.csv");
+  EXPECT_EQ(steps.header, (std::vector<std::string>{"agent", "run", "epoch", "steps", "reached", "frustration_mean",
+                                                    "regime"}));
+  EXPECT_EQ(steps.rows.size(), 3u * 3u * 140u);
+  const CsvTable summary = read_csv(dir / "summary.csv");
+  EXPECT_EQ(summary.header, (std::vector<std::string>{"agent", "epoch", "mean", "ci_low", "ci_high", "median",
+                                                      "capped_fraction"}));
+  EXPECT_EQ(summary.rows.size(), 3u * 140u);
+  for (const auto& row : summary.rows) {
+    const double mean = std::stod(row[2]);
+    EXPECT_LE(std::stod(row[3]), mean);
+    EXPECT_GE(std::stod(row[4]), mean);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MazeExperiment, ConfigErrorsNameTheKey) {
+  Config c = Config::from_file(find_data_file("configs/maze.toml"));
+  c.set("agents.frustration.laek=0.5");
+  try {
+    parse_maze_config(c);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key agents.frustration.laek"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("leak"), std::string::npos) << e.what();
+  }
+  Config d = Config::from_file(find_data_file("configs/maze.toml"));
+  d.set("agents.frustration.floor=0");
+  EXPECT_THROW(parse_maze_config(d), ConfigError);
+  Config e = Config::from_file(find_data_file("configs/maze.toml"));
+  e.set("maze.switch_after=[200]");
+  EXPECT_THROW(parse_maze_config(e), ConfigError);
+}
+
+}  // namespace
+}  // namespace soc

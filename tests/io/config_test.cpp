@@ -1,0 +1,89 @@
+#include "soc/io/config.hpp"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "soc/core/error.hpp"
+
+namespace soc {
+namespace {
+
+const char* kDoc =
+    "[maze]\n"            // line 1
+    "cap = 5000\n"        // line 2
+    "epochs = 140\n"      // line 3
+    "name = \"m\"\n"      // line 4
+    "[agents.\"annealed-0.05\"]\n"
+    "floor = 0.05\n";     // line 6
+
+std::string message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Config, ReadsValuesAndRecordsDefaults) {
+  Config c = Config::from_string(kDoc, "t.toml");
+  ConfigSection maze = c.root().section("maze");
+  EXPECT_EQ(maze.integer("cap", 1, 1, 100000), 5000);
+  EXPECT_EQ(maze.number("epochs", 1.0), 140.0);  // an integer is a number too
+  EXPECT_EQ(maze.string("name", "x"), "m");
+  EXPECT_EQ(maze.number("missing", 2.5), 2.5);
+  EXPECT_EQ(c.root().section("agents").table_keys(), std::vector<std::string>{"annealed-0.05"});
+  EXPECT_EQ(c.root().section("agents").section("annealed-0.05").number("floor", 1.0), 0.05);
+  EXPECT_EQ(c.resolved()["maze"]["missing"], 2.5);
+  EXPECT_EQ(c.resolved()["maze"]["cap"], 5000);
+  EXPECT_EQ(c.resolved()["agents"]["annealed-0.05"]["floor"], 0.05);
+  EXPECT_NO_THROW(c.check_unknown());
+}
+
+TEST(Config, UnknownKeysAreListedWithTheValidOnes) {
+  Config c = Config::from_string(kDoc, "t.toml");
+  ConfigSection maze = c.root().section("maze");
+  maze.integer("cap", 1, 1, 100000);
+  maze.string("name", "x");
+  c.root().section("agents").section("annealed-0.05").number("floor", 1.0);
+  const std::string m = message([&] { c.check_unknown(); });
+  EXPECT_NE(m.find("t.toml:3: unknown key maze.epochs; valid keys in [maze]: cap, name"), std::string::npos) << m;
+}
+
+TEST(Config, WrongTypesAndRangesNameKeyAndLine) {
+  Config c = Config::from_string(kDoc, "t.toml");
+  ConfigSection maze = c.root().section("maze");
+  EXPECT_EQ(message([&] { maze.integer("name", 1, 0, 10); }), "t.toml:4: maze.name: expected an integer, got string \"m\"");
+  EXPECT_EQ(message([&] { maze.integer("cap", 1, 1, 100); }),
+            "t.toml:2: maze.cap = 5000 is out of range: must be in [1, 100]");
+  ConfigSection agent = c.root().section("agents").section("annealed-0.05");
+  EXPECT_EQ(message([&] { agent.number("floor", 1.0, Range::above(0.1)); }),
+            "t.toml:6: agents.\"annealed-0.05\".floor = 0.05 is out of range: must be > 0.1");
+  EXPECT_EQ(message([&] { maze.string("name", "x", {"a", "b"}); }), "t.toml:4: maze.name: \"m\" is not one of: a, b");
+}
+
+TEST(Config, SetOverridesAndNamesItself) {
+  Config c = Config::from_string(kDoc, "t.toml");
+  c.set("maze.cap=10");
+  c.set("agents.frustration.leak=0.5");
+  c.set("agents.\"annealed-0.05\".floor=0.2");
+  c.set("maze.name=bare_word");  // not TOML: taken as a string
+  ConfigSection maze = c.root().section("maze");
+  EXPECT_EQ(maze.integer("cap", 1, 1, 100000), 10);
+  EXPECT_EQ(maze.string("name", ""), "bare_word");
+  EXPECT_EQ(c.root().section("agents").section("frustration").number("leak", 1.0), 0.5);
+  EXPECT_EQ(c.root().section("agents").section("annealed-0.05").number("floor", 1.0), 0.2);
+  c.set("maze.cap=\"abc\"");
+  EXPECT_EQ(message([&] { maze.integer("cap", 1, 1, 100000); }), "--set: maze.cap: expected an integer, got string \"abc\"");
+  EXPECT_NE(message([&] { c.set("novalue"); }).find("--set expects key=value"), std::string::npos);
+}
+
+TEST(Config, ParseErrorsNameTheLine) {
+  EXPECT_NE(message([] { Config::from_string("[maze]\ncap = = 3\n", "bad.toml"); }).find("bad.toml:2"),
+            std::string::npos);
+  EXPECT_NE(message([] { Config::from_file("/nonexistent/x.toml"); }).find("cannot open"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace soc

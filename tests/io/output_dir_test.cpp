@@ -1,0 +1,72 @@
+#include "soc/io/output_dir.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "soc/core/error.hpp"
+
+namespace soc {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path parent = fs::temp_directory_path() / ("soc_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(parent);
+  fs::create_directories(parent);
+  return parent / "out";
+}
+
+std::size_t entries(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}));
+}
+
+TEST(OutputDir, AppearsOnlyOnCommit) {
+  const fs::path out = scratch("a");
+  {
+    OutputDir dir(out);
+    std::ofstream(dir / "x.csv") << "1\n";
+    EXPECT_FALSE(fs::exists(out));
+    dir.commit();
+  }
+  EXPECT_TRUE(fs::exists(out / "x.csv"));
+  EXPECT_EQ(entries(out.parent_path()), 1u);  // no staging folder left
+}
+
+TEST(OutputDir, NothingIsLeftWhenTheRunFails) {
+  const fs::path out = scratch("b");
+  try {
+    OutputDir dir(out);
+    std::ofstream(dir / "half.csv") << "1\n";
+    throw std::runtime_error("the run failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(entries(out.parent_path()), 0u);
+}
+
+TEST(OutputDir, ReplacesAnEarlierOutputButNotAForeignFolder) {
+  const fs::path out = scratch("c");
+  fs::create_directories(out);
+  std::ofstream(out / "manifest.json") << "{}";
+  std::ofstream(out / "old.csv") << "1\n";
+  {
+    OutputDir dir(out);
+    std::ofstream(dir / "manifest.json") << "{}";
+    dir.commit();
+  }
+  EXPECT_FALSE(fs::exists(out / "old.csv"));
+  EXPECT_TRUE(fs::exists(out / "manifest.json"));
+
+  const fs::path foreign = scratch("d");
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "thesis.tex") << "precious";
+  EXPECT_THROW(OutputDir{foreign}, ConfigError);
+  EXPECT_TRUE(fs::exists(foreign / "thesis.tex"));
+}
+
+}  // namespace
+}  // namespace soc
