@@ -35,10 +35,10 @@ bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, cons
 std::string svg_and_png(const std::string& name, const std::string& body, int width, int height) {
   return fmt::format(
       "# Drawn by soc; edit and run `gnuplot {0}.gp` in this folder to restyle.\n"
-      "set terminal svg size {2},{3} dynamic enhanced font 'Helvetica,13' background rgb 'white'\n"
+      "set terminal svg size {2},{3} dynamic enhanced font 'DejaVu Sans,12' background rgb 'white'\n"
       "set output '{0}.svg'\n"
       "{1}\n"
-      "set terminal pngcairo size {2},{3} enhanced font 'Helvetica,11' background rgb 'white'\n"
+      "set terminal pngcairo size {2},{3} enhanced font 'DejaVu Sans,10' background rgb 'white'\n"
       "set output '{0}.png'\n"
       "replot\n"
       "unset output\n",

@@ -18,7 +18,7 @@ Progress::Progress(std::string label, std::size_t total, bool enabled)
 
 void Progress::advance(std::size_t done) {
   const std::size_t now_done = done_.fetch_add(done) + done;
-  if (!enabled_) return;
+  if (!enabled_ || now_done >= total_) return;  // finish() prints the last line
   const auto now = std::chrono::steady_clock::now();
   std::unique_lock lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;

@@ -1,1 +1,93 @@
-echo placeholder
+#!/usr/bin/env bash
+# End-to-end tests of the soc command line: exit codes, error messages, output
+# folders that appear whole or not at all, and byte-identical results whatever
+# the thread count. Run by ctest with SOC_BIN (the executable) and SOC_SOURCE set.
+set -u
+soc=${SOC_BIN:?SOC_BIN must name the soc executable}
+src=${SOC_SOURCE:?SOC_SOURCE must name the source tree}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+
+ok() { pass=$((pass + 1)); echo "ok   $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && sed 's/^/     | /' <<<"$2"; }
+
+# expect NAME CODE PATTERN -- ARGS...: soc exits with CODE and its output matches PATTERN.
+expect() {
+  local name=$1 code=$2 pattern=$3
+  shift 4
+  local out rc
+  out=$("$soc" "$@" 2>&1)
+  rc=$?
+  if [ "$rc" -ne "$code" ]; then
+    bad "$name: exit $rc, expected $code" "$out"
+  elif ! grep -qE -- "$pattern" <<<"$out"; then
+    bad "$name: output lacks /$pattern/" "$out"
+  else
+    ok "$name"
+  fi
+}
+
+# --- help, version, usage errors
+expect "help" 0 "maze" -- --help
+expect "maze help" 0 "--set" -- maze --help
+expect "version" 0 "^soc [0-9]+\.[0-9]+\.[0-9]+" -- --version
+expect "no subcommand" 2 "subcommand" --
+expect "unknown subcommand" 2 "soc --help" -- mazes
+expect "unknown option" 2 "--bogus" -- maze --bogus
+expect "runs must be positive" 2 "runs" -- maze --runs 0
+expect "threads not a number" 2 "threads" -- maze --threads many
+
+# --- configuration errors name the key and the place, exit 2 and leave nothing behind
+cd "$work"
+expect "unknown key lists the valid ones" 2 "--set: unknown key agents.frustration.laek; valid keys in \[agents.frustration\]:.*leak" \
+  -- maze --runs 2 --out out1 --set agents.frustration.laek=0.5
+expect "wrong type" 2 "--set: agents.frustration.leak: expected a number, got string \"fast\"" \
+  -- maze --runs 2 --out out1 --set agents.frustration.leak=fast
+expect "out of range" 2 "agents.frustration.leak = -1 is out of range: must be >= 0" \
+  -- maze --runs 2 --out out1 --set agents.frustration.leak=-1
+expect "non-positive temperature floor" 2 "agents.frustration.floor = 0 is out of range: must be > 0" \
+  -- maze --runs 2 --out out1 --set agents.frustration.floor=0
+cat > typo.toml <<TOML
+[maze]
+layouts = ["$src/data/mazes/m1.txt", "$src/data/mazes/m2.txt"]
+capp = 3
+[agents.greedy]
+temperature = "constant"
+value = 0.01
+TOML
+expect "unknown key in a file names file:line" 2 "typo.toml:3: unknown key maze.capp; valid keys in \[maze\]: cap, epochs" -- maze --config typo.toml --out out1
+printf '...G...\n......\n' > ragged.txt
+expect "bad maze file names file:line" 2 "ragged.txt:2: ragged row" \
+  -- maze --runs 2 --out out1 --set 'maze.layouts=["ragged.txt"]' --set maze.switch_after=[]
+expect "missing config file" 2 "typo2.toml" -- maze --config typo2.toml
+if [ -e out1 ] || ls -a | grep -q 'tmp-'; then bad "no output left after errors" "$(ls -a)"; else ok "no output left after errors"; fi
+mkdir foreign && echo precious > foreign/notes.txt
+expect "refuses to replace a foreign folder" 2 "not a soc output" -- maze --runs 2 --out foreign
+[ "$(cat foreign/notes.txt)" = precious ] && ok "foreign folder untouched" || bad "foreign folder untouched"
+
+# --- a small run: the outputs, the claims, determinism across thread counts
+expect "small run" 0 "M4" -- maze --runs 12 --threads 1 --quiet --out t1
+for f in steps.csv summary.csv claims.csv manifest.json fig5.svg fig5.png fig5.gp; do
+  [ -s "t1/$f" ] && ok "t1/$f written" || bad "t1/$f written"
+done
+head -1 t1/steps.csv | grep -qx 'agent,run,epoch,steps,reached,frustration_mean,regime' && ok "steps.csv header" || bad "steps.csv header" "$(head -1 t1/steps.csv)"
+[ "$(wc -l < t1/steps.csv)" -eq $((3 * 12 * 140 + 1)) ] && ok "steps.csv rows" || bad "steps.csv rows" "$(wc -l < t1/steps.csv)"
+head -1 t1/summary.csv | grep -qx 'agent,epoch,mean,ci_low,ci_high,median,capped_fraction' && ok "summary.csv header" || bad "summary.csv header"
+grep -q '"runs": 12' t1/manifest.json && grep -q '"leak": 1.0' t1/manifest.json && ok "manifest has the resolved configuration" || bad "manifest has the resolved configuration" "$(head -30 t1/manifest.json)"
+"$soc" maze --runs 12 --threads 2 --quiet --out t2 >/dev/null 2>&1
+cmp -s t1/steps.csv t2/steps.csv && cmp -s t1/summary.csv t2/summary.csv && cmp -s t1/claims.csv t2/claims.csv \
+  && ok "same seed, 1 and 2 threads: identical bytes" || bad "same seed, 1 and 2 threads: identical bytes"
+"$soc" maze --runs 12 --seed 7 --quiet --out t3 >/dev/null 2>&1
+cmp -s t1/steps.csv t3/steps.csv && bad "another seed differs" || ok "another seed differs"
+expect "--set reaches the agents" 0 "wrote" -- maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5
+grep -q '"leak": 0.5' t4/manifest.json && ok "--set value in the manifest" || bad "--set value in the manifest"
+expect "rerun replaces its own output" 0 "wrote" -- maze --runs 2 --quiet --out t4
+rm t1/fig5.svg t1/fig5.png
+expect "plot redraws" 0 "redrew" -- plot t1
+[ -s t1/fig5.svg ] && [ -s t1/fig5.png ] && ok "plot wrote fig5" || bad "plot wrote fig5"
+expect "plot of a non-output" 2 "manifest" -- plot foreign
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages soc needs (only those missing; quiet when all are
+# there), then configures and builds soc in build/ (Release). Sourced by
+# run.sh and test.sh; safe to run again.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+packages=(
+  g++ cmake ninja-build pkg-config          # the toolchain
+  libgtest-dev libbenchmark-dev             # tests and benchmarks
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
+  gnuplot-nox fonts-dejavu-core             # figures
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release ${SOC_CMAKE_ARGS:-} >/dev/null
+cmake --build build --parallel
