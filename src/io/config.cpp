@@ -31,7 +31,8 @@ bool is_bare(std::string_view k) {
 }
 
 std::string location(const toml::source_region& src) {
-  const std::string file = src.path ? *src.path : std::string("?");
+  // Only nodes that --set created (copied into the document) have no source file.
+  const std::string file = src.path ? *src.path : std::string("--set");
   if (file == "--set") return "--set";
   if (src.begin.line == 0) return file;
   return fmt::format("{}:{}", file, src.begin.line);

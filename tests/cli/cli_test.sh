@@ -73,7 +73,7 @@ for f in steps.csv summary.csv claims.csv manifest.json fig5.svg fig5.png fig5.g
   [ -s "t1/$f" ] && ok "t1/$f written" || bad "t1/$f written"
 done
 head -1 t1/steps.csv | grep -qx 'agent,run,epoch,steps,reached,frustration_mean,regime' && ok "steps.csv header" || bad "steps.csv header" "$(head -1 t1/steps.csv)"
-[ "$(wc -l < t1/steps.csv)" -eq $((3 * 12 * 140 + 1)) ] && ok "steps.csv rows" || bad "steps.csv rows" "$(wc -l < t1/steps.csv)"
+[ "$(wc -l < t1/steps.csv)" -eq $((4 * 12 * 140 + 1)) ] && ok "steps.csv rows" || bad "steps.csv rows" "$(wc -l < t1/steps.csv)"
 head -1 t1/summary.csv | grep -qx 'agent,epoch,mean,ci_low,ci_high,median,capped_fraction' && ok "summary.csv header" || bad "summary.csv header"
 grep -q '"runs": 12' t1/manifest.json && grep -q '"leak": 1.0' t1/manifest.json && ok "manifest has the resolved configuration" || bad "manifest has the resolved configuration" "$(head -30 t1/manifest.json)"
 "$soc" maze --runs 12 --threads 2 --quiet --out t2 >/dev/null 2>&1

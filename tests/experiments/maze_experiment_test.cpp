@@ -32,13 +32,16 @@ TEST(MazeExperiment, PaperConfigurationIsWhatThePaperSays) {
   EXPECT_EQ(c.epochs, 140);
   EXPECT_EQ(c.cap, 5000);
   EXPECT_EQ(c.schedule.switch_after, std::vector<int>{80});
-  ASSERT_EQ(c.agents.size(), 3u);
-  EXPECT_EQ(c.agents[0].name, "annealed-0.001");
-  EXPECT_EQ(c.agents[0].spec.temperature.floor, 0.001);
-  EXPECT_EQ(c.agents[1].spec.temperature.floor, 0.05);
-  EXPECT_EQ(c.agents[0].spec.temperature.tau0, 9.0);
-  EXPECT_EQ(c.agents[0].spec.temperature.decay, 0.9);
-  const auto& f = c.agents[2];
+  ASSERT_EQ(c.agents.size(), 4u);  // the paper's three and the constant-temperature control
+  const auto& low = c.agents[agent_index(c, "annealed-0.001")];
+  EXPECT_EQ(low.spec.temperature.floor, 0.001);
+  EXPECT_EQ(low.spec.temperature.tau0, 9.0);
+  EXPECT_EQ(low.spec.temperature.decay, 0.9);
+  EXPECT_EQ(c.agents[agent_index(c, "annealed-0.05")].spec.temperature.floor, 0.05);
+  const auto& control = c.agents[agent_index(c, "constant-0.1")];
+  EXPECT_EQ(control.spec.temperature.kind, TemperatureKind::kConstant);
+  EXPECT_EQ(control.spec.temperature.value, 0.1);
+  const auto& f = c.agents[agent_index(c, "frustration")];
   EXPECT_EQ(f.name, "frustration");
   ASSERT_TRUE(f.spec.controller.has_value());
   EXPECT_EQ(f.spec.controller->frustration.leak, 1.0);
@@ -60,10 +63,11 @@ TEST(MazeExperiment, SameSeedSameResultsWhateverTheThreadCount) {
       EXPECT_EQ(one.runs[a][r].frustration_mean, two.runs[a][r].frustration_mean);
     }
   }
+  const std::size_t f = agent_index(c, "frustration");
   const MazeResults other = run_maze(paper(6, 1), 2);
-  EXPECT_NE(one.runs[2][0].steps, other.runs[2][0].steps);
+  EXPECT_NE(one.runs[f][0].steps, other.runs[f][0].steps);
   // A run does not depend on how many runs there are.
-  EXPECT_EQ(run_maze_once(c, c.agents[2], 4).steps, one.runs[2][4].steps);
+  EXPECT_EQ(run_maze_once(c, c.agents[f], 4).steps, one.runs[f][4].steps);
 }
 
 TEST(MazeExperiment, EveryAgentLearnsTheFirstMaze) {
@@ -92,7 +96,7 @@ TEST(MazeExperiment, FrustrationAgentRelearnsAfterTheSwitch) {
 TEST(MazeExperiment, ClaimsAtAReducedRunCount) {
   const MazeExperimentConfig c = paper(30);
   const std::vector<Claim> claims = maze_claims(c, run_maze(c, 2));
-  ASSERT_EQ(claims.size(), 6u);  // M1 for each agent, M2, M3, M4
+  ASSERT_EQ(claims.size(), 7u);  // M1 for each of the 4 agents, M2, M3, M4
   for (const Claim& claim : claims) {
     EXPECT_TRUE(claim.pass()) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
   }
@@ -107,11 +111,11 @@ TEST(MazeExperiment, TablesHaveOneRowPerObservation) {
   const CsvTable steps = read_csv(dir / "steps.csv");
   EXPECT_EQ(steps.header, (std::vector<std::string>{"agent", "run", "epoch", "steps", "reached", "frustration_mean",
                                                     "regime"}));
-  EXPECT_EQ(steps.rows.size(), 3u * 3u * 140u);
+  EXPECT_EQ(steps.rows.size(), 4u * 3u * 140u);
   const CsvTable summary = read_csv(dir / "summary.csv");
   EXPECT_EQ(summary.header, (std::vector<std::string>{"agent", "epoch", "mean", "ci_low", "ci_high", "median",
                                                       "capped_fraction"}));
-  EXPECT_EQ(summary.rows.size(), 3u * 140u);
+  EXPECT_EQ(summary.rows.size(), 4u * 140u);
   for (const auto& row : summary.rows) {
     const double mean = std::stod(row[2]);
     EXPECT_LE(std::stod(row[3]), mean);
