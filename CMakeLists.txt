@@ -43,6 +43,7 @@ add_library(soc_core STATIC
   src/io/progress.cpp
 )
 add_library(soc::core ALIAS soc_core)
+set_target_properties(soc_core PROPERTIES EXPORT_NAME core)
 target_compile_features(soc_core PUBLIC cxx_std_20)
 target_include_directories(soc_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -56,7 +57,7 @@ target_compile_options(soc_core PRIVATE -fno-math-errno -Wall -Wextra -Wpedantic
 
 configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/version.hpp @ONLY)
 # The data the command line finds when it is run from the build tree or the source tree.
-target_compile_definitions(soc_core PUBLIC SOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(soc_core PRIVATE SOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(soc apps/soc/main.cpp)
 target_link_libraries(soc PRIVATE soc::core CLI11::CLI11)
@@ -69,3 +70,23 @@ endif()
 if(PROJECT_IS_TOP_LEVEL AND SOC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(PROJECT_IS_TOP_LEVEL)
+  add_subdirectory(examples)
+endif()
+
+# Install: the library, its headers, the command, the paper configurations and
+# mazes, and a CMake package so other projects can find_package(soc).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS soc_core EXPORT socTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS soc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/soc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/include/soc/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/soc)
+install(DIRECTORY configs data DESTINATION ${CMAKE_INSTALL_DATADIR}/soc)
+target_include_directories(soc_core PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(EXPORT socTargets NAMESPACE soc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/soc)
+configure_package_config_file(cmake/socConfig.cmake.in ${PROJECT_BINARY_DIR}/socConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/soc)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/socConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/socConfig.cmake ${PROJECT_BINARY_DIR}/socConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/soc)

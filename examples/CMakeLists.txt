@@ -1,0 +1,5 @@
+add_executable(soc_example_bandit cpp/bandit.cpp)
+target_link_libraries(soc_example_bandit PRIVATE soc::core)
+if(SOC_BUILD_TESTS)
+  add_test(NAME example_bandit COMMAND soc_example_bandit)
+endif()
