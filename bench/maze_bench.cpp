@@ -45,7 +45,7 @@ void BM_MazeRun(benchmark::State& state) {
   state.SetItemsProcessed(steps);
   state.SetLabel(agent.name);
 }
-BENCHMARK(BM_MazeRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MazeRun)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 // The experiment engine with its thread pool: 3 agents x 20 runs on all cores.
 void BM_MazeExperiment(benchmark::State& state) {

@@ -20,8 +20,16 @@ namespace soc {
 namespace fs = std::filesystem;
 
 namespace {
-const std::vector<std::string> kEventNames = {"move", "bump", "goal"};
-const std::vector<double> kPaperOutcomes = {0.1, -0.5, 10.0};
+// Outcome keys by MazeEvent index, and the paper's outcome values (function-local statics:
+// safe to use from other static initialisers).
+const std::vector<std::string>& event_names() {
+  static const std::vector<std::string> names = {"move", "bump", "goal"};
+  return names;
+}
+const std::vector<double>& paper_outcomes() {
+  static const std::vector<double> values = {0.1, -0.5, 10.0};
+  return values;
+}
 constexpr std::string_view kExperiment = "maze";
 constexpr int kWindow = 20;  // epochs in the before-switch and final windows of the claims
 }  // namespace
@@ -47,7 +55,7 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   c.rewards.move = rewards.number("move", 0.0);
   c.rewards.bump = rewards.number("bump", -0.5);
   c.rewards.goal = rewards.number("goal", 10.0);
-  c.agents = parse_agents(root.section("agents"), kEventNames, kPaperOutcomes);
+  c.agents = parse_agents(root.section("agents"), event_names(), paper_outcomes());
   config.check_unknown();
   return c;
 }

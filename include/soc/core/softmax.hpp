@@ -31,6 +31,9 @@ namespace detail {
 std::size_t softmax_sample_large(std::span<const double> values, double tau, Rng& rng);
 }  // namespace detail
 
+/// Exponents below this give a weight of 0 in softmax_sample (see there).
+inline constexpr double kNegligibleExponent = -38.0;
+
 namespace detail {
 // The sampler for a compile-time number of values N <= 16 (the loops unroll).
 template <std::size_t N>
@@ -42,10 +45,13 @@ inline std::size_t softmax_sample_fixed(const double* values, double tau, Rng& r
   double w[N];
   double total = 0.0;
   for (std::size_t i = 0; i < N; ++i) {
-    // exp(0) = 1 at the maximum, and exp(x) is exactly 0 for x < -745.2: both
-    // skip the call without changing a bit of the result.
+    // exp(0) = 1 at the maximum. Below x = -38 the weight is under 3.2e-17 of
+    // the maximum's, finer than the 2^-53 grid of the uniform draw that picks
+    // the action: such an action could be drawn with probability 0 or 2^-53
+    // depending on where the grid falls. It is given weight 0, which saves the
+    // exponential for the near-greedy choices that dominate a run.
     const double x = (values[i] - m) * inv;
-    w[i] = i == arg ? 1.0 : x < -746.0 ? 0.0 : std::exp(x);
+    w[i] = i == arg ? 1.0 : x < kNegligibleExponent ? 0.0 : std::exp(x);
     total += w[i];
   }
   // Inverse-CDF draw without data-dependent branches: the index is the number
