@@ -21,6 +21,7 @@ add_library(soc_core STATIC
   src/core/frustration.cpp
   src/core/validate.cpp
   src/core/controller.cpp
+  src/core/prediction.cpp
   src/core/regime.cpp
   src/core/temperature.cpp
   src/core/softmax.cpp
@@ -29,6 +30,7 @@ add_library(soc_core STATIC
   src/agents/q_table.cpp
   src/agents/agent.cpp
   src/envs/maze.cpp
+  src/envs/body.cpp
   src/experiments/registry.cpp
   src/experiments/replicate.cpp
   src/experiments/runner.cpp
@@ -36,6 +38,7 @@ add_library(soc_core STATIC
   src/experiments/common.cpp
   src/experiments/agent_config.cpp
   src/experiments/maze_experiment.cpp
+  src/experiments/reaching_experiment.cpp
   src/io/config.cpp
   src/io/csv.cpp
   src/io/output_dir.cpp

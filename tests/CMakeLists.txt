@@ -8,12 +8,15 @@ set(SOC_TEST_SOURCES
   core/temperature_test.cpp
   core/random_test.cpp
   core/stats_test.cpp
+  core/prediction_test.cpp
   agents/q_table_test.cpp
   agents/agent_test.cpp
   envs/maze_test.cpp
+  envs/body_test.cpp
   io/config_test.cpp
   io/output_dir_test.cpp
   experiments/maze_experiment_test.cpp
+  experiments/reaching_experiment_test.cpp
 )
 add_executable(soc_tests ${SOC_TEST_SOURCES})
 target_link_libraries(soc_tests PRIVATE soc::core GTest::gtest_main)

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
+#include "soc/io/output_dir.hpp"
 #include "soc/version.hpp"
 
 namespace soc {
@@ -95,6 +96,26 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
   std::ofstream out(dir / "manifest.json", std::ios::binary | std::ios::trunc);
   out << m.dump(2) << '\n';
   if (!out) throw std::runtime_error("cannot write manifest.json");
+}
+
+ExperimentResult finish_experiment(OutputDir& out, const std::string& experiment, const Config& config,
+                                   const RunSettings& settings, int threads,
+                                   std::chrono::steady_clock::time_point start, std::vector<Claim> claims,
+                                   const std::string& command_line,
+                                   const std::function<bool(const fs::path&)>& plot,
+                                   const std::vector<std::string>& figures) {
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  ExperimentResult r;
+  r.experiment = experiment;
+  r.claims = std::move(claims);
+  write_claims(out / "claims.csv", r.claims);
+  write_manifest(out.staging(), experiment, config, settings, threads, elapsed(), r.claims, command_line);
+  if (plot(out.staging())) r.figures = figures;
+  r.wall_seconds = elapsed();
+  write_manifest(out.staging(), experiment, config, settings, threads, r.wall_seconds, r.claims, command_line);
+  out.commit();
+  r.out = out.final_path();
+  return r;
 }
 
 }  // namespace soc

@@ -342,20 +342,8 @@ ExperimentResult maze_experiment(const RunOptions& options) {
   progress.finish();
 
   write_maze_tables(out.staging(), c, results);
-  ExperimentResult er;
-  er.experiment = std::string(kExperiment);
-  er.claims = maze_claims(c, results);
-  write_claims(out / "claims.csv", er.claims);
-  er.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_manifest(out.staging(), er.experiment, config, c.run, threads, er.wall_seconds, er.claims,
-                 options.command_line);
-  if (plot_maze(out.staging())) er.figures.push_back("fig5.svg");
-  er.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_manifest(out.staging(), er.experiment, config, c.run, threads, er.wall_seconds, er.claims,
-                 options.command_line);  // again, now that the figures are there
-  out.commit();
-  er.out = out.final_path();
-  return er;
+  return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, maze_claims(c, results),
+                           options.command_line, plot_maze, {"fig5.svg"});
 }
 
 }  // namespace soc

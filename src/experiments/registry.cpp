@@ -4,6 +4,7 @@
 
 #include "soc/core/error.hpp"
 #include "soc/experiments/maze.hpp"
+#include "soc/experiments/reaching.hpp"
 
 namespace soc {
 
@@ -11,6 +12,8 @@ const std::vector<ExperimentDef>& experiments() {
   static const std::vector<ExperimentDef> all = {
       {"maze", "the changing maze of the paper's Fig. 5: annealed Q agents against the frustration agent",
        "configs/maze.toml", maze_experiment, plot_maze},
+      {"reaching", "the reaching robot of the paper's Figs. 6-7: global frustration, elation at walking onset",
+       "configs/reaching.toml", reaching_experiment, plot_reaching},
   };
   return all;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // What every experiment shares: the options of the command line, loading the
 // configuration with its overrides, finding the shipped data, and the manifest.
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,5 +55,18 @@ RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs);
 void write_manifest(const std::filesystem::path& dir, const std::string& experiment, const Config& config,
                     const RunSettings& settings, int threads, double wall_seconds, const std::vector<Claim>& claims,
                     const std::string& command_line);
+
+class OutputDir;
+
+/// The common end of every experiment: writes claims.csv and manifest.json into
+/// the staging folder, draws the figures with `plot` (which reads that folder),
+/// rewrites the manifest with the final file list and wall time, and commits the
+/// folder. `figures` names the SVG files `plot` draws.
+ExperimentResult finish_experiment(OutputDir& out, const std::string& experiment, const Config& config,
+                                   const RunSettings& settings, int threads,
+                                   std::chrono::steady_clock::time_point start, std::vector<Claim> claims,
+                                   const std::string& command_line,
+                                   const std::function<bool(const std::filesystem::path&)>& plot,
+                                   const std::vector<std::string>& figures);
 
 }  // namespace soc

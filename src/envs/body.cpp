@@ -1,0 +1,156 @@
+#include "soc/envs/body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "soc/core/validate.hpp"
+
+namespace soc {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kTol = 1e-9;  // slack on the joint limits for rounding, degrees
+double clamp1(double c) { return std::clamp(c, -1.0, 1.0); }
+
+void require_order(const char* low_name, double low, const char* high_name, double high) {
+  if (!(low <= high)) {
+    throw std::invalid_argument(fmt::format("{} ({}) must not exceed {} ({})", low_name, low, high_name, high));
+  }
+}
+}  // namespace
+
+std::string_view to_string(ReachOutcome outcome) {
+  switch (outcome) {
+    case ReachOutcome::kReached: return "reached";
+    case ReachOutcome::kTooFar: return "too far";
+    case ReachOutcome::kTooClose: return "too close";
+    case ReachOutcome::kJointLimit: return "joint limit";
+  }
+  return "?";
+}
+
+Body::Body(const BodyParams& p) : params_(p) {
+  require_finite_above("torso", p.torso, 0.0);
+  require_finite_above("upper_arm", p.upper_arm, 0.0);
+  require_finite_above("forearm", p.forearm, 0.0);
+  require_in_range("lean_min", p.lean_min, -90.0, 90.0);
+  require_in_range("lean_max", p.lean_max, -90.0, 90.0);
+  require_order("lean_min", p.lean_min, "lean_max", p.lean_max);
+  require_in_range("shoulder_min", p.shoulder_min, -180.0, 180.0);
+  require_in_range("shoulder_max", p.shoulder_max, -180.0, 180.0);
+  require_order("shoulder_min", p.shoulder_min, "shoulder_max", p.shoulder_max);
+  require_in_range("elbow_min", p.elbow_min, 0.0, 180.0);
+  require_in_range("elbow_max", p.elbow_max, 0.0, 180.0);
+  require_order("elbow_min", p.elbow_min, "elbow_max", p.elbow_max);
+  require_finite("object_height", p.object_height);
+  require_finite_at_least("step", p.step, 0.0);
+}
+
+Point Body::hand(double lean, double shoulder, double elbow) const {
+  const double th = lean * kDeg;
+  const double a1 = (shoulder - lean) * kDeg;  // the upper arm's angle from the horizontal
+  const double a2 = a1 + elbow * kDeg;         // flexion turns the forearm up
+  return {params_.step + params_.torso * std::sin(th) + params_.upper_arm * std::cos(a1) +
+              params_.forearm * std::cos(a2),
+          params_.torso * std::cos(th) + params_.upper_arm * std::sin(a1) + params_.forearm * std::sin(a2)};
+}
+
+ReachSolution Body::arm_at(double th, Point t) const {
+  const double l1 = params_.upper_arm;
+  const double l2 = params_.forearm;
+  const double dx = t.x - params_.step - params_.torso * std::sin(th);
+  const double dy = t.y - params_.torso * std::cos(th);
+  const double r = std::hypot(dx, dy);
+  ReachSolution s;
+  s.lean = th / kDeg;
+  if (r < 1e-12) {
+    s.outcome = ReachOutcome::kTooClose;
+    return s;
+  }
+  // Elbow flexion from the law of cosines; the upper arm's offset from the shoulder-target
+  // line from the same angle, so that the hand lies exactly on that line even where the
+  // cosine is ill-conditioned (a nearly straight arm at the edge of the reach).
+  const double q2 = std::numbers::pi - std::acos(clamp1((l1 * l1 + l2 * l2 - r * r) / (2 * l1 * l2)));
+  const double a1 = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+  s.elbow = q2 / kDeg;
+  s.shoulder = a1 / kDeg + s.lean;
+  const bool elbow_ok = s.elbow >= params_.elbow_min - kTol && s.elbow <= params_.elbow_max + kTol;
+  const bool shoulder_ok = s.shoulder >= params_.shoulder_min - kTol && s.shoulder <= params_.shoulder_max + kTol;
+  s.outcome = elbow_ok && shoulder_ok ? ReachOutcome::kReached : ReachOutcome::kJointLimit;
+  return s;
+}
+
+ReachSolution Body::solve(Point t) const {
+  const BodyParams& p = params_;
+  const double l1 = p.upper_arm;
+  const double l2 = p.forearm;
+  // The arm spans shoulder-target distances [r_lo, r_hi] within its elbow limits.
+  const double r_hi = std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(p.elbow_min * kDeg));
+  const double r_lo = std::sqrt(std::max(0.0, l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(p.elbow_max * kDeg)));
+  // Shoulder-target distance as a function of the lean theta:
+  //   rho(theta)^2 = D^2 + T^2 - 2 T D cos(theta - alpha),  (x', y) = D (sin alpha, cos alpha)
+  const double x = t.x - p.step;
+  const double tt = p.torso;
+  const double d = std::hypot(x, t.y);
+  const double alpha = std::atan2(x, t.y);
+  const double lo = p.lean_min * kDeg;
+  const double hi = p.lean_max * kDeg;
+  auto rho = [&](double th) { return std::hypot(x - tt * std::sin(th), t.y - tt * std::cos(th)); };
+
+  // |theta - alpha| in [w_near, w_far] keeps rho in [r_lo, r_hi].
+  auto half_width = [&](double r) {
+    if (d < 1e-12) return r >= tt ? std::numbers::pi : -1.0;
+    const double c = (d * d + tt * tt - r * r) / (2 * tt * d);
+    return c > 1.0 ? -1.0 : c < -1.0 ? std::numbers::pi : std::acos(c);
+  };
+  const double w_far = half_width(r_hi);
+  const double w_near = r_lo <= 0.0 ? 0.0 : std::max(0.0, half_width(r_lo));
+  std::vector<double> candidates;  // interval ends within the lean limits, most upright first
+  if (w_far >= 0.0) {
+    for (const auto& [a, b] : {std::pair{alpha - w_far, alpha - w_near}, std::pair{alpha + w_near, alpha + w_far}}) {
+      const double from = std::max(a, lo);
+      const double to = std::min(b, hi);
+      if (from <= to) {
+        candidates.push_back(from);
+        candidates.push_back(to);
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  ReachSolution last;
+  for (double th : candidates) {
+    last = arm_at(th, t);
+    if (last.reached()) return last;
+  }
+  if (!candidates.empty()) {
+    last.outcome = ReachOutcome::kJointLimit;
+    return last;
+  }
+  // Nothing within the lean limits: too far if even the nearest lean is beyond the arm.
+  const double nearest = std::clamp(alpha, lo, hi);
+  ReachSolution s;
+  s.outcome = rho(nearest) > r_hi ? ReachOutcome::kTooFar : ReachOutcome::kTooClose;
+  return s;
+}
+
+double Body::max_reach() const {
+  // Beyond torso + arm + step nothing is reachable; search down from there.
+  double far = params_.step + params_.torso + params_.upper_arm + params_.forearm + 1.0;
+  double near = far;
+  const double stride = 0.5;
+  while (near > -far && !solve_distance(near).reached()) near -= stride;
+  if (!solve_distance(near).reached()) return std::nan("");
+  far = near + stride;
+  while (far - near > 1e-10) {
+    const double mid = 0.5 * (near + far);
+    (solve_distance(mid).reached() ? near : far) = mid;
+  }
+  return near;
+}
+
+}  // namespace soc

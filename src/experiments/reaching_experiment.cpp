@@ -1,0 +1,430 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/core/prediction.hpp"
+#include "soc/core/stats.hpp"
+#include "soc/experiments/reaching.hpp"
+#include "soc/experiments/agent_config.hpp"
+#include "soc/experiments/runner.hpp"
+#include "soc/io/csv.hpp"
+#include "soc/io/output_dir.hpp"
+#include "soc/io/plot.hpp"
+#include "soc/io/progress.hpp"
+
+namespace soc {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr std::string_view kExperiment = "reaching";
+
+BodyParams parse_body(ConfigSection b) {
+  BodyParams p;
+  const BodyParams d;
+  p.torso = b.number("torso", d.torso, Range::above(0.0));
+  p.upper_arm = b.number("upper_arm", d.upper_arm, Range::above(0.0));
+  p.forearm = b.number("forearm", d.forearm, Range::above(0.0));
+  p.lean_min = b.number("lean_min", d.lean_min, Range::closed(-90.0, 90.0));
+  p.lean_max = b.number("lean_max", d.lean_max, Range::closed(p.lean_min, 90.0));
+  p.shoulder_min = b.number("shoulder_min", d.shoulder_min, Range::closed(-180.0, 180.0));
+  p.shoulder_max = b.number("shoulder_max", d.shoulder_max, Range::closed(p.shoulder_min, 180.0));
+  p.elbow_min = b.number("elbow_min", d.elbow_min, Range::closed(0.0, 180.0));
+  p.elbow_max = b.number("elbow_max", d.elbow_max, Range::closed(p.elbow_min, 180.0));
+  p.object_height = b.number("object_height", d.object_height);
+  p.step = b.number("step", d.step, Range::at_least(0.0));
+  return p;
+}
+}  // namespace
+
+ReachingConfig parse_reaching_config(Config& config) {
+  ReachingConfig c;
+  ConfigSection root = config.root();
+  c.run = read_run_settings(root.section("run"), 100);
+  c.body = parse_body(root.section("body"));
+
+  ConfigSection s = root.section("sessions");
+  c.sessions = static_cast<int>(s.integer("count", c.sessions, 1, 100000));
+  c.onset = static_cast<int>(s.integer("onset", c.onset, 2, 100001));
+  std::vector<double> distances;
+  for (std::int64_t d : s.integers("distances", {30, 37, 47, 60, 70}, 1, 10000)) distances.push_back(static_cast<double>(d));
+  if (distances.empty()) s.fail("distances", "needs at least one distance");
+  c.distances = distances;
+  c.repeats = static_cast<int>(s.integer("repeats", c.repeats, 1, 100000));
+  c.order = s.string("order", "shuffled", {"shuffled", "fixed"}) == "fixed" ? TrialOrder::kFixed : TrialOrder::kShuffled;
+  c.probe = static_cast<double>(s.integer("probe", 60, 1, 10000));
+  if (std::find(c.distances.begin(), c.distances.end(), c.probe) == c.distances.end()) {
+    s.fail("probe", fmt::format("{} is not one of the distances", c.probe));
+  }
+  c.onset_step = s.number("onset_step", 0.0, Range::at_least(0.0));
+
+  ConfigSection p = root.section("prediction");
+  c.start_prediction = p.number("start", c.start_prediction, Range::closed(0.0, 1.0));
+  c.k = p.number("k", c.k, Range::above(0.0));
+  c.timing = p.string("ef_timing", "before", {"before", "after"}) == "after" ? ErrorFactorTiming::kAfter
+                                                                             : ErrorFactorTiming::kBefore;
+
+  ConfigSection f = root.section("frustration");
+  c.frustration.leak = f.number("leak", 0.01, Range::at_least(0.0));
+  c.frustration.dt = f.number("dt", 1.0, Range::above(0.0));
+  c.frustration.scheme = parse_scheme(f.string("scheme", "exact", {"exact", "euler"}));
+  c.frustration.initial = f.number("initial", 1.0);
+  c.onset_level = f.number("onset_level", 0.1);
+  ConfigSection o = f.section("outcomes");
+  c.outcome_failure = o.number("failure", 0.3);
+  c.outcome_success = o.number("success", 0.0);
+  c.outcome_no_reach = o.number("no_reach", 0.0);
+  c.regimes = parse_regimes(f.section("regimes"), {.optimal_low = 0.5,
+                                                   .frustrated_above = 3.0,
+                                                   .helpless_above = 50.0,
+                                                   .helpless_after = 100,
+                                                   .elation_drop = 2.0,
+                                                   .elation_after = 20,
+                                                   .elation_max = 1000});
+  config.check_unknown();
+  try {
+    Body{c.body};
+    Frustration{c.frustration};
+    RegimeClassifier{c.regimes};
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("{}: {}", config.file().string(), e.what()));
+  }
+  return c;
+}
+
+ReachingRun run_reaching_once(const ReachingConfig& c, std::uint64_t run_index) {
+  Rng rng = make_stream(c.run.seed, kExperiment, "robot", run_index);
+  const std::size_t n_d = c.distances.size();
+  // The know-how module's verdict per distance, before and after walking onset.
+  BodyParams walking = c.body;
+  walking.step += c.onset_step;
+  std::vector<std::uint8_t> reachable(n_d), reachable_walking(n_d);
+  const Body seated_body(c.body);
+  const Body walking_body(walking);
+  for (std::size_t i = 0; i < n_d; ++i) {
+    reachable[i] = seated_body.solve_distance(c.distances[i]).reached() ? 1 : 0;
+    reachable_walking[i] = walking_body.solve_distance(c.distances[i]).reached() ? 1 : 0;
+  }
+  const auto probe = static_cast<std::size_t>(std::find(c.distances.begin(), c.distances.end(), c.probe) -
+                                              c.distances.begin());
+
+  Frustration f(c.frustration);
+  RegimeClassifier regimes(c.regimes);
+  regimes.update(f.value());
+  ReachingRun out;
+  const int per_session = c.trials_per_session();
+  out.trials.reserve(static_cast<std::size_t>(c.sessions * per_session));
+  std::vector<double> p(n_d);
+  std::vector<std::size_t> block(n_d);
+  for (int session = 1; session <= c.sessions; ++session) {
+    if (session == c.onset) {
+      f.set_value(c.onset_level);
+      regimes.update(f.value());
+      out.frustration_after_onset = f.value();
+    }
+    const auto& can_reach = session >= c.onset ? reachable_walking : reachable;
+    std::fill(p.begin(), p.end(), c.start_prediction);
+    int probe_failures = 0;
+    bool gave_up = false;
+    for (int rep = 0; rep < c.repeats; ++rep) {
+      std::iota(block.begin(), block.end(), std::size_t{0});
+      if (c.order == TrialOrder::kShuffled) {
+        for (std::size_t i = n_d; i > 1; --i) std::swap(block[i - 1], block[rng.below(i)]);  // Fisher-Yates
+      }
+      for (std::size_t i : block) {
+        ReachTrial t;
+        t.distance = c.distances[i];
+        if (i == probe) out.probe_before.push_back(p[i]);
+        t.reached_for = rng.uniform() < p[i];
+        double outcome = c.outcome_no_reach;
+        if (t.reached_for) {
+          t.success = can_reach[i] != 0;
+          outcome = t.success ? c.outcome_success : c.outcome_failure;
+          if (c.timing == ErrorFactorTiming::kAfter) f.update(outcome);
+          p[i] = update_prediction(p[i], t.success ? 1.0 : 0.0, f.value(), c.k);  // eqs. 4, 5
+          if (c.timing == ErrorFactorTiming::kBefore) f.update(outcome);
+          if (i == probe && !t.success && !gave_up) {
+            ++probe_failures;
+            gave_up = p[i] < 0.5;
+          }
+        } else {
+          f.update(outcome);
+        }
+        t.prediction = p[i];
+        t.frustration = f.value();
+        t.regime = regimes.update(f.value());
+        out.trials.push_back(t);
+      }
+    }
+    out.failures_to_give_up.push_back(probe_failures);
+    out.censored.push_back(gave_up ? 0 : 1);
+  }
+  return out;
+}
+
+std::vector<ReachingRun> run_reaching(const ReachingConfig& c, int threads, Progress* progress) {
+  std::vector<ReachingRun> runs(static_cast<std::size_t>(c.run.runs));
+  parallel_for(runs.size(), threads, [&](std::size_t i) { runs[i] = run_reaching_once(c, i); }, progress);
+  return runs;
+}
+
+double session_mean_frustration(const ReachingConfig& c, const ReachingRun& run, int session) {
+  const auto per = static_cast<std::size_t>(c.trials_per_session());
+  const auto first = static_cast<std::size_t>(session - 1) * per;
+  double s = 0.0;
+  for (std::size_t i = first; i < first + per; ++i) s += run.trials[i].frustration;
+  return s / static_cast<double>(per);
+}
+
+namespace {
+
+struct StageMeans {
+  double failures = std::nan("");
+  double censored = std::nan("");
+};
+
+// Mean failures-to-give-up over the runs and the sessions [first, last].
+StageMeans stage_failures(const std::vector<ReachingRun>& runs, int first, int last) {
+  double f = 0.0;
+  double c = 0.0;
+  std::size_t n = 0;
+  for (const ReachingRun& r : runs) {
+    for (int s = first; s <= last; ++s) {
+      f += r.failures_to_give_up[static_cast<std::size_t>(s - 1)];
+      c += r.censored[static_cast<std::size_t>(s - 1)];
+      ++n;
+    }
+  }
+  if (n == 0) return {};
+  return {f / static_cast<double>(n), c / static_cast<double>(n)};
+}
+
+}  // namespace
+
+std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<ReachingRun>& runs) {
+  std::vector<Claim> claims;
+  const int last_pre = std::min(c.onset - 1, c.sessions);
+  const StageMeans optimal = stage_failures(runs, 1, last_pre);
+  claims.push_back({"R1",
+                    fmt::format("before walking onset (sessions 1-{}), the prediction for the {:g} cm object falls "
+                                "below 0.5 after at most 2 failed reaches on average ({:.1f}% of sessions never fall)",
+                                last_pre, c.probe, 100.0 * optimal.censored),
+                    optimal.failures, Comparison::kAtMost, 2.0});
+  if (c.onset <= c.sessions) {
+    const StageMeans elation = stage_failures(runs, c.onset, c.onset);
+    claims.push_back({"R2",
+                      fmt::format("in the first session after onset (session {}) it takes at least twice as many "
+                                  "failed reaches as in R1 ({:.1f}% never fall)",
+                                  c.onset, 100.0 * elation.censored),
+                      elation.failures, Comparison::kAtLeast, 2.0 * optimal.failures});
+  }
+  double first_mean = 0.0;
+  double last_mean = 0.0;
+  double after_onset = 0.0;
+  for (const ReachingRun& r : runs) {
+    first_mean += session_mean_frustration(c, r, 1);
+    last_mean += session_mean_frustration(c, r, last_pre);
+    after_onset += r.frustration_after_onset;
+  }
+  const auto n = static_cast<double>(runs.size());
+  first_mean /= n;
+  last_mean /= n;
+  after_onset /= n;
+  if (last_pre > 1) {
+    claims.push_back({"R3a",
+                      fmt::format("frustration rises before onset: session {}'s mean is at least session 1's", last_pre),
+                      last_mean, Comparison::kAtLeast, first_mean});
+  }
+  if (c.onset <= c.sessions) {
+    claims.push_back({"R3b",
+                      fmt::format("at onset frustration drops by at least 80% of its level in session {} "
+                                  "(from {:.3g} to {:.3g})",
+                                  last_pre, last_mean, after_onset),
+                      1.0 - after_onset / last_mean, Comparison::kAtLeast, 0.8});
+  }
+  return claims;
+}
+
+namespace {
+std::string stage_of(const ReachingConfig& c, int session) {
+  if (session < c.onset) return "optimal";
+  return session == c.onset ? "elation" : "walking";
+}
+}  // namespace
+
+void write_reaching_tables(const fs::path& dir, const ReachingConfig& c, const std::vector<ReachingRun>& runs) {
+  const int per = c.trials_per_session();
+  {
+    CsvWriter t(dir / "trials.csv", {"run", "session", "trial", "distance_cm", "reached_for", "success", "prediction",
+                                     "frustration", "regime"});
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      for (std::size_t i = 0; i < runs[r].trials.size(); ++i) {
+        const ReachTrial& x = runs[r].trials[i];
+        t.row(r, i / static_cast<std::size_t>(per) + 1, i % static_cast<std::size_t>(per) + 1, x.distance,
+              x.reached_for ? 1 : 0, x.success ? 1 : 0, x.prediction, x.frustration, to_string(x.regime));
+      }
+    }
+    t.close();
+  }
+  {
+    CsvWriter s(dir / "sessions.csv", {"run", "session", "stage", "mean_frustration", "failures_to_give_up", "censored"});
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      for (int session = 1; session <= c.sessions; ++session) {
+        const auto si = static_cast<std::size_t>(session - 1);
+        s.row(r, session, stage_of(c, session), session_mean_frustration(c, runs[r], session),
+              runs[r].failures_to_give_up[si], static_cast<int>(runs[r].censored[si]));
+      }
+    }
+    s.close();
+  }
+  std::vector<double> xs(runs.size());
+  {
+    CsvWriter s(dir / "summary.csv", {"session", "trial", "global_trial", "stage", "frustration_mean", "ci_low",
+                                      "ci_high", "reach_rate"});
+    for (int g = 0; g < c.sessions * per; ++g) {
+      double reached = 0.0;
+      for (std::size_t r = 0; r < runs.size(); ++r) {
+        xs[r] = runs[r].trials[static_cast<std::size_t>(g)].frustration;
+        reached += runs[r].trials[static_cast<std::size_t>(g)].reached_for ? 1.0 : 0.0;
+      }
+      Rng rng = make_stream(c.run.seed, "reaching/bootstrap", "frustration", static_cast<std::uint64_t>(g));
+      const Interval ci = bootstrap_mean_ci(xs, c.run.bootstrap, c.run.confidence, rng);
+      const int session = g / per + 1;
+      s.row(session, g % per + 1, g + 1, stage_of(c, session), mean(xs), ci.low, ci.high,
+            reached / static_cast<double>(runs.size()));
+    }
+    s.close();
+  }
+  {
+    // Fig. 7: the prediction for the probe before each of its presentations, per stage.
+    CsvWriter s(dir / "probe.csv", {"stage", "presentation", "prediction_mean", "ci_low", "ci_high", "samples"});
+    const int last_pre = std::min(c.onset - 1, c.sessions);
+    struct StageRange {
+      const char* name;
+      int first;
+      int last;
+    };
+    std::vector<StageRange> stages = {{"optimal", 1, last_pre}};
+    if (c.onset <= c.sessions) stages.push_back({"elation", c.onset, c.onset});
+    for (const StageRange& st : stages) {
+      for (int k = 0; k < c.repeats; ++k) {
+        std::vector<double> v;
+        for (const ReachingRun& r : runs) {
+          for (int session = st.first; session <= st.last; ++session) {
+            v.push_back(r.probe_before[static_cast<std::size_t>((session - 1) * c.repeats + k)]);
+          }
+        }
+        Rng rng = make_stream(c.run.seed, "reaching/bootstrap", st.name, static_cast<std::uint64_t>(k));
+        const Interval ci = bootstrap_mean_ci(v, c.run.bootstrap, c.run.confidence, rng);
+        s.row(st.name, k + 1, mean(v), ci.low, ci.high, v.size());
+      }
+    }
+    s.close();
+  }
+}
+
+bool plot_reaching(const fs::path& dir) {
+  std::ifstream in(dir / "manifest.json");
+  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc reaching output?)", dir.string()));
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded()) throw ConfigError(fmt::format("{}/manifest.json: not valid JSON", dir.string()));
+  const auto& s = m.at("config").at("sessions");
+  const int sessions = s.at("count").get<int>();
+  const int onset = s.at("onset").get<int>();
+  const int per = s.at("repeats").get<int>() * static_cast<int>(s.at("distances").size());
+  const int probe = s.at("probe").get<int>();
+  const int total = sessions * per;
+
+  // Fig. 6: global frustration over trials, the two stages shaded.
+  const CsvTable summary = read_csv(dir / "summary.csv");
+  {
+    std::ofstream dat(dir / "fig6.dat", std::ios::binary | std::ios::trunc);
+    dat << "# global_trial frustration_mean ci_low ci_high (from summary.csv)\n";
+    const std::size_t g = summary.column("global_trial"), mu = summary.column("frustration_mean"),
+                      lo = summary.column("ci_low"), hi = summary.column("ci_high");
+    for (const auto& row : summary.rows) dat << row[g] << ' ' << row[mu] << ' ' << row[lo] << ' ' << row[hi] << '\n';
+  }
+  std::string body6 =
+      "set xlabel 'trial (all sessions)'\n"
+      "set ylabel 'global frustration f (mean and 95% CI over runs)'\n"
+      "set key top left box opaque\n"
+      "set grid ytics lc rgb '#dddddd'\n"
+      "set style fill transparent solid 0.25 noborder\n";
+  body6 += fmt::format("set xrange [1:{}]\n", total);
+  const double onset_x = (onset - 1) * per + 0.5;
+  if (onset <= sessions) {
+    body6 += fmt::format(
+        "set object 1 rect from graph 0, graph 0 to first {0}, graph 1 fc rgb '#2471a3' fs transparent solid 0.08 "
+        "noborder behind\n"
+        "set object 2 rect from first {0}, graph 0 to first {1}, graph 1 fc rgb '#c0392b' fs transparent solid 0.10 "
+        "noborder behind\n"
+        "set label 'optimal level' at graph 0.02, graph 0.80 tc rgb '#2471a3'\n"
+        "set label 'elation (walking onset)' at first {2}, graph 0.93 tc rgb '#c0392b'\n",
+        onset_x, onset_x + per, onset_x + 2);
+  }
+  for (int sidx = 1; sidx < sessions; ++sidx) {
+    body6 += fmt::format("set arrow from {0}, graph 0 to {0}, graph 0.03 nohead lc rgb '#888888'\n", sidx * per + 0.5);
+  }
+  body6 +=
+      "plot 'fig6.dat' using 1:3:4 with filledcurves lc rgb '#555555' notitle, "
+      "'fig6.dat' using 1:2 with lines lw 2 lc rgb 'black' title 'global frustration'\n";
+  bool ok = run_gnuplot(dir, "fig6", svg_and_png("fig6", body6));
+
+  // Fig. 7: reach prediction for the out-of-reach object over its presentations.
+  const CsvTable probe_t = read_csv(dir / "probe.csv");
+  {
+    std::ofstream dat(dir / "fig7.dat", std::ios::binary | std::ios::trunc);
+    const std::size_t st = probe_t.column("stage"), k = probe_t.column("presentation"),
+                      mu = probe_t.column("prediction_mean"), lo = probe_t.column("ci_low"),
+                      hi = probe_t.column("ci_high");
+    for (const char* stage : {"optimal", "elation"}) {
+      dat << "# " << stage << "\n";
+      for (const auto& row : probe_t.rows) {
+        if (row[st] == stage) dat << row[k] << ' ' << row[mu] << ' ' << row[lo] << ' ' << row[hi] << '\n';
+      }
+      dat << "\n\n";
+    }
+  }
+  std::string body7 = fmt::format(
+      "set xlabel 'presentation of the {} cm object within a session'\n"
+      "set ylabel 'reach prediction before the presentation'\n"
+      "set yrange [0:1.02]\n"
+      "set key top right box opaque\n"
+      "set grid ytics lc rgb '#dddddd'\n"
+      "set style fill transparent solid 0.25 noborder\n"
+      "set xtics 1\n"
+      "set arrow from graph 0, first 0.5 to graph 1, first 0.5 nohead dt 3 lc rgb '#555555'\n"
+      "plot 'fig7.dat' index 0 using 1:3:4 with filledcurves lc rgb '#2471a3' notitle, "
+      "'fig7.dat' index 0 using 1:2 with linespoints lw 2 pt 7 lc rgb '#2471a3' title 'optimal level (before onset)'",
+      probe);
+  if (onset <= sessions) {
+    body7 +=
+        ", 'fig7.dat' index 1 using 1:3:4 with filledcurves lc rgb '#c0392b' notitle, "
+        "'fig7.dat' index 1 using 1:2 with linespoints lw 2 pt 5 lc rgb '#c0392b' title 'elation (first session after "
+        "onset)'";
+  }
+  body7 += "\n";
+  ok = run_gnuplot(dir, "fig7", svg_and_png("fig7", body7, 760, 520)) && ok;
+  return ok;
+}
+
+ExperimentResult reaching_experiment(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Config config = load_config(options, "configs/reaching.toml");
+  const ReachingConfig c = parse_reaching_config(config);
+  const int threads = resolve_threads(options.threads);
+  OutputDir out(options.out.empty() ? fs::path("results/reaching") : options.out);
+  Progress progress("reaching runs", static_cast<std::size_t>(c.run.runs), !options.quiet);
+  const std::vector<ReachingRun> runs = run_reaching(c, threads, &progress);
+  progress.finish();
+  write_reaching_tables(out.staging(), c, runs);
+  return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, reaching_claims(c, runs),
+                           options.command_line, plot_reaching, {"fig6.svg", "fig7.svg"});
+}
+
+}  // namespace soc
