@@ -2,7 +2,9 @@
 //
 // Exit codes: 0 success; 1 the run finished but a claim failed; 2 bad command
 // line, configuration or input file (nothing is written); 3 any other failure.
+#include <charconv>
 #include <cstdio>
+#include <limits>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -23,7 +25,8 @@ struct Cli {
   soc::RunOptions options;
   std::string config;
   std::int64_t runs = 0;
-  std::int64_t seed = 0;
+  std::string seed;
+  std::string out;
   std::string plot_dir;
 };
 
@@ -36,18 +39,31 @@ void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
         ->allow_extra_args(false);
   }
   cmd->add_option("--runs", cli.runs, "independent runs (seeds) per agent")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", cli.seed, "root seed; a run's stream derives from (seed, experiment, agent, run)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", cli.options.threads, "worker threads (default: every core); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--out", cli.options.out, "output folder (written whole at the end, or not at all)");
+  cmd->add_option("--seed", cli.seed, "root seed, 0 to 2^63-1; a run's stream derives from (seed, experiment, agent, run)")
+      ->type_name("UINT");
+  cmd->add_option("--threads", cli.options.threads, "worker threads, 0 to 1024 (default 0: every core); results do "
+                                                    "not depend on it")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--out", cli.out, "output folder (written whole at the end, or not at all)");
   cmd->add_flag("--quiet,-q", cli.options.quiet, "no progress line on stderr");
 }
 
 void finish_options(CLI::App* cmd, Cli& cli) {
   if (!cli.config.empty()) cli.options.config = cli.config;
   if (cmd->count("--runs") > 0) cli.options.runs = cli.runs;
-  if (cmd->count("--seed") > 0) cli.options.seed = cli.seed;
+  if (cmd->count("--seed") > 0) {
+    std::int64_t seed = -1;
+    const auto [end, ec] = std::from_chars(cli.seed.data(), cli.seed.data() + cli.seed.size(), seed);
+    if (ec != std::errc() || end != cli.seed.data() + cli.seed.size() || seed < 0) {
+      throw soc::ConfigError(fmt::format("--seed {}: must be an integer from 0 to {}", cli.seed,
+                                         std::numeric_limits<std::int64_t>::max()));
+    }
+    cli.options.seed = seed;
+  }
+  if (cmd->count("--out") > 0) {
+    if (cli.out.empty()) throw soc::ConfigError("--out: the output folder name is empty");
+    cli.options.out = cli.out;
+  }
 }
 
 int report(const soc::ExperimentResult& r) {

@@ -12,17 +12,13 @@ void bad_temperature(double tau) {
 }
 
 std::size_t softmax_sample_large(std::span<const double> values, double tau, Rng& rng) {
-  std::vector<double> p(values.size());
-  softmax_probabilities(values, tau, p);
-  const double u = rng.uniform();
-  double cumulative = 0.0;
-  std::size_t index = 0;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    cumulative += p[i];
-    index += cumulative <= u ? 1 : 0;
-  }
-  while (index > 0 && p[index] == 0.0) --index;
-  return index;
+  std::vector<double> w(values.size());
+  const double total = softmax_weights(values.data(), values.size(), tau, w.data());
+  return draw_index(w.data(), w.size(), total, rng);
+}
+
+void bad_values() {
+  throw std::invalid_argument("softmax values must be finite (a value is NaN or +inf)");
 }
 }  // namespace detail
 

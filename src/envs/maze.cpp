@@ -53,6 +53,10 @@ MazeLayout MazeLayout::parse(std::string_view text, const std::string& source) {
     }
   }
   while (!lines.empty() && lines.back().empty()) lines.pop_back();
+  // Blank lines before the maze are skipped too; line numbers in errors stay the file's.
+  std::size_t skipped = 0;
+  while (skipped < lines.size() && lines[skipped].empty()) ++skipped;
+  lines.erase(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(skipped));
   if (lines.empty()) throw ConfigError(fmt::format("{}: the maze is empty", source));
 
   std::optional<std::pair<Cell, int>> start, goal;  // cell and line number
@@ -61,10 +65,10 @@ MazeLayout MazeLayout::parse(std::string_view text, const std::string& source) {
   m.walls_.assign(static_cast<std::size_t>(m.rows_ * m.cols_), 0);
   for (int r = 0; r < m.rows_; ++r) {
     const std::string& row = lines[static_cast<std::size_t>(r)];
-    const int line_no = r + 1;
+    const int line_no = r + 1 + static_cast<int>(skipped);
     if (static_cast<int>(row.size()) != m.cols_) {
-      throw ConfigError(fmt::format("{}:{}: ragged row: {} cells where line 1 has {}", source, line_no,
-                                    row.size(), m.cols_));
+      throw ConfigError(fmt::format("{}:{}: ragged row: {} cells where line {} has {}", source, line_no,
+                                    row.size(), skipped + 1, m.cols_));
     }
     for (int c = 0; c < m.cols_; ++c) {
       const char ch = row[static_cast<std::size_t>(c)];
@@ -118,6 +122,10 @@ MazeLayout MazeLayout::parse(std::string_view text, const std::string& source) {
 }
 
 MazeLayout MazeLayout::load(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(fmt::format("{}: is a folder, not a maze file", path.string()));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(fmt::format("{}: cannot open the maze file", path.string()));
   std::ostringstream text;
@@ -137,19 +145,23 @@ std::string MazeLayout::to_text() const {
   return out;
 }
 
-void MazeSchedule::validate() const {
+void MazeSchedule::validate_layouts() const {
   if (layouts.empty()) throw ConfigError("the maze schedule has no layout");
-  if (switch_after.size() + 1 != layouts.size()) {
-    throw ConfigError(fmt::format("the maze schedule has {} layouts and {} switch epochs; it needs one "
-                                  "switch epoch fewer than layouts",
-                                  layouts.size(), switch_after.size()));
-  }
   for (std::size_t i = 1; i < layouts.size(); ++i) {
     if (layouts[i].rows() != layouts[0].rows() || layouts[i].cols() != layouts[0].cols()) {
       throw ConfigError(fmt::format("{} is {}x{} but {} is {}x{}: the layouts of a schedule must have one size",
                                     layouts[i].source(), layouts[i].rows(), layouts[i].cols(),
                                     layouts[0].source(), layouts[0].rows(), layouts[0].cols()));
     }
+  }
+}
+
+void MazeSchedule::validate() const {
+  validate_layouts();
+  if (switch_after.size() + 1 != layouts.size()) {
+    throw ConfigError(fmt::format("the maze schedule has {} layouts and {} switch epochs; it needs one "
+                                  "switch epoch fewer than layouts",
+                                  layouts.size(), switch_after.size()));
   }
   for (std::size_t i = 0; i < switch_after.size(); ++i) {
     if (switch_after[i] < 1 || (i > 0 && switch_after[i] <= switch_after[i - 1])) {

@@ -10,15 +10,34 @@ namespace soc {
 
 std::string_view to_string(Comparison c) { return c == Comparison::kAtMost ? "<=" : ">="; }
 
+std::string_view Claim::verdict() const {
+  if (!skipped.empty()) return "SKIP";
+  return pass() ? "PASS" : "FAIL";
+}
+
+Claim skipped_claim(std::string id, std::string description, std::string reason) {
+  Claim c;
+  c.id = std::move(id);
+  c.description = std::move(description);
+  c.value = std::nan("");
+  c.threshold = std::nan("");
+  c.skipped = std::move(reason);
+  return c;
+}
+
 bool Claim::pass() const {
-  if (std::isnan(value)) return false;
+  if (!skipped.empty() || std::isnan(value)) return false;
   return comparison == Comparison::kAtMost ? value <= threshold : value >= threshold;
 }
 
 void write_claims(const std::filesystem::path& file, const std::vector<Claim>& claims) {
   CsvWriter csv(file, {"id", "description", "value", "comparison", "threshold", "pass"});
   for (const Claim& c : claims) {
-    csv.row(c.id, c.description, c.value, to_string(c.comparison), c.threshold, c.pass() ? "true" : "false");
+    if (!c.skipped.empty()) {
+      csv.row(c.id, c.description + " (skipped: " + c.skipped + ")", "", to_string(c.comparison), "", "skipped");
+    } else {
+      csv.row(c.id, c.description, c.value, to_string(c.comparison), c.threshold, c.pass() ? "true" : "false");
+    }
   }
   csv.close();
 }
@@ -28,7 +47,11 @@ std::string format_claims(const std::vector<Claim>& claims) {
   for (const Claim& c : claims) width = std::max(width, c.id.size());
   std::string out;
   for (const Claim& c : claims) {
-    out += fmt::format("  {:<{}}  {}  {:>10.4g} {} {:<8.4g}  {}\n", c.id, width, c.pass() ? "PASS" : "FAIL", c.value,
+    if (!c.skipped.empty()) {
+      out += fmt::format("  {:<{}}  SKIP  {} (skipped: {})\n", c.id, width, c.description, c.skipped);
+      continue;
+    }
+    out += fmt::format("  {:<{}}  {}  {:>10.4g} {} {:<8.4g}  {}\n", c.id, width, c.verdict(), c.value,
                        to_string(c.comparison), c.threshold, c.description);
   }
   return out;

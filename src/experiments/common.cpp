@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 std::size_t ExperimentResult::failed_claims() const {
   std::size_t n = 0;
-  for (const Claim& c : claims) n += c.pass() ? 0 : 1;
+  for (const Claim& c : claims) n += c.failed() ? 1 : 0;
   return n;
 }
 
@@ -83,6 +83,10 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
   m["config"] = config.resolved();
   nlohmann::json cl = nlohmann::json::array();
   for (const Claim& c : claims) {
+    if (!c.skipped.empty()) {
+      cl.push_back({{"id", c.id}, {"skipped", c.skipped}});
+      continue;
+    }
     cl.push_back({{"id", c.id}, {"value", c.value}, {"comparison", to_string(c.comparison)},
                   {"threshold", c.threshold}, {"pass", c.pass()}});
   }

@@ -45,6 +45,11 @@ MazeExperimentConfig parse_maze_config(Config& config) {
       "layouts", {find_data_file("data/mazes/m1.txt").string(), find_data_file("data/mazes/m2.txt").string()});
   if (layouts.empty()) maze.fail("layouts", "needs at least one maze file");
   for (const auto& p : layouts) c.schedule.layouts.push_back(MazeLayout::load(p));
+  try {
+    c.schedule.validate_layouts();
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {}: {}", maze.where("layouts"), maze.name("layouts"), e.what()));
+  }
   for (std::int64_t e : maze.integers("switch_after", {80}, 1, c.epochs)) c.schedule.switch_after.push_back(static_cast<int>(e));
   try {
     c.schedule.validate();
@@ -166,13 +171,26 @@ std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults&
                                   c.agents[i].name, before_first, switch_epoch, sp1),
                       mean_steps(r, i, before_first, switch_epoch), Comparison::kAtMost, 1.5 * sp1});
   }
-  if (c.schedule.switch_after.empty() || switch_epoch >= c.epochs) return claims;
+  if (c.schedule.switch_after.empty() || switch_epoch >= c.epochs) {
+    for (const char* id : {"M2", "M3", "M4"}) {
+      claims.push_back(skipped_claim(id, "after the maze changes", "the maze does not change during the run"));
+    }
+    return claims;
+  }
   const int after_first = switch_epoch + 1;
   const int last_first = std::max(after_first, c.epochs - kWindow + 1);
-  const double sp2 = c.schedule.layouts[1].shortest_path();
+  // The layout in force over the final window (the last one of the schedule in the paper's setup).
+  const double sp2 = c.schedule.layouts[c.schedule.layout_at(c.epochs)].shortest_path();
   const auto low = index_of("annealed-0.001");
   const auto mid = index_of("annealed-0.05");
   const auto fru = index_of("frustration");
+  auto missing = [](std::string_view name) { return fmt::format("no agent named {} in this configuration", name); };
+  if (!low) claims.push_back(skipped_claim("M2", "annealed-0.001 hits the cap after the switch", missing("annealed-0.001")));
+  if (!fru) claims.push_back(skipped_claim("M3", "frustration re-learns a short path", missing("frustration")));
+  if (!fru || !mid) {
+    claims.push_back(skipped_claim("M4", "frustration no slower than annealed-0.05",
+                                   missing(fru ? "annealed-0.05" : "frustration")));
+  }
   if (low) {
     claims.push_back({"M2",
                       fmt::format("annealed-0.001 hits the cap in at least 90% of epochs {}-{}", after_first, c.epochs),
@@ -291,8 +309,8 @@ bool draw_fig5(const fs::path& dir, const CsvTable& summary, const PlotInputs& i
   for (std::size_t i = 0; i < in.agents.size(); ++i) {
     const char* col = colours[i % colours.size()];
     plots += fmt::format("'fig5.dat' index {0} using 1:3:4 with filledcurves lc rgb '{1}' notitle, ", i, col);
-    plots += fmt::format("'fig5.dat' index {0} using 1:2 with lines lw 2 lc rgb '{1}' title '{2}', ", i, col,
-                         in.agents[i]);
+    plots += fmt::format("'fig5.dat' index {0} using 1:2 with lines lw 2 lc rgb '{1}' title {2}, ", i, col,
+                         gnuplot_quote(in.agents[i]));
   }
   if (!in.shortest.empty()) {
     plots += fmt::format("'fig5.dat' index {} using 1:2 with lines dt 3 lw 1.5 lc rgb 'black' title 'shortest path'",

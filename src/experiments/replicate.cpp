@@ -58,7 +58,7 @@ int replicate(const RunOptions& options) {
     md << "| claim | measured | | threshold | result | what it says |\n|---|---|---|---|---|---|\n";
     for (const Claim& c : r.claims) {
       md << fmt::format("| {} | {:.4g} | {} | {:.4g} | {} | {} |\n", c.id, c.value, to_string(c.comparison),
-                        c.threshold, c.pass() ? "PASS" : "**FAIL**", c.description);
+                        c.threshold, c.failed() ? "**FAIL**" : c.verdict(), c.description);
     }
     md << fmt::format("\nConfiguration: the resolved values are in [`{0}/manifest.json`]({0}/manifest.json); "
                       "data in `{0}/*.csv`.\n",
@@ -73,7 +73,7 @@ int replicate(const RunOptions& options) {
     fmt::print(stderr, "replicate: failing claims:\n");
     for (const auto& r : results) {
       for (const Claim& c : r.claims) {
-        if (!c.pass()) {
+        if (c.failed()) {
           fmt::print(stderr, "  {}/{}: measured {:.4g}, needs {} {:.4g}: {}\n", r.experiment, c.id, c.value,
                      to_string(c.comparison), c.threshold, c.description);
         }

@@ -40,8 +40,17 @@ void parallel_for(std::size_t tasks, int threads, const std::function<void(std::
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < std::min(n_threads, tasks); ++t) pool.emplace_back(worker);
-  worker();
+  try {
+    for (std::size_t t = 1; t < std::min(n_threads, tasks); ++t) pool.emplace_back(worker);
+  } catch (...) {
+    // The system refused a thread: stop the ones started, then report it.
+    {
+      std::lock_guard lock(error_mutex);
+      if (!error) error = std::current_exception();
+    }
+    failed = true;
+  }
+  if (!failed) worker();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
 }

@@ -1,7 +1,10 @@
 #include "soc/io/output_dir.hpp"
 
+#include <signal.h>
+#include <cerrno>
 #include <unistd.h>
 
+#include <string>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -12,10 +15,33 @@ namespace soc {
 
 namespace fs = std::filesystem;
 
+namespace {
+// Removes staging folders of earlier soc processes that died (killed, or a power cut)
+// before they could clean up: ".<name>.tmp-<pid>" whose process no longer exists.
+void sweep_stale(const fs::path& parent, const std::string& name) {
+  std::error_code ec;
+  const std::string prefix = "." + name + ".tmp-";
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    const std::string f = e.path().filename().string();
+    if (f.rfind(prefix, 0) != 0) continue;
+    const std::string pid_text = f.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    if (pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), ec);
+  }
+}
+}  // namespace
+
 OutputDir::OutputDir(fs::path dir) : final_(std::move(dir)) {
   if (final_.empty()) throw ConfigError("--out: the output folder name is empty");
   if (final_.filename().empty()) final_ = final_.parent_path();
   std::error_code ec;
+  const fs::path name = final_.filename();
+  if (name == "." || name == ".." || fs::weakly_canonical(final_, ec) == fs::current_path()) {
+    throw ConfigError(fmt::format("--out {}: name a new or an earlier output folder, not the working folder or its "
+                                  "parent",
+                                  final_.string()));
+  }
   if (fs::exists(final_, ec)) {
     if (!fs::is_directory(final_, ec)) {
       throw ConfigError(fmt::format("--out {}: exists and is not a folder", final_.string()));
@@ -29,6 +55,7 @@ OutputDir::OutputDir(fs::path dir) : final_(std::move(dir)) {
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
   if (ec) throw ConfigError(fmt::format("--out {}: cannot create {}: {}", final_.string(), parent.string(), ec.message()));
+  sweep_stale(parent, final_.filename().string());
   staging_ = parent / fmt::format(".{}.tmp-{}", final_.filename().string(), ::getpid());
   fs::remove_all(staging_, ec);
   fs::create_directory(staging_, ec);
@@ -45,9 +72,16 @@ OutputDir::~OutputDir() {
 void OutputDir::commit() {
   std::error_code ec;
   if (fs::exists(final_, ec)) {
-    const fs::path old = final_.string() + fmt::format(".old-{}", ::getpid());
+    // Move the earlier output aside, put the new one in place, then delete the old one;
+    // if the second rename fails, the earlier output goes back where it was.
+    const fs::path old = final_.parent_path() / fmt::format(".{}.old-{}", final_.filename().string(), ::getpid());
     fs::rename(final_, old);
-    fs::rename(staging_, final_);
+    try {
+      fs::rename(staging_, final_);
+    } catch (...) {
+      fs::rename(old, final_, ec);
+      throw;
+    }
     fs::remove_all(old, ec);
   } else {
     fs::rename(staging_, final_);

@@ -1,5 +1,10 @@
 #include "soc/io/plot.hpp"
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
 #include <fstream>
 
@@ -7,7 +12,54 @@
 
 namespace soc {
 
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+namespace {
+// Runs `gnuplot <script>` in `dir` with its output to `log`, without a shell
+// (folder and file names are passed as they are). Returns gnuplot's exit code,
+// or -1 when it could not be started.
+int spawn_gnuplot(const std::filesystem::path& dir, const std::string& script, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+      ::close(fd);
+    }
+    ::execlp("gnuplot", "gnuplot", script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+}  // namespace
+
+bool gnuplot_available() {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string p(path);
+  std::size_t from = 0;
+  while (from <= p.size()) {
+    const std::size_t to = std::min(p.find(':', from), p.size());
+    const std::filesystem::path candidate = std::filesystem::path(p.substr(from, to - from)) / "gnuplot";
+    if (::access(candidate.c_str(), X_OK) == 0) return true;
+    from = to + 1;
+  }
+  return false;
+}
+
+std::string gnuplot_quote(std::string_view text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'') out += '\'';  // a quote inside single quotes is doubled
+    out += c;
+  }
+  return out + "'";
+}
 
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, const std::string& script) {
   const std::filesystem::path file = dir / (name + ".gp");
@@ -16,16 +68,13 @@ bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, cons
     out << script;
   }
   if (!gnuplot_available()) {
-    fmt::print(stderr, "warning: gnuplot is not installed; {} was not drawn (its script is {})\n", name,
-               file.string());
+    fmt::print(stderr, "warning: gnuplot is not installed; {} was not drawn (its script is kept)\n", name);
     return false;
   }
-  const std::string cmd =
-      fmt::format("cd '{}' && gnuplot '{}.gp' > '{}.log' 2>&1", dir.string(), name, name);
-  const int rc = std::system(cmd.c_str());
+  const int rc = spawn_gnuplot(dir, name + ".gp", name + ".log");
   std::error_code ec;
   if (rc != 0) {
-    fmt::print(stderr, "warning: gnuplot failed on {}; see {}.log\n", file.string(), (dir / name).string());
+    fmt::print(stderr, "warning: gnuplot failed on {}.gp (exit {}); its messages are in {}.log\n", name, rc, name);
     return false;
   }
   std::filesystem::remove(dir / (name + ".log"), ec);

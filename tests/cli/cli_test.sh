@@ -62,6 +62,22 @@ printf '...G...\n......\n' > ragged.txt
 expect "bad maze file names file:line" 2 "ragged.txt:2: ragged row" \
   -- maze --runs 2 --out out1 --set 'maze.layouts=["ragged.txt"]' --set maze.switch_after=[]
 expect "missing config file" 2 "typo2.toml" -- maze --config typo2.toml
+expect "seed out of range" 2 "--seed 99999999999999999999: must be an integer" -- maze --seed 99999999999999999999
+expect "seed not a number" 2 "--seed x1" -- maze --seed x1
+expect "empty --out" 2 "output folder name is empty" -- maze --runs 2 --out ''
+expect "--out the working folder" 2 "not the working folder" -- maze --runs 2 --out .
+mkdir amaze
+expect "a folder as a maze file" 2 "amaze: is a folder, not a maze file" \
+  -- maze --runs 2 --out out1 --set 'maze.layouts=["amaze"]' --set maze.switch_after=[]
+printf 'S.G\n' > small.txt
+expect "layouts of different sizes name maze.layouts" 2 "maze.layouts: .*small.txt is 1x3" \
+  -- maze --runs 2 --out out1 --set "maze.layouts=[\"$src/data/mazes/m1.txt\", \"small.txt\"]"
+expect "bad body is a configuration error" 2 "body.torso = -1 is out of range: must be > 0" -- reaching --runs 2 --out out1 --set body.torso=-1
+expect "body limits in order" 2 "body.lean_max = 45 is out of range: must be in \[50, 90\]" -- reaching --runs 2 --out out1 --set body.lean_min=50
+mkdir -p .out9.tmp-999999999 && touch .out9.tmp-999999999/half.csv
+expect "a run beside a dead run's staging folder" 0 "wrote" -- maze --runs 2 --quiet --out out9
+[ -e .out9.tmp-999999999 ] && bad "stale staging folder removed" || ok "stale staging folder removed"
+rm -rf out9
 if [ -e out1 ] || ls -a | grep -q 'tmp-'; then bad "no output left after errors" "$(ls -a)"; else ok "no output left after errors"; fi
 mkdir foreign && echo precious > foreign/notes.txt
 expect "refuses to replace a foreign folder" 2 "not a soc output" -- maze --runs 2 --out foreign
@@ -88,6 +104,26 @@ rm t1/fig5.svg t1/fig5.png
 expect "plot redraws" 0 "redrew" -- plot t1
 [ -s t1/fig5.svg ] && [ -s t1/fig5.png ] && ok "plot wrote fig5" || bad "plot wrote fig5"
 expect "plot of a non-output" 2 "manifest" -- plot foreign
+cat > one_agent.toml <<TOML
+[maze]
+layouts = ["$src/data/mazes/m1.txt", "$src/data/mazes/m2.txt"]
+[agents.frustration]
+temperature = "frustration"
+TOML
+expect "missing agents: the paper's claims are skipped, not lost" 0 "M2 +SKIP" \
+  -- maze --config one_agent.toml --runs 2 --quiet --out t5
+grep -q '^M2,.*skipped' t5/claims.csv && ok "skipped claim in claims.csv" || bad "skipped claim in claims.csv" "$(cat t5/claims.csv)"
+
+# --- the reaching robot
+expect "reaching run" 0 "R3b" -- reaching --runs 20 --threads 1 --quiet --out r1
+for f in trials.csv sessions.csv summary.csv probe.csv claims.csv manifest.json fig6.svg fig6.png fig7.svg fig7.png; do
+  [ -s "r1/$f" ] && ok "r1/$f written" || bad "r1/$f written"
+done
+head -1 r1/trials.csv | grep -qx 'run,session,trial,distance_cm,reached_for,success,prediction,frustration,regime' \
+  && ok "trials.csv header" || bad "trials.csv header" "$(head -1 r1/trials.csv)"
+"$soc" reaching --runs 20 --threads 2 --quiet --out r2 >/dev/null 2>&1
+cmp -s r1/trials.csv r2/trials.csv && cmp -s r1/summary.csv r2/summary.csv && ok "reaching: identical bytes on 1 and 2 threads" \
+  || bad "reaching: identical bytes on 1 and 2 threads"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -91,3 +91,52 @@ TEST(Softmax, RejectsBadTemperaturesAndValues) {
 
 }  // namespace
 }  // namespace soc
+
+namespace soc {
+namespace {
+
+// Every specialised size (1-6, 8) and the general path (7, 11) draw with the right frequencies.
+TEST(Softmax, EveryActionCountSamplesCorrectly) {
+  Rng rng(17);
+  for (std::size_t n : {1u, 2u, 3u, 5u, 6u, 7u, 8u, 11u}) {
+    std::vector<double> q(n);
+    for (std::size_t i = 0; i < n; ++i) q[i] = 0.3 * static_cast<double>(i % 4) - 0.1 * static_cast<double>(i);
+    const auto p = softmax_probabilities(q, 0.4);
+    std::vector<int> count(n, 0);
+    const int draws = 100000;
+    for (int i = 0; i < draws; ++i) ++count[softmax_sample(q, 0.4, rng)];
+    for (std::size_t a = 0; a < n; ++a) {
+      const double sd = std::sqrt(draws * p[a] * (1 - p[a]));
+      EXPECT_NEAR(count[a], draws * p[a], 5 * sd + 1) << "n " << n << " action " << a;
+    }
+  }
+}
+
+TEST(Softmax, SubnormalTemperaturesStillBreakTiesEvenly) {
+  // 1/tau overflows to infinity for tau below ~5.6e-309; tied maxima must still share.
+  Rng rng(5);
+  const std::array<double, 4> q = {1.0, 3.0, 3.0, 2.0};
+  std::array<int, 4> count{};
+  for (int i = 0; i < 20000; ++i) ++count[softmax_sample(q, 1e-310, rng)];
+  EXPECT_EQ(count[0] + count[3], 0);
+  EXPECT_NEAR(count[1], 10000, 500);
+  const auto p = softmax_probabilities(q, 1e-310);
+  EXPECT_EQ(p[1], 0.5);
+  EXPECT_EQ(p[0], 0.0);
+}
+
+TEST(Softmax, NonFiniteValuesAreRejectedByTheSampler) {
+  Rng rng(1);
+  const std::array<double, 4> nan_q = {0.0, NAN, 1.0, 2.0};
+  const std::array<double, 4> inf_q = {0.0, INFINITY, 1.0, 2.0};
+  EXPECT_THROW(softmax_sample(nan_q, 1.0, rng), std::invalid_argument);
+  EXPECT_THROW(softmax_sample(inf_q, 1.0, rng), std::invalid_argument);
+  const std::vector<double> empty;
+  EXPECT_THROW(softmax_sample(empty, 1.0, rng), std::invalid_argument);
+  // -inf is a legitimate "never": its weight is 0.
+  const std::array<double, 3> never = {-INFINITY, 0.0, -INFINITY};
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(softmax_sample(never, 1.0, rng), 1u);
+}
+
+}  // namespace
+}  // namespace soc

@@ -16,6 +16,7 @@
 // The source is a value type with no virtual calls: the agent asks it for the
 // current temperature on every step.
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -44,7 +45,9 @@ class TemperatureSource {
       case TemperatureKind::kConstant: return params_.value;
       case TemperatureKind::kAnnealed: return std::max(params_.floor, annealed_);
       case TemperatureKind::kFrustration:
-      default: return std::max(params_.floor, params_.scale * frustration);
+      default:
+        // An overflowing scale * f means "choose uniformly": the largest finite temperature.
+        return std::min(std::max(params_.floor, params_.scale * frustration), std::numeric_limits<double>::max());
     }
   }
   /// Advances the annealing clock by one action (a no-op for the other kinds).

@@ -89,7 +89,9 @@ struct MazeSchedule {
   std::vector<MazeLayout> layouts;
   std::vector<int> switch_after;  ///< layout i+1 starts after epoch switch_after[i]; increasing
 
-  /// Checks sizes and ordering; throws soc::ConfigError.
+  /// Checks that there is a layout and that all have one size; throws soc::ConfigError.
+  void validate_layouts() const;
+  /// validate_layouts(), and one increasing switch epoch per layout change.
   void validate() const;
   [[nodiscard]] std::size_t layout_at(int epoch) const noexcept;
 };

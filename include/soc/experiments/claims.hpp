@@ -1,9 +1,11 @@
 #pragma once
 // A claim of the paper checked from a run's data: a measured value, a stated
 // threshold, the comparison between them, and whether it holds. Written to
-// claims.csv (id,description,value,comparison,threshold,pass) and printed.
+// claims.csv (id,description,value,comparison,threshold,pass) and printed;
+// pass is true, false or skipped.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace soc {
@@ -16,8 +18,18 @@ struct Claim {
   double value = 0.0;
   Comparison comparison = Comparison::kAtMost;
   double threshold = 0.0;
+  /// Why the claim could not be checked in this configuration (e.g. an agent it
+  /// names is absent); empty when it was checked. A skipped claim neither passes
+  /// nor counts as a failure; it is listed as "skipped".
+  std::string skipped{};
   [[nodiscard]] bool pass() const;
+  [[nodiscard]] bool failed() const { return skipped.empty() && !pass(); }
+  /// "PASS", "FAIL" or "SKIP".
+  [[nodiscard]] std::string_view verdict() const;
 };
+
+/// A claim that cannot be checked here, with the reason.
+Claim skipped_claim(std::string id, std::string description, std::string reason);
 
 void write_claims(const std::filesystem::path& file, const std::vector<Claim>& claims);
 /// A readable table, one claim a line, with PASS or FAIL.

@@ -1,11 +1,14 @@
 #pragma once
 // An output folder that appears whole or not at all.
 //
-// Files are written into a hidden sibling folder "<dir>.tmp-<pid>"; commit()
+// Files are written into a hidden sibling folder ".<name>.tmp-<pid>"; commit()
 // renames it to <dir> (replacing an earlier soc output there). If the run fails
-// or is interrupted before commit(), the destructor removes the temporary
-// folder, so no half-written output is left behind. A <dir> that exists and is
-// not a soc output (no manifest.json) is never replaced: that is an error.
+// with an error, the destructor removes the staging folder. If the process is
+// killed, the staging folder stays behind, hidden, and the next soc run that
+// writes beside it removes it (its process is gone). So <dir> itself is only
+// ever absent, the earlier output, or the whole new output. A <dir> that exists
+// and is not a soc output (no manifest.json) is never replaced: that is an
+// error, and so is the working folder itself.
 #include <filesystem>
 
 namespace soc {

@@ -4,8 +4,12 @@
 // restyled by editing the script and running `gnuplot fig5.gp` there.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace soc {
+
+/// A gnuplot string literal for `text` (single-quoted, quotes doubled).
+std::string gnuplot_quote(std::string_view text);
 
 /// True when a gnuplot executable is on the PATH.
 bool gnuplot_available();
