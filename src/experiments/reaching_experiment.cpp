@@ -222,6 +222,9 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
                                   "failed reaches as in R1 ({:.1f}% never fall)",
                                   c.onset, 100.0 * elation.censored),
                       elation.failures, Comparison::kAtLeast, 2.0 * optimal.failures});
+  } else {
+    claims.push_back(skipped_claim("R2", "elation needs at least twice as many failed reaches",
+                                   "walking onset is after the last session"));
   }
   double first_mean = 0.0;
   double last_mean = 0.0;
@@ -235,7 +238,9 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
   first_mean /= n;
   last_mean /= n;
   after_onset /= n;
-  if (last_pre > 1) {
+  if (last_pre <= 1) {
+    claims.push_back(skipped_claim("R3a", "frustration rises before onset", "there is only one session before onset"));
+  } else {
     claims.push_back({"R3a",
                       fmt::format("frustration rises before onset: session {}'s mean is at least session 1's", last_pre),
                       last_mean, Comparison::kAtLeast, first_mean});
@@ -246,6 +251,8 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
                                   "(from {:.3g} to {:.3g})",
                                   last_pre, last_mean, after_onset),
                       1.0 - after_onset / last_mean, Comparison::kAtLeast, 0.8});
+  } else {
+    claims.push_back(skipped_claim("R3b", "frustration drops at onset", "walking onset is after the last session"));
   }
   return claims;
 }
