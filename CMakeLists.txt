@@ -29,8 +29,10 @@ add_library(soc_core STATIC
   src/core/stats.cpp
   src/agents/q_table.cpp
   src/agents/agent.cpp
+  src/agents/reacher.cpp
   src/envs/maze.cpp
   src/envs/body.cpp
+  src/envs/infant_protocol.cpp
   src/experiments/registry.cpp
   src/experiments/replicate.cpp
   src/experiments/runner.cpp

@@ -1,5 +1,8 @@
 #include "soc/core/random.hpp"
 
+#include <cmath>
+#include <numbers>
+
 namespace soc {
 
 namespace {
@@ -51,6 +54,12 @@ std::uint64_t Rng::below(std::uint64_t n) noexcept {
     }
   }
   return static_cast<std::uint64_t>(m >> 64);
+}
+
+double Rng::normal() noexcept {
+  const double u1 = 1.0 - uniform();  // in (0, 1]: the logarithm is finite
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 }  // namespace soc

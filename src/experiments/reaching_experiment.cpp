@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
-#include "soc/core/prediction.hpp"
+#include "soc/envs/infant_protocol.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/experiments/reaching.hpp"
 #include "soc/experiments/agent_config.hpp"
@@ -65,9 +65,9 @@ ReachingConfig parse_reaching_config(Config& config) {
 
   ConfigSection p = root.section("prediction");
   c.start_prediction = p.number("start", c.start_prediction, Range::closed(0.0, 1.0));
-  c.k = p.number("k", c.k, Range::above(0.0));
-  c.timing = p.string("ef_timing", "before", {"before", "after"}) == "after" ? ErrorFactorTiming::kAfter
-                                                                             : ErrorFactorTiming::kBefore;
+  c.learner.k = p.number("k", 2.0, Range::above(0.0));
+  c.learner.timing = p.string("ef_timing", "before", {"before", "after"}) == "after" ? ErrorFactorTiming::kAfter
+                                                                                     : ErrorFactorTiming::kBefore;
 
   ConfigSection f = root.section("frustration");
   c.frustration.leak = f.number("leak", 0.01, Range::at_least(0.0));
@@ -76,9 +76,9 @@ ReachingConfig parse_reaching_config(Config& config) {
   c.frustration.initial = f.number("initial", 1.0);
   c.onset_level = f.number("onset_level", 0.1);
   ConfigSection o = f.section("outcomes");
-  c.outcome_failure = o.number("failure", 0.3);
-  c.outcome_success = o.number("success", 0.0);
-  c.outcome_no_reach = o.number("no_reach", 0.0);
+  c.learner.outcome_failure = o.number("failure", 0.3);
+  c.learner.outcome_success = o.number("success", 0.0);
+  c.learner.outcome_no_reach = o.number("no_reach", 0.0);
   c.regimes = parse_regimes(f.section("regimes"), {.optimal_low = 0.5,
                                                    .frustrated_above = 3.0,
                                                    .helpless_above = 50.0,
@@ -134,26 +134,18 @@ ReachingRun run_reaching_once(const ReachingConfig& c, std::uint64_t run_index) 
     for (int rep = 0; rep < c.repeats; ++rep) {
       std::iota(block.begin(), block.end(), std::size_t{0});
       if (c.order == TrialOrder::kShuffled) {
-        for (std::size_t i = n_d; i > 1; --i) std::swap(block[i - 1], block[rng.below(i)]);  // Fisher-Yates
+        shuffle(block, rng);
       }
       for (std::size_t i : block) {
         ReachTrial t;
         t.distance = c.distances[i];
         if (i == probe) out.probe_before.push_back(p[i]);
-        t.reached_for = rng.uniform() < p[i];
-        double outcome = c.outcome_no_reach;
-        if (t.reached_for) {
-          t.success = can_reach[i] != 0;
-          outcome = t.success ? c.outcome_success : c.outcome_failure;
-          if (c.timing == ErrorFactorTiming::kAfter) f.update(outcome);
-          p[i] = update_prediction(p[i], t.success ? 1.0 : 0.0, f.value(), c.k);  // eqs. 4, 5
-          if (c.timing == ErrorFactorTiming::kBefore) f.update(outcome);
-          if (i == probe && !t.success && !gave_up) {
-            ++probe_failures;
-            gave_up = p[i] < 0.5;
-          }
-        } else {
-          f.update(outcome);
+        const ReachAttempt a = reach_trial(p[i], f, can_reach[i] != 0, c.learner, rng);
+        t.reached_for = a.reached_for;
+        t.success = a.success;
+        if (i == probe && a.reached_for && !a.success && !gave_up) {
+          ++probe_failures;
+          gave_up = p[i] < 0.5;
         }
         t.prediction = p[i];
         t.frustration = f.value();

@@ -11,6 +11,7 @@
 // between standard libraries:
 //   uniform()  : the top 53 bits / 2^53, in [0, 1)
 //   below(n)   : Lemire's multiply-and-reject method, exactly uniform on [0, n)
+//   normal()   : Box-Muller from two uniforms
 #include <cstdint>
 #include <string_view>
 
@@ -34,6 +35,9 @@ class Rng {
   double uniform() noexcept { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   /// Uniform integer in [0, n); n must be > 0.
   std::uint64_t below(std::uint64_t n) noexcept;
+  /// Standard normal deviate (Box-Muller: two uniforms per deviate, nothing cached,
+  /// so a stream's position never depends on how many normals were drawn before).
+  double normal() noexcept;
 
   bool operator==(const Rng& other) const noexcept { return engine_ == other.engine_; }
 

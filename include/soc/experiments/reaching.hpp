@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "soc/agents/reacher.hpp"
 #include "soc/core/frustration.hpp"
 #include "soc/core/regime.hpp"
 #include "soc/envs/body.hpp"
@@ -33,7 +34,6 @@ namespace soc {
 class Progress;
 
 enum class TrialOrder { kShuffled, kFixed };
-enum class ErrorFactorTiming { kBefore, kAfter };
 
 struct ReachingConfig {
   BodyParams body{};
@@ -45,16 +45,12 @@ struct ReachingConfig {
   TrialOrder order = TrialOrder::kShuffled;
   double probe = 60.0;            ///< the out-of-reach object of Fig. 7, R1 and R2
   double onset_step = 0.0;        ///< step (cm) the body gains at walking onset; 0 = the paper
-  // prediction
+  // prediction and outcomes
   double start_prediction = 0.95;
-  double k = 2.0;
-  ErrorFactorTiming timing = ErrorFactorTiming::kBefore;
+  ReacherParams learner{};
   // frustration
   FrustrationParams frustration{.leak = 0.01, .dt = 1.0, .initial = 1.0};
   double onset_level = 0.1;
-  double outcome_failure = 0.3;
-  double outcome_success = 0.0;
-  double outcome_no_reach = 0.0;
   RegimeParams regimes{};
   RunSettings run{};
 
