@@ -41,6 +41,7 @@ add_library(soc_core STATIC
   src/experiments/agent_config.cpp
   src/experiments/maze_experiment.cpp
   src/experiments/reaching_experiment.cpp
+  src/experiments/infants_experiment.cpp
   src/io/config.cpp
   src/io/csv.cpp
   src/io/output_dir.cpp

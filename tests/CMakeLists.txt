@@ -13,10 +13,12 @@ set(SOC_TEST_SOURCES
   agents/agent_test.cpp
   envs/maze_test.cpp
   envs/body_test.cpp
+  envs/infant_protocol_test.cpp
   io/config_test.cpp
   io/output_dir_test.cpp
   experiments/maze_experiment_test.cpp
   experiments/reaching_experiment_test.cpp
+  experiments/infants_experiment_test.cpp
 )
 add_executable(soc_tests ${SOC_TEST_SOURCES})
 target_link_libraries(soc_tests PRIVATE soc::core GTest::gtest_main)

@@ -24,29 +24,13 @@ namespace fs = std::filesystem;
 namespace {
 constexpr std::string_view kExperiment = "reaching";
 
-BodyParams parse_body(ConfigSection b) {
-  BodyParams p;
-  const BodyParams d;
-  p.torso = b.number("torso", d.torso, Range::above(0.0));
-  p.upper_arm = b.number("upper_arm", d.upper_arm, Range::above(0.0));
-  p.forearm = b.number("forearm", d.forearm, Range::above(0.0));
-  p.lean_min = b.number("lean_min", d.lean_min, Range::closed(-90.0, 90.0));
-  p.lean_max = b.number("lean_max", d.lean_max, Range::closed(p.lean_min, 90.0));
-  p.shoulder_min = b.number("shoulder_min", d.shoulder_min, Range::closed(-180.0, 180.0));
-  p.shoulder_max = b.number("shoulder_max", d.shoulder_max, Range::closed(p.shoulder_min, 180.0));
-  p.elbow_min = b.number("elbow_min", d.elbow_min, Range::closed(0.0, 180.0));
-  p.elbow_max = b.number("elbow_max", d.elbow_max, Range::closed(p.elbow_min, 180.0));
-  p.object_height = b.number("object_height", d.object_height);
-  p.step = b.number("step", d.step, Range::at_least(0.0));
-  return p;
-}
 }  // namespace
 
 ReachingConfig parse_reaching_config(Config& config) {
   ReachingConfig c;
   ConfigSection root = config.root();
   c.run = read_run_settings(root.section("run"), 100);
-  c.body = parse_body(root.section("body"));
+  c.body = parse_body(root.section("body"), BodyParams{});
 
   ConfigSection s = root.section("sessions");
   c.sessions = static_cast<int>(s.integer("count", c.sessions, 1, 100000));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
+#include "soc/experiments/infants.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/reaching.hpp"
 
@@ -14,6 +15,8 @@ const std::vector<ExperimentDef>& experiments() {
        "configs/maze.toml", maze_experiment, plot_maze},
       {"reaching", "the reaching robot of the paper's Figs. 6-7: global frustration, elation at walking onset",
        "configs/reaching.toml", reaching_experiment, plot_reaching},
+      {"infants", "the infant reaching study of the paper's Fig. 2, simulated: 9-month-olds, non-walkers, walkers",
+       "configs/infants.toml", infants_experiment, plot_infants},
   };
   return all;
 }

@@ -60,9 +60,14 @@ int replicate(const RunOptions& options) {
       md << fmt::format("| {} | {:.4g} | {} | {:.4g} | {} | {} |\n", c.id, c.value, to_string(c.comparison),
                         c.threshold, c.failed() ? "**FAIL**" : c.verdict(), c.description);
     }
-    md << fmt::format("\nConfiguration: the resolved values are in [`{0}/manifest.json`]({0}/manifest.json); "
-                      "data in `{0}/*.csv`.\n",
-                      r.experiment);
+    md << fmt::format("\nRun in {:.1f} s. Data: `{}/*.csv`; the resolved configuration, every default included, is in "
+                      "[`{}/manifest.json`]({}/manifest.json):\n\n",
+                      r.wall_seconds, r.experiment, r.experiment, r.experiment);
+    std::ifstream manifest(r.out / "manifest.json");
+    const nlohmann::json m = nlohmann::json::parse(manifest, nullptr, false);
+    if (!m.is_discarded() && m.contains("config")) {
+      md << "<details><summary>configuration</summary>\n\n```json\n" << m["config"].dump(2) << "\n```\n</details>\n";
+    }
   }
   md.close();
   out.commit();

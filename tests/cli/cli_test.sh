@@ -125,5 +125,42 @@ head -1 r1/trials.csv | grep -qx 'run,session,trial,distance_cm,reached_for,succ
 cmp -s r1/trials.csv r2/trials.csv && cmp -s r1/summary.csv r2/summary.csv && ok "reaching: identical bytes on 1 and 2 threads" \
   || bad "reaching: identical bytes on 1 and 2 threads"
 
+# --- soc replicate, small: every file, every header, every link of the report
+expect "replicate" 0 "claims pass; report: rep/report.md" -- replicate --runs 30 --quiet --out rep
+for f in maze/steps.csv maze/summary.csv maze/claims.csv maze/manifest.json maze/fig5.svg maze/fig5.png \
+         reaching/trials.csv reaching/sessions.csv reaching/summary.csv reaching/probe.csv reaching/claims.csv \
+         reaching/manifest.json reaching/fig6.svg reaching/fig6.png reaching/fig7.svg reaching/fig7.png \
+         infants/trials.csv infants/infants.csv infants/summary.csv infants/claims.csv infants/manifest.json \
+         infants/fig2.svg infants/fig2.png report.md; do
+  [ -s "rep/$f" ] && ok "rep/$f" || bad "rep/$f"
+done
+header_is() { [ "$(head -1 "rep/$1")" = "$2" ] && ok "header of $1" || bad "header of $1" "$(head -1 "rep/$1")"; }
+header_is maze/steps.csv "agent,run,epoch,steps,reached,frustration_mean,regime"
+header_is maze/summary.csv "agent,epoch,mean,ci_low,ci_high,median,capped_fraction"
+header_is reaching/trials.csv "run,session,trial,distance_cm,reached_for,success,prediction,frustration,regime"
+header_is reaching/sessions.csv "run,session,stage,mean_frustration,failures_to_give_up,censored"
+header_is reaching/summary.csv "session,trial,global_trial,stage,frustration_mean,ci_low,ci_high,reach_rate"
+header_is reaching/probe.csv "stage,presentation,prediction_mean,ci_low,ci_high,samples"
+header_is infants/trials.csv "cohort,group,infant,sequence,trial,distance_cm,reached"
+header_is infants/infants.csv "cohort,group,infant,far_interest,frustration"
+header_is infants/summary.csv "group,label,walking,distance_cm,time,percent_reach,ci_low,ci_high,cohort_low,cohort_high"
+for f in rep/*/claims.csv; do header_is "${f#rep/}" "id,description,value,comparison,threshold,pass"; done
+# Every CSV parses: each row has as many cells as its header (quoted cells may hold commas).
+for f in rep/*/*.csv; do
+  if python3 - "$f" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+sys.exit(0 if len(rows) > 1 and all(len(r) == len(rows[0]) for r in rows) else 1)
+PY
+  then ok "parses: $f"; else bad "parses: $f"; fi
+done
+links=$(grep -oE '\]\([^)]+\)' rep/report.md | sed -E 's/^\]\((.*)\)$/\1/')
+[ -n "$links" ] && ok "report.md has links" || bad "report.md has links"
+missing=""
+for l in $links; do [ -e "rep/$l" ] || missing="$missing $l"; done
+[ -z "$missing" ] && ok "report.md links only to files that exist" || bad "report.md links only to files that exist" "$missing"
+grep -q '| M4 |' rep/report.md && grep -q '| R2 |' rep/report.md && grep -q 'I2\[walkers,3\]' rep/report.md \
+  && ok "report.md has the claims" || bad "report.md has the claims"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

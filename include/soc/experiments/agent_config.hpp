@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "soc/agents/agent.hpp"
+#include "soc/envs/body.hpp"
 #include "soc/io/config.hpp"
 
 namespace soc {
@@ -36,5 +37,8 @@ std::vector<NamedAgent> parse_agents(ConfigSection agents, const std::vector<std
                                      const std::vector<double>& default_outcomes);
 
 RegimeParams parse_regimes(ConfigSection regimes, const RegimeParams& defaults);
+
+/// A [body] table (cm, degrees; envs/body.hpp) with the given defaults.
+BodyParams parse_body(ConfigSection body, const BodyParams& defaults);
 
 }  // namespace soc

@@ -1,0 +1,387 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/core/stats.hpp"
+#include "soc/experiments/agent_config.hpp"
+#include "soc/experiments/infants.hpp"
+#include "soc/experiments/runner.hpp"
+#include "soc/io/csv.hpp"
+#include "soc/io/output_dir.hpp"
+#include "soc/io/plot.hpp"
+#include "soc/io/progress.hpp"
+
+namespace soc {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr std::string_view kExperiment = "infants";
+
+// An infant-sized body: a 12-month-old seated, leaning from the car seat.
+BodyParams infant_body() {
+  BodyParams b;
+  b.torso = 24.0;
+  b.upper_arm = 14.0;
+  b.forearm = 16.0;
+  b.lean_max = 55.0;
+  b.object_height = 18.0;
+  return b;
+}
+}  // namespace
+
+std::string_view to_string(Walking w) {
+  switch (w) {
+    case Walking::kNo: return "no";
+    case Walking::kWithHelp: return "with_help";
+    case Walking::kYes: return "yes";
+  }
+  return "?";
+}
+
+InfantsConfig parse_infants_config(Config& config) {
+  InfantsConfig c;
+  ConfigSection root = config.root();
+  c.run = read_run_settings(root.section("run"), 100);
+  ConfigSection p = root.section("protocol");
+  auto distances = [&](const char* key, const std::vector<std::int64_t>& fallback) {
+    std::vector<double> out;
+    for (std::int64_t d : p.integers(key, fallback, 1, 10000)) out.push_back(static_cast<double>(d));
+    if (out.empty()) p.fail(key, "needs at least one distance");
+    return out;
+  };
+  c.protocol.distances = distances("distances", {30, 37, 47, 60, 70});
+  c.protocol.close = distances("close", {30, 37});
+  c.protocol.sequences = static_cast<int>(p.integer("sequences", 3, 1, 1000));
+  c.probe = static_cast<double>(p.integer("probe", 60, 1, 10000));
+  if (std::find(c.protocol.distances.begin(), c.protocol.distances.end(), c.probe) == c.protocol.distances.end()) {
+    p.fail("probe", fmt::format("{} is not one of the distances", c.probe));
+  }
+  c.body = parse_body(root.section("body"), infant_body());
+
+  ConfigSection m = root.section("model");
+  c.infants = static_cast<int>(m.integer("infants_per_group", 8, 1, 100000));
+  c.near_interest = m.number("near_interest", 0.95, Range::closed(0.0, 1.0));
+  c.learner.k = m.number("k", 2.0, Range::above(0.0));
+  c.learner.timing = m.string("ef_timing", "before", {"before", "after"}) == "after" ? ErrorFactorTiming::kAfter
+                                                                                     : ErrorFactorTiming::kBefore;
+  c.frustration.leak = m.number("leak", 0.01, Range::at_least(0.0));
+  c.frustration.dt = m.number("dt", 1.0, Range::above(0.0));
+  c.frustration.scheme = parse_scheme(m.string("scheme", "exact", {"exact", "euler"}));
+  ConfigSection o = m.section("outcomes");
+  c.learner.outcome_failure = o.number("failure", 0.3);
+  c.learner.outcome_success = o.number("success", 0.0);
+  c.learner.outcome_no_reach = o.number("no_reach", 0.0);
+  ConfigSection v = m.section("variability");
+  c.frustration_log_sd = v.number("frustration_log_sd", 0.3, Range::at_least(0.0));
+  c.interest_sd = v.number("interest_sd", 0.05, Range::at_least(0.0));
+
+  ConfigSection groups = root.section("groups");
+  for (const std::string& name : groups.table_keys()) {
+    ConfigSection g = groups.section(name);
+    InfantGroup grp;
+    grp.name = name;
+    grp.label = g.string("label", name);
+    grp.age_months = static_cast<int>(g.integer("age_months", 12, 1, 120));
+    const std::string w = g.string("walking", "no", {"no", "with_help", "yes"});
+    grp.walking = w == "yes" ? Walking::kYes : w == "with_help" ? Walking::kWithHelp : Walking::kNo;
+    grp.far_interest = g.number("far_interest", 0.95, Range::closed(0.0, 1.0));
+    grp.frustration = g.number("frustration", 1.0, Range::at_least(0.0));
+    grp.order = static_cast<int>(g.integer("order", 0, -1000, 1000));
+    // The study's colours by default: 9 months red, non-walkers navy, with help light blue, walkers yellow.
+    const char* fallback = grp.walking == Walking::kYes        ? "#f4d03f"
+                           : grp.walking == Walking::kWithHelp ? "#5dade2"
+                           : grp.age_months < 12               ? "#c0392b"
+                                                               : "#1f3a93";
+    grp.colour = g.string("colour", fallback);
+    c.groups.push_back(grp);
+  }
+  std::stable_sort(c.groups.begin(), c.groups.end(),
+                   [](const InfantGroup& a, const InfantGroup& b) { return a.order < b.order; });
+  if (c.groups.empty()) throw ConfigError(groups.where("") + ": no groups: add at least one [groups.NAME] table");
+  config.check_unknown();
+  try {
+    validate(c.protocol);
+    Body{c.body};
+    Frustration{c.frustration};
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("{}: {}", config.file().string(), e.what()));
+  }
+  return c;
+}
+
+InfantSession simulate_infant(const InfantsConfig& c, std::size_t group, std::uint64_t cohort, int infant) {
+  const InfantGroup& g = c.groups[group];
+  Rng rng = make_stream(c.run.seed, kExperiment, fmt::format("{}#{}", g.name, infant), cohort);
+  InfantSession s;
+  // This infant's parameters around its group's.
+  s.frustration = g.frustration * std::exp(c.frustration_log_sd * rng.normal());
+  s.far_interest = std::clamp(g.far_interest + c.interest_sd * rng.normal(), 0.0, 1.0);
+  const Body body(c.body);
+  FrustrationParams fp = c.frustration;
+  fp.initial = s.frustration;
+  Frustration f(fp);
+  auto is_close = [&](double d) { return std::find(c.protocol.close.begin(), c.protocol.close.end(), d) != c.protocol.close.end(); };
+  // One prediction per distance for the whole session (all distances, close ones included).
+  std::vector<double> known = c.protocol.distances;
+  for (double d : c.protocol.close) {
+    if (std::find(known.begin(), known.end(), d) == known.end()) known.push_back(d);
+  }
+  std::vector<double> p(known.size());
+  std::vector<std::uint8_t> reachable(known.size());
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    p[i] = is_close(known[i]) ? c.near_interest : s.far_interest;
+    reachable[i] = body.solve_distance(known[i]).reached() ? 1 : 0;
+  }
+  s.distances = protocol_session(c.protocol, rng);
+  for (const auto& seq : s.distances) {
+    std::vector<std::uint8_t> row;
+    for (double d : seq) {
+      const auto i = static_cast<std::size_t>(std::find(known.begin(), known.end(), d) - known.begin());
+      row.push_back(reach_trial(p[i], f, reachable[i] != 0, c.learner, rng).reached_for ? 1 : 0);
+    }
+    s.reached.push_back(row);
+  }
+  return s;
+}
+
+Cohorts run_infants(const InfantsConfig& c, int threads, Progress* progress) {
+  const auto cohorts = static_cast<std::size_t>(c.run.runs);
+  Cohorts out(cohorts, std::vector<std::vector<InfantSession>>(
+                           c.groups.size(), std::vector<InfantSession>(static_cast<std::size_t>(c.infants))));
+  parallel_for(
+      cohorts, threads,
+      [&](std::size_t k) {
+        for (std::size_t g = 0; g < c.groups.size(); ++g) {
+          for (int i = 0; i < c.infants; ++i) out[k][g][static_cast<std::size_t>(i)] = simulate_infant(c, g, k, i);
+        }
+      },
+      progress);
+  return out;
+}
+
+double percent_reach(const InfantsConfig& c, const std::vector<InfantSession>& group, int time) {
+  int reached = 0;
+  int presented = 0;
+  for (const InfantSession& s : group) {
+    const auto& seq = s.distances[static_cast<std::size_t>(time - 1)];
+    for (std::size_t t = 0; t < seq.size(); ++t) {
+      if (seq[t] == c.probe) {
+        ++presented;
+        reached += s.reached[static_cast<std::size_t>(time - 1)][t];
+      }
+    }
+  }
+  return presented == 0 ? std::nan("") : 100.0 * reached / presented;
+}
+
+double mean_percent_reach(const InfantsConfig& c, const Cohorts& cohorts, std::size_t group, int time) {
+  double sum = 0.0;
+  for (const auto& cohort : cohorts) sum += percent_reach(c, cohort[group], time);
+  return sum / static_cast<double>(cohorts.size());
+}
+
+std::vector<Claim> infants_claims(const InfantsConfig& c, const Cohorts& cohorts) {
+  std::vector<Claim> claims;
+  const int times = c.protocol.sequences;
+  std::vector<std::size_t> walkers, others;
+  for (std::size_t g = 0; g < c.groups.size(); ++g) {
+    (c.groups[g].walking == Walking::kNo ? others : walkers).push_back(g);
+  }
+  auto pct = [&](std::size_t g, int t) { return mean_percent_reach(c, cohorts, g, t); };
+  bool any_12 = false;
+  for (std::size_t g = 0; g < c.groups.size(); ++g) {
+    if (c.groups[g].age_months != 12) continue;
+    any_12 = true;
+    claims.push_back({fmt::format("I1[{}]", c.groups[g].name),
+                      fmt::format("{} reach for the {:g} cm object at its first presentation in at least 75% of cases",
+                                  c.groups[g].label, c.probe),
+                      pct(g, 1), Comparison::kAtLeast, 75.0});
+  }
+  if (!any_12) claims.push_back(skipped_claim("I1", "12-month groups reach at first", "no 12-month group"));
+  if (times < 3) {
+    for (const char* id : {"I2", "I3"}) {
+      claims.push_back(skipped_claim(id, "the 2nd and 3rd presentations", "fewer than three sequences"));
+    }
+  } else if (walkers.empty() || others.empty()) {
+    for (const char* id : {"I2", "I3"}) {
+      claims.push_back(skipped_claim(id, "walkers against non-walkers", "no walker or no non-walking group"));
+    }
+  } else {
+    for (std::size_t w : walkers) {
+      for (int t : {2, 3}) {
+        double margin = INFINITY;
+        std::string against;
+        for (std::size_t o : others) {
+          const double d = pct(w, t) - pct(o, t);
+          if (d < margin) {
+            margin = d;
+            against = c.groups[o].label;
+          }
+        }
+        claims.push_back({fmt::format("I2[{},{}]", c.groups[w].name, t),
+                          fmt::format("{} reach at presentation {} at least 25 points more often than every "
+                                      "non-walking group (smallest margin: against {})",
+                                      c.groups[w].label, t, against),
+                          margin, Comparison::kAtLeast, 25.0});
+      }
+    }
+    for (std::size_t w : walkers) {
+      claims.push_back({fmt::format("I3[{}]", c.groups[w].name),
+                        fmt::format("{} reach at the 3rd presentation no more often than at the 2nd (change, points)",
+                                    c.groups[w].label),
+                        pct(w, 3) - pct(w, 2), Comparison::kAtMost, 0.0});
+    }
+  }
+  if (times < 2 || others.empty()) {
+    claims.push_back(skipped_claim("I4", "non-walkers reach less at the 2nd presentation", "no such groups or times"));
+  } else {
+    for (std::size_t o : others) {
+      claims.push_back({fmt::format("I4[{}]", c.groups[o].name),
+                        fmt::format("{} reach less at the 2nd presentation than at the 1st (change, points)",
+                                    c.groups[o].label),
+                        pct(o, 2) - pct(o, 1), Comparison::kAtMost, 0.0});
+    }
+  }
+  return claims;
+}
+
+void write_infants_tables(const fs::path& dir, const InfantsConfig& c, const Cohorts& cohorts) {
+  {
+    CsvWriter t(dir / "trials.csv", {"cohort", "group", "infant", "sequence", "trial", "distance_cm", "reached"});
+    for (std::size_t k = 0; k < cohorts.size(); ++k) {
+      for (std::size_t g = 0; g < c.groups.size(); ++g) {
+        for (std::size_t i = 0; i < cohorts[k][g].size(); ++i) {
+          const InfantSession& s = cohorts[k][g][i];
+          for (std::size_t q = 0; q < s.distances.size(); ++q) {
+            for (std::size_t tr = 0; tr < s.distances[q].size(); ++tr) {
+              t.row(k, c.groups[g].name, i + 1, q + 1, tr + 1, s.distances[q][tr], static_cast<int>(s.reached[q][tr]));
+            }
+          }
+        }
+      }
+    }
+    t.close();
+  }
+  {
+    CsvWriter t(dir / "infants.csv", {"cohort", "group", "infant", "far_interest", "frustration"});
+    for (std::size_t k = 0; k < cohorts.size(); ++k) {
+      for (std::size_t g = 0; g < c.groups.size(); ++g) {
+        for (std::size_t i = 0; i < cohorts[k][g].size(); ++i) {
+          t.row(k, c.groups[g].name, i + 1, cohorts[k][g][i].far_interest, cohorts[k][g][i].frustration);
+        }
+      }
+    }
+    t.close();
+  }
+  // Per group, distance and time: the mean over cohorts of the percentage reaching, its 95% bootstrap
+  // interval, and the 2.5-97.5% range of single cohorts (what one study of 8 infants per group would see).
+  CsvWriter s(dir / "summary.csv", {"group", "label", "walking", "distance_cm", "time", "percent_reach", "ci_low",
+                                    "ci_high", "cohort_low", "cohort_high"});
+  ProtocolParams shown = c.protocol;
+  std::vector<double> xs(cohorts.size());
+  for (std::size_t g = 0; g < c.groups.size(); ++g) {
+    for (double d : c.protocol.distances) {
+      InfantsConfig at = c;
+      at.probe = d;
+      for (int t = 1; t <= c.protocol.sequences; ++t) {
+        for (std::size_t k = 0; k < cohorts.size(); ++k) xs[k] = percent_reach(at, cohorts[k][g], t);
+        Rng rng = make_stream(c.run.seed, "infants/bootstrap", fmt::format("{}@{}", c.groups[g].name, d),
+                              static_cast<std::uint64_t>(t));
+        const Interval ci = bootstrap_mean_ci(xs, c.run.bootstrap, c.run.confidence, rng);
+        std::vector<double> sorted = xs;
+        std::sort(sorted.begin(), sorted.end());
+        const double tail = (1.0 - c.run.confidence) / 2.0;
+        s.row(c.groups[g].name, c.groups[g].label, to_string(c.groups[g].walking), d, t, mean(xs), ci.low, ci.high,
+              quantile_sorted(sorted, tail), quantile_sorted(sorted, 1.0 - tail));
+      }
+    }
+  }
+  s.close();
+}
+
+bool plot_infants(const fs::path& dir) {
+  std::ifstream in(dir / "manifest.json");
+  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc infants output?)", dir.string()));
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded()) throw ConfigError(fmt::format("{}/manifest.json: not valid JSON", dir.string()));
+  const int probe = m.at("config").at("protocol").at("probe").get<int>();
+  const int times = m.at("config").at("protocol").at("sequences").get<int>();
+  const CsvTable summary = read_csv(dir / "summary.csv");
+  const std::size_t cg = summary.column("group"), cl = summary.column("label"), cd = summary.column("distance_cm"),
+                    ct = summary.column("time"), cp = summary.column("percent_reach"),
+                    clo = summary.column("cohort_low"), chi = summary.column("cohort_high");
+  std::vector<std::string> groups, labels, colours;
+  for (const auto& row : summary.rows) {
+    if (std::find(groups.begin(), groups.end(), row[cg]) == groups.end()) {
+      groups.push_back(row[cg]);
+      labels.push_back(row[cl]);
+      const auto& g = m.at("config").at("groups");
+      colours.push_back(g.contains(row[cg]) ? g.at(row[cg]).value("colour", "#777777") : "#777777");
+    }
+  }
+  // Rows: time; columns: per group mean, low, high.
+  std::ofstream dat(dir / "fig2.dat", std::ios::binary | std::ios::trunc);
+  dat << "# time";
+  for (const auto& g : groups) dat << ' ' << g << "_mean " << g << "_low " << g << "_high";
+  dat << "   (percent reaching for the " << probe << " cm object; from summary.csv)\n";
+  for (int t = 1; t <= times; ++t) {
+    dat << t;
+    for (const auto& g : groups) {
+      for (const auto& row : summary.rows) {
+        if (row[cg] == g && std::stod(row[cd]) == probe && std::stoi(row[ct]) == t) {
+          dat << ' ' << row[cp] << ' ' << row[clo] << ' ' << row[chi];
+        }
+      }
+    }
+    dat << '\n';
+  }
+  dat.close();
+  const double n = static_cast<double>(groups.size());
+  const double width = 0.8 / n;
+  std::string body = fmt::format(
+      "set ylabel 'reaching for the {} cm object (% of infants)'\n"
+      "set xlabel 'presentation (time)'\n"
+      "set yrange [0:122]\n"
+      "set ytics 0, 20, 100\n"
+      "set xrange [0.5:{}.5]\n"
+      "set xtics 1\n"
+      "set key inside top right box opaque\n"
+      "set title 'bars: mean over simulated cohorts; whiskers: 95% range of a single cohort of 8 infants' font ',10'\n"
+      "set grid ytics lc rgb '#dddddd'\n"
+      "set style fill solid 0.85 border rgb '#333333'\n"
+      "set boxwidth {}\n",
+      probe, times, width);
+  std::string plots;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const double offset = (static_cast<double>(i) - (n - 1) / 2.0) * width;
+    const std::size_t col = 2 + 3 * i;
+    plots += fmt::format("'fig2.dat' using ($1+{0}):{1} with boxes lc rgb {2} title {3}, ", offset, col,
+                         gnuplot_quote(colours[i]), gnuplot_quote(labels[i]));
+    plots += fmt::format("'fig2.dat' using ($1+{0}):{1}:(0):(${2}-${1}) with vectors nohead lc rgb '#222222' notitle, ",
+                         offset, col + 1, col + 2);
+  }
+  plots.resize(plots.size() - 2);
+  body += "plot " + plots + "\n";
+  return run_gnuplot(dir, "fig2", svg_and_png("fig2", body, 980, 520));
+}
+
+ExperimentResult infants_experiment(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Config config = load_config(options, "configs/infants.toml");
+  const InfantsConfig c = parse_infants_config(config);
+  const int threads = resolve_threads(options.threads);
+  OutputDir out(options.out.empty() ? fs::path("results/infants") : options.out);
+  Progress progress("infant cohorts", static_cast<std::size_t>(c.run.runs), !options.quiet);
+  const Cohorts cohorts = run_infants(c, threads, &progress);
+  progress.finish();
+  write_infants_tables(out.staging(), c, cohorts);
+  return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, infants_claims(c, cohorts),
+                           options.command_line, plot_infants, {"fig2.svg"});
+}
+
+}  // namespace soc

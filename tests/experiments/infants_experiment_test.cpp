@@ -1,0 +1,94 @@
+#include "soc/experiments/infants.hpp"
+
+#include <gtest/gtest.h>
+
+#include "soc/core/error.hpp"
+
+namespace soc {
+namespace {
+
+InfantsConfig paper(std::int64_t runs) {
+  Config c = Config::from_file(find_data_file("configs/infants.toml"));
+  c.set("run.runs=" + std::to_string(runs));
+  return parse_infants_config(c);
+}
+
+TEST(InfantsExperiment, GroupsLoadInOrderWithTheirParameters) {
+  const InfantsConfig c = paper(1);
+  ASSERT_EQ(c.groups.size(), 4u);
+  EXPECT_EQ(c.groups[0].name, "nine_months");
+  EXPECT_EQ(c.groups[0].age_months, 9);
+  EXPECT_EQ(c.groups[1].name, "non_walkers");
+  EXPECT_EQ(c.groups[1].walking, Walking::kNo);
+  EXPECT_EQ(c.groups[2].name, "walkers_with_help");
+  EXPECT_EQ(c.groups[2].walking, Walking::kWithHelp);
+  EXPECT_EQ(c.groups[3].walking, Walking::kYes);
+  EXPECT_LT(c.groups[3].frustration, c.groups[1].frustration);  // walkers in elation, non-walkers frustrated
+  EXPECT_EQ(c.infants, 8);
+  // The infant body reaches 47 cm but not 60 cm.
+  const Body body(c.body);
+  EXPECT_GT(body.max_reach(), 47.0);
+  EXPECT_LT(body.max_reach(), 60.0);
+}
+
+TEST(InfantsExperiment, BadGroupParametersAreConfigurationErrors) {
+  for (const char* bad : {"groups.walkers.far_interest=1.5", "groups.walkers.frustration=-1",
+                          "groups.walkers.walking=\"sometimes\"", "groups.walkers.speed=3", "protocol.sequences=0",
+                          "protocol.probe=55", "body.upper_arm=0"}) {
+    Config c = Config::from_file(find_data_file("configs/infants.toml"));
+    c.set(bad);
+    try {
+      parse_infants_config(c);
+      ADD_FAILURE() << bad << ": no error";
+    } catch (const ConfigError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+}
+
+TEST(InfantsExperiment, AnInfantsSessionFollowsTheProtocol) {
+  const InfantsConfig c = paper(1);
+  const InfantSession s = simulate_infant(c, 3, 0, 0);
+  ASSERT_EQ(s.distances.size(), 3u);
+  for (std::size_t q = 0; q < 3; ++q) {
+    ASSERT_EQ(s.distances[q].size(), 9u);
+    ASSERT_EQ(s.reached[q].size(), 9u);
+  }
+  EXPECT_EQ(simulate_infant(c, 3, 0, 0).reached, s.reached);  // seeded
+  const InfantSession other = simulate_infant(c, 3, 0, 1);
+  EXPECT_NE(other.frustration, s.frustration);  // per-infant variability
+}
+
+TEST(InfantsExperiment, SameSeedSameCohortsWhateverTheThreadCount) {
+  const InfantsConfig c = paper(6);
+  const Cohorts one = run_infants(c, 1);
+  const Cohorts two = run_infants(c, 2);
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    for (std::size_t g = 0; g < one[k].size(); ++g) {
+      for (std::size_t i = 0; i < one[k][g].size(); ++i) ASSERT_EQ(one[k][g][i].reached, two[k][g][i].reached);
+    }
+  }
+}
+
+TEST(InfantsExperiment, PercentReachCountsTheProbesPresentations) {
+  InfantsConfig c = paper(1);
+  InfantSession a, b;
+  a.distances = b.distances = {{30, 37, 60, 47, 70, 30, 37, 30, 37}};
+  a.reached = {{1, 1, 1, 0, 0, 1, 1, 1, 1}};
+  b.reached = {{1, 1, 0, 1, 1, 1, 1, 1, 1}};
+  EXPECT_EQ(percent_reach(c, {a, b}, 1), 50.0);
+  EXPECT_EQ(percent_reach(c, {a, a, a, b}, 1), 75.0);
+}
+
+TEST(InfantsExperiment, ClaimsAtAReducedRunCount) {
+  const InfantsConfig c = paper(100);
+  const auto claims = infants_claims(c, run_infants(c, 2));
+  ASSERT_EQ(claims.size(), 3u + 4u + 2u + 2u);  // I1 x 3 groups, I2 x 2 walkers x 2 times, I3 x 2, I4 x 2
+  for (const Claim& claim : claims) {
+    EXPECT_TRUE(claim.pass()) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+  }
+}
+
+}  // namespace
+}  // namespace soc
