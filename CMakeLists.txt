@@ -30,6 +30,7 @@ add_library(soc_core STATIC
   src/agents/q_table.cpp
   src/agents/agent.cpp
   src/agents/reacher.cpp
+  src/agents/goal_selector.cpp
   src/envs/maze.cpp
   src/envs/body.cpp
   src/envs/infant_protocol.cpp
@@ -42,6 +43,7 @@ add_library(soc_core STATIC
   src/experiments/maze_experiment.cpp
   src/experiments/reaching_experiment.cpp
   src/experiments/infants_experiment.cpp
+  src/experiments/helplessness_experiment.cpp
   src/io/config.cpp
   src/io/csv.cpp
   src/io/output_dir.cpp

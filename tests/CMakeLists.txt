@@ -11,6 +11,7 @@ set(SOC_TEST_SOURCES
   core/prediction_test.cpp
   agents/q_table_test.cpp
   agents/agent_test.cpp
+  agents/goal_selector_test.cpp
   envs/maze_test.cpp
   envs/body_test.cpp
   envs/infant_protocol_test.cpp
@@ -19,6 +20,7 @@ set(SOC_TEST_SOURCES
   experiments/maze_experiment_test.cpp
   experiments/reaching_experiment_test.cpp
   experiments/infants_experiment_test.cpp
+  experiments/helplessness_experiment_test.cpp
 )
 add_executable(soc_tests ${SOC_TEST_SOURCES})
 target_link_libraries(soc_tests PRIVATE soc::core GTest::gtest_main)

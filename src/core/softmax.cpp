@@ -44,4 +44,14 @@ std::vector<double> softmax_probabilities(std::span<const double> values, double
   return out;
 }
 
+double softmax_entropy(std::span<const double> values, double tau) {
+  std::vector<double> p(values.size());
+  softmax_probabilities(values, tau, p);
+  double h = 0.0;
+  for (double x : p) {
+    if (x > 0.0) h -= x * std::log(x);
+  }
+  return h;
+}
+
 }  // namespace soc

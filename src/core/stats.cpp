@@ -46,4 +46,38 @@ Interval bootstrap_mean_ci(std::span<const double> xs, int resamples, double lev
   return {quantile_sorted(means, tail), quantile_sorted(means, 1.0 - tail)};
 }
 
+namespace {
+std::vector<double> average_ranks(std::span<const double> v) {
+  std::vector<std::size_t> idx(v.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> rank(v.size());
+  for (std::size_t i = 0; i < idx.size();) {
+    std::size_t j = i;
+    while (j + 1 < idx.size() && v[idx[j + 1]] == v[idx[i]]) ++j;
+    const double r = 0.5 * static_cast<double>(i + j) + 1.0;  // ranks i+1 .. j+1 share their mean
+    for (std::size_t k = i; k <= j; ++k) rank[idx[k]] = r;
+    i = j + 1;
+  }
+  return rank;
+}
+}  // namespace
+
+double spearman(std::span<const double> x, std::span<const double> y) {
+  if (x.size() != y.size()) throw std::invalid_argument("spearman: samples of different sizes");
+  if (x.size() < 2) return std::nan("");
+  const std::vector<double> rx = average_ranks(x);
+  const std::vector<double> ry = average_ranks(y);
+  const double mx = mean(rx);
+  const double my = mean(ry);
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
+  for (std::size_t i = 0; i < rx.size(); ++i) {
+    sxy += (rx[i] - mx) * (ry[i] - my);
+    sxx += (rx[i] - mx) * (rx[i] - mx);
+    syy += (ry[i] - my) * (ry[i] - my);
+  }
+  if (sxx == 0.0 || syy == 0.0) return std::nan("");
+  return sxy / std::sqrt(sxx * syy);
+}
+
 }  // namespace soc

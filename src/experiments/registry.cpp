@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
+#include "soc/experiments/helplessness.hpp"
 #include "soc/experiments/infants.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/reaching.hpp"
@@ -17,6 +18,8 @@ const std::vector<ExperimentDef>& experiments() {
        "configs/reaching.toml", reaching_experiment, plot_reaching},
       {"infants", "the infant reaching study of the paper's Fig. 2, simulated: 9-month-olds, non-walkers, walkers",
        "configs/infants.toml", infants_experiment, plot_infants},
+      {"helplessness", "beyond the paper: learned helplessness, goal lowering and response variation",
+       "configs/helplessness.toml", helplessness_experiment, plot_helplessness, false},
   };
   return all;
 }

@@ -18,7 +18,9 @@ int replicate(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   OutputDir out(options.out.empty() ? fs::path("results/replicate") : options.out);
   std::vector<ExperimentResult> results;
+  std::vector<bool> from_paper;
   for (const ExperimentDef& e : experiments()) {
+    from_paper.push_back(e.from_paper);
     RunOptions o = options;
     o.out = out.staging() / e.name;
     o.config.reset();
@@ -49,8 +51,12 @@ int replicate(const RunOptions& options) {
     md << fmt::format("| {} | {}/{} | {:.1f} s | [{}/]({}/) |\n", r.experiment, r.claims.size() - r.failed_claims(),
                       r.claims.size(), r.wall_seconds, r.experiment, r.experiment);
   }
-  for (const auto& r : results) {
-    md << fmt::format("\n## {}\n\n", r.experiment);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const ExperimentResult& r = results[i];
+    if (i == 0 || from_paper[i] != from_paper[i - 1]) {
+      md << (from_paper[i] ? "\n## The paper's experiments\n" : "\n## Beyond the paper\n");
+    }
+    md << fmt::format("\n### {}\n\n", r.experiment);
     for (const auto& fig : r.figures) {
       const std::string png = fs::path(fig).replace_extension(".png").string();
       md << fmt::format("![{0}]({1}/{2})\n\n", fig, r.experiment, png);

@@ -82,14 +82,18 @@ bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, cons
 }
 
 std::string svg_and_png(const std::string& name, const std::string& body, int width, int height) {
+  // The body is written out once per terminal (not `replot`, which would redraw only
+  // the last panel of a multiplot).
   return fmt::format(
       "# Drawn by soc; edit and run `gnuplot {0}.gp` in this folder to restyle.\n"
       "set terminal svg size {2},{3} dynamic enhanced font 'DejaVu Sans,12' background rgb 'white'\n"
       "set output '{0}.svg'\n"
       "{1}\n"
+      "unset output\n"
+      "reset\n"
       "set terminal pngcairo size {2},{3} enhanced font 'DejaVu Sans,10' background rgb 'white'\n"
       "set output '{0}.png'\n"
-      "replot\n"
+      "{1}\n"
       "unset output\n",
       name, body, width, height);
 }

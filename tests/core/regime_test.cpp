@@ -71,3 +71,34 @@ TEST(Regime, Names) {
 
 }  // namespace
 }  // namespace soc
+
+namespace soc {
+namespace {
+
+// The three shapes of the paper's Fig. 3 on one trace: frustration rises (frustrated),
+// stays high (helpless after the plateau's duration), then falls suddenly (elation).
+TEST(Regime, RisePlateauAndSuddenFall) {
+  RegimeClassifier c({.optimal_low = 0.5,
+                      .frustrated_above = 2.0,
+                      .helpless_above = 5.0,
+                      .helpless_after = 4,
+                      .elation_drop = 3.0,
+                      .elation_after = 5,
+                      .elation_max = 10});
+  std::vector<double> trace;
+  for (double f = 0.0; f <= 6.0; f += 1.0) trace.push_back(f);  // the rise: 0 .. 6
+  for (int i = 0; i < 5; ++i) trace.push_back(6.0);              // the plateau
+  trace.push_back(0.2);                                          // the sudden fall
+  trace.push_back(0.3);
+  trace.push_back(1.0);  // back at the optimal level
+  std::vector<Regime> got;
+  for (double f : trace) got.push_back(c.update(f));
+  const std::vector<Regime> want = {C, C, C, F, F, F, F,  // 0..6: above 2 from f = 3
+                                    F, F, H, H, H,        // 6 x 5: helpless from the 4th update above 5
+                                    E, E,                 // the fall from 6 to 0.2, then 0.3 < 0.5
+                                    C};
+  EXPECT_EQ(got, want);
+}
+
+}  // namespace
+}  // namespace soc

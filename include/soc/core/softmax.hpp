@@ -26,6 +26,10 @@ namespace soc {
 void softmax_probabilities(std::span<const double> values, double tau, std::span<double> out);
 std::vector<double> softmax_probabilities(std::span<const double> values, double tau);
 
+/// Shannon entropy (nats) of the softmax distribution: 0 for a certain choice,
+/// log(n) for a uniform one. Same preconditions as softmax_probabilities.
+double softmax_entropy(std::span<const double> values, double tau);
+
 /// Exponents below this give a weight of 0 in softmax_sample (see softmax_weights).
 inline constexpr double kNegligibleExponent = -38.0;
 

@@ -23,4 +23,8 @@ struct Interval {
 /// `resamples` resamples drawn with `rng`. One value gives a zero-width interval.
 Interval bootstrap_mean_ci(std::span<const double> xs, int resamples, double level, Rng& rng);
 
+/// Spearman's rank correlation of paired samples (ties get their average rank);
+/// NaN when fewer than two pairs or when either sample is constant.
+double spearman(std::span<const double> x, std::span<const double> y);
+
 }  // namespace soc

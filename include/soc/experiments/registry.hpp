@@ -19,6 +19,7 @@ struct ExperimentDef {
   std::string default_config;  ///< relative to the data folder, e.g. configs/maze.toml
   std::function<ExperimentResult(const RunOptions&)> run;
   std::function<bool(const std::filesystem::path&)> plot;
+  bool from_paper = true;  ///< false: an experiment beyond the paper (its own section of the report)
 };
 
 const std::vector<ExperimentDef>& experiments();

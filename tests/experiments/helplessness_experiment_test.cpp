@@ -1,0 +1,139 @@
+#include "soc/experiments/helplessness.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "soc/core/error.hpp"
+#include "soc/core/softmax.hpp"
+
+namespace soc {
+namespace {
+
+HelplessnessConfig paper(std::int64_t runs) {
+  Config c = Config::from_file(find_data_file("configs/helplessness.toml"));
+  c.set("run.runs=" + std::to_string(runs));
+  return parse_helplessness_config(c);
+}
+
+std::size_t agent(const HelplessnessConfig& c, const std::string& name) {
+  for (std::size_t i = 0; i < c.agents.size(); ++i) {
+    if (c.agents[i].name == name) return i;
+  }
+  ADD_FAILURE() << name;
+  return 0;
+}
+
+TEST(Helplessness, ResponsesHaveTheirOwnReach) {
+  const HelplessnessConfig c = paper(1);
+  ASSERT_EQ(c.responses.size(), 4u);
+  for (const Response& r : c.responses) {
+    const Body seated(r.body);
+    EXPECT_TRUE(seated.solve_distance(47.0).reached()) << r.name;
+    EXPECT_FALSE(seated.solve_distance(60.0).reached()) << r.name;
+    EXPECT_EQ(seated.solve_distance(53.0).reached(), r.name == "lean") << r.name;  // only leaning further reaches 53
+    BodyParams walking = r.body;
+    walking.step = c.walking_step;
+    EXPECT_TRUE(Body(walking).solve_distance(60.0).reached()) << r.name;
+  }
+}
+
+TEST(Helplessness, ResponseEntropyFollowsTheTemperature) {
+  const std::array<double, 4> v = {1.0, 0.9, 0.8, 0.7};
+  EXPECT_NEAR(softmax_entropy(v, 1e6), std::log(4.0), 1e-9);
+  EXPECT_LT(softmax_entropy(v, 0.01), 1e-3);
+  double last = 0.0;
+  for (double tau : {0.05, 0.1, 0.2, 0.5, 1.0, 2.0}) {
+    const double h = softmax_entropy(v, tau);
+    EXPECT_GT(h, last) << tau;
+    last = h;
+  }
+  // In runs: choices made at low frustration vary less than those made when frustrated.
+  const HelplessnessConfig c = paper(20);
+  const auto runs = run_helplessness(c, 2);
+  double low = 0.0, high = 0.0;
+  int n_low = 0, n_high = 0;
+  for (const auto& per_agent : runs) {
+    for (const HelplessRun& r : per_agent) {
+      for (const Attempt& a : r.attempts) {
+        if (!a.reached_for) {
+          EXPECT_TRUE(std::isnan(a.entropy));
+          continue;
+        }
+        if (a.frustration < 0.1) low += a.entropy, ++n_low;
+        if (a.frustration > 1.0) high += a.entropy, ++n_high;
+      }
+    }
+  }
+  ASSERT_GT(n_low, 100);
+  ASSERT_GT(n_high, 100);
+  EXPECT_LT(low / n_low, high / n_high);
+}
+
+TEST(Helplessness, AgentsFollowTheirGoalPolicies) {
+  const HelplessnessConfig c = paper(1);
+  const HelplessRun easy = run_helpless_once(c, agent(c, "easy"), 0);
+  const HelplessRun hard = run_helpless_once(c, agent(c, "always-hardest"), 0);
+  const HelplessRun low = run_helpless_once(c, agent(c, "goal-lowering"), 0);
+  for (const Attempt& a : easy.attempts) ASSERT_EQ(a.goal, 0);
+  for (const Attempt& a : hard.attempts) ASSERT_EQ(a.goal, 3);
+  EXPECT_EQ(low.attempts.front().goal, 3);
+  // The goal-lowering agent moves only when helpless; most runs get there before walking onset.
+  int lowered = 0;
+  for (std::uint64_t run = 0; run < 40; ++run) {
+    const HelplessRun r = run_helpless_once(c, agent(c, "goal-lowering"), run);
+    bool any = false;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(c.walking_after * c.attempts); ++i) {
+      any = any || r.attempts[i].goal < 3;
+      if (r.attempts[i].goal < 3) EXPECT_TRUE(i == 0 || r.attempts[i - 1].goal <= 3);
+    }
+    lowered += any ? 1 : 0;
+  }
+  EXPECT_GT(lowered, 20);
+  // Before walking onset nothing at 60 cm can succeed.
+  for (std::size_t i = 0; i < static_cast<std::size_t>(c.walking_after * c.attempts); ++i) {
+    ASSERT_FALSE(hard.attempts[i].success);
+  }
+}
+
+TEST(Helplessness, SameSeedSameRunsWhateverTheThreadCount) {
+  const HelplessnessConfig c = paper(5);
+  const auto one = run_helplessness(c, 1);
+  const auto two = run_helplessness(c, 2);
+  for (std::size_t a = 0; a < one.size(); ++a) {
+    for (std::size_t r = 0; r < one[a].size(); ++r) {
+      ASSERT_EQ(one[a][r].attempts.size(), two[a][r].attempts.size());
+      for (std::size_t i = 0; i < one[a][r].attempts.size(); ++i) {
+        ASSERT_EQ(one[a][r].attempts[i].frustration, two[a][r].attempts[i].frustration);
+        ASSERT_EQ(one[a][r].attempts[i].response, two[a][r].attempts[i].response);
+      }
+    }
+  }
+}
+
+TEST(Helplessness, ClaimsAtAReducedRunCount) {
+  const HelplessnessConfig c = paper(100);
+  const auto claims = helplessness_claims(c, run_helplessness(c, 2));
+  ASSERT_EQ(claims.size(), 4u);
+  for (const Claim& claim : claims) {
+    EXPECT_TRUE(claim.pass()) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+  }
+}
+
+TEST(Helplessness, ConfigErrorsNameTheKey) {
+  for (const char* bad : {"task.goals=[60, 30]", "agents.easy.goal=9", "agents.easy.policy=\"random\"",
+                          "responses.lean.cost=2", "model.temperature_floor=0", "selector.raise_after=0"}) {
+    Config c = Config::from_file(find_data_file("configs/helplessness.toml"));
+    c.set(bad);
+    try {
+      parse_helplessness_config(c);
+      ADD_FAILURE() << bad << ": no error";
+    } catch (const ConfigError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace soc
