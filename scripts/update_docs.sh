@@ -9,8 +9,8 @@ runs=${1:-1000}
 out=results/replicate-$runs
 ./build/soc replicate --runs "$runs" --out "$out" || echo "update_docs: some claims failed; see $out/report.md" >&2
 mkdir -p docs/figures
-for f in "$out"/*/fig*.png "$out"/*/fig*.svg; do cp "$f" docs/figures/; done
-sed -E -e 's#\]\((maze|reaching|infants)/(fig[0-9]+\.(png|svg))\)#](figures/\2)#g' \
+for f in "$out"/*/*.png "$out"/*/*.svg; do cp "$f" docs/figures/; done
+sed -E -e 's#\]\([a-z]+/([a-z0-9_]+\.(png|svg))\)#](figures/\1)#g' \
        -e 's#\[([a-z]+)/\]\(([a-z]+)/\)#`\1/`#g' \
        -e 's#\[`([a-z]+/manifest\.json)`\]\([a-z]+/manifest\.json\)#`\1`#g' \
        "$out/report.md" > docs/report.md

@@ -138,8 +138,16 @@ int main(int argc, char** argv) {
       if (manifest.is_discarded() || !manifest.contains("experiment")) {
         throw soc::ConfigError(fmt::format("{}/manifest.json: not a soc manifest", dir.string()));
       }
-      const soc::ExperimentDef& e = soc::find_experiment(manifest["experiment"].get<std::string>());
-      if (!e.plot(dir)) return 3;
+      const std::string name = manifest["experiment"].get<std::string>();
+      if (name == "replicate") {
+        bool ok = true;
+        for (const auto& part : manifest.value("experiments", nlohmann::json::array())) {
+          ok = soc::find_experiment(part.at("experiment").get<std::string>()).plot(dir / part.at("folder").get<std::string>()) && ok;
+        }
+        if (!ok) return 3;
+      } else if (!soc::find_experiment(name).plot(dir)) {
+        return 3;
+      }
       fmt::print("redrew the figures in {}\n", dir.string());
       return 0;
     }

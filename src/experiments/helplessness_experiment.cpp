@@ -460,7 +460,7 @@ bool plot_helplessness(const fs::path& dir) {
     }
     plots.resize(plots.size() - 2);
     body += "plot " + plots + "\n";
-    ok = run_gnuplot(dir, "successes", svg_and_png("successes", body)) && ok;
+    ok = run_gnuplot(dir, "helplessness_successes", svg_and_png("helplessness_successes", body)) && ok;
   }
   {
     // Fig. 3-style timeline: the share of attempts in each regime, one panel per agent.
@@ -482,7 +482,7 @@ bool plot_helplessness(const fs::path& dir) {
           i);
     }
     body += "unset multiplot\n";
-    ok = run_gnuplot(dir, "regimes", svg_and_png("regimes", body, 900, 200 + 170 * n)) && ok;
+    ok = run_gnuplot(dir, "helplessness_regimes", svg_and_png("helplessness_regimes", body, 900, 200 + 170 * n)) && ok;
   }
   {
     const CsvTable ent = read_csv(dir / "entropy.csv");
@@ -513,7 +513,7 @@ bool plot_helplessness(const fs::path& dir) {
     }
     plots.resize(plots.size() - 2);
     body += "plot " + plots + "\n";
-    ok = run_gnuplot(dir, "entropy", svg_and_png("entropy", body, 760, 520)) && ok;
+    ok = run_gnuplot(dir, "helplessness_entropy", svg_and_png("helplessness_entropy", body, 760, 520)) && ok;
   }
   return ok;
 }
@@ -530,7 +530,7 @@ ExperimentResult helplessness_experiment(const RunOptions& options) {
   write_helplessness_tables(out.staging(), c, runs);
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start,
                            helplessness_claims(c, runs), options.command_line, plot_helplessness,
-                           {"successes.svg", "regimes.svg", "entropy.svg"});
+                           {"helplessness_successes.svg", "helplessness_regimes.svg", "helplessness_entropy.svg"});
 }
 
 }  // namespace soc

@@ -4,6 +4,8 @@
 #include <ctime>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include <fmt/format.h>
 
 #include "soc/experiments/registry.hpp"
@@ -76,6 +78,26 @@ int replicate(const RunOptions& options) {
     }
   }
   md.close();
+  {
+    // The folder's own manifest: what ran, with which seed and runs, and every claim.
+    nlohmann::json m;
+    m["experiment"] = "replicate";
+    m["version"] = kVersion;
+    m["command"] = options.command_line;
+    m["runs"] = options.runs ? nlohmann::json(*options.runs) : nlohmann::json("each experiment's default");
+    m["seed"] = options.seed ? *options.seed : 0;
+    m["wall_time_s"] = wall;
+    nlohmann::json parts = nlohmann::json::array();
+    for (const auto& r : results) {
+      nlohmann::json claims = nlohmann::json::array();
+      for (const Claim& c : r.claims) claims.push_back({{"id", c.id}, {"verdict", c.verdict()}});
+      parts.push_back({{"experiment", r.experiment}, {"folder", r.experiment}, {"wall_time_s", r.wall_seconds},
+                       {"claims", claims}});
+    }
+    m["experiments"] = parts;
+    std::ofstream mf(out / "manifest.json", std::ios::binary | std::ios::trunc);
+    mf << m.dump(2) << '\n';
+  }
   out.commit();
 
   fmt::print("replicate: {} of {} claims pass; report: {}\n", total - failed, total,

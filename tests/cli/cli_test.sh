@@ -131,7 +131,9 @@ for f in maze/steps.csv maze/summary.csv maze/claims.csv maze/manifest.json maze
          reaching/trials.csv reaching/sessions.csv reaching/summary.csv reaching/probe.csv reaching/claims.csv \
          reaching/manifest.json reaching/fig6.svg reaching/fig6.png reaching/fig7.svg reaching/fig7.png \
          infants/trials.csv infants/infants.csv infants/summary.csv infants/claims.csv infants/manifest.json \
-         infants/fig2.svg infants/fig2.png report.md; do
+         infants/fig2.svg infants/fig2.png helplessness/epochs.csv helplessness/summary.csv helplessness/agents.csv \
+         helplessness/entropy.csv helplessness/claims.csv helplessness/manifest.json helplessness/helplessness_successes.svg \
+         helplessness/helplessness_regimes.png helplessness/helplessness_entropy.png report.md; do
   [ -s "rep/$f" ] && ok "rep/$f" || bad "rep/$f"
 done
 header_is() { [ "$(head -1 "rep/$1")" = "$2" ] && ok "header of $1" || bad "header of $1" "$(head -1 "rep/$1")"; }
@@ -144,6 +146,15 @@ header_is reaching/probe.csv "stage,presentation,prediction_mean,ci_low,ci_high,
 header_is infants/trials.csv "cohort,group,infant,sequence,trial,distance_cm,reached"
 header_is infants/infants.csv "cohort,group,infant,far_interest,frustration"
 header_is infants/summary.csv "group,label,walking,distance_cm,time,percent_reach,ci_low,ci_high,cohort_low,cohort_high"
+header_is helplessness/epochs.csv "agent,run,epoch,goal_cm,successes,reaches,mean_frustration,control,frustrated,helpless,elation"
+header_is helplessness/summary.csv "agent,epoch,successes_mean,ci_low,ci_high,goal_cm_mean,control,frustrated,helpless,elation"
+header_is helplessness/agents.csv "agent,measure,mean,ci_low,ci_high"
+header_is helplessness/entropy.csv "agent,frustration_low,frustration_high,entropy_mean,attempts"
+rm rep/maze/fig5.png
+expect "plot redraws a replicate folder" 0 "redrew" -- plot rep
+[ -s rep/maze/fig5.png ] && ok "plot rep: fig5 back" || bad "plot rep: fig5 back"
+expect "replicate replaces its own earlier output" 0 "claims pass" -- replicate --runs 10 --quiet --out rep
+grep -q '^## Beyond the paper' rep/report.md && ok "report.md: beyond the paper" || bad "report.md: beyond the paper"
 for f in rep/*/claims.csv; do header_is "${f#rep/}" "id,description,value,comparison,threshold,pass"; done
 # Every CSV parses: each row has as many cells as its header (quoted cells may hold commas).
 for f in rep/*/*.csv; do
