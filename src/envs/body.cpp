@@ -78,7 +78,11 @@ ReachSolution Body::arm_at(double th, Point t) const {
   const double q2 = std::numbers::pi - std::acos(clamp1((l1 * l1 + l2 * l2 - r * r) / (2 * l1 * l2)));
   const double a1 = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
   s.elbow = q2 / kDeg;
-  s.shoulder = a1 / kDeg + s.lean;
+  // The shoulder angle is defined up to whole turns: take the representative in
+  // [shoulder_min, shoulder_min + 360), which is within the limits if any is.
+  const double raw = a1 / kDeg + s.lean;
+  const double turns = std::floor((raw - params_.shoulder_min + kTol) / 360.0);
+  s.shoulder = raw - 360.0 * turns;
   const bool elbow_ok = s.elbow >= params_.elbow_min - kTol && s.elbow <= params_.elbow_max + kTol;
   const bool shoulder_ok = s.shoulder >= params_.shoulder_min - kTol && s.shoulder <= params_.shoulder_max + kTol;
   s.outcome = elbow_ok && shoulder_ok ? ReachOutcome::kReached : ReachOutcome::kJointLimit;
@@ -110,24 +114,49 @@ ReachSolution Body::solve(Point t) const {
   };
   const double w_far = half_width(r_hi);
   const double w_near = r_lo <= 0.0 ? 0.0 : std::max(0.0, half_width(r_lo));
-  std::vector<double> candidates;  // interval ends within the lean limits, most upright first
+  // The leans (within the limits, and with the angle's 2 pi periodicity) at which the
+  // shoulder-target distance is within the arm's span.
+  struct Span {
+    double from;
+    double to;
+  };
+  std::vector<Span> spans;
   if (w_far >= 0.0) {
-    for (const auto& [a, b] : {std::pair{alpha - w_far, alpha - w_near}, std::pair{alpha + w_near, alpha + w_far}}) {
-      const double from = std::max(a, lo);
-      const double to = std::min(b, hi);
-      if (from <= to) {
-        candidates.push_back(from);
-        candidates.push_back(to);
+    for (const double shift : {-2.0 * std::numbers::pi, 0.0, 2.0 * std::numbers::pi}) {
+      for (const auto& [a, b] :
+           {std::pair{alpha - w_far, alpha - w_near}, std::pair{alpha + w_near, alpha + w_far}}) {
+        const double from = std::max(a + shift, lo);
+        const double to = std::min(b + shift, hi);
+        if (from <= to) spans.push_back({from, to});
       }
     }
   }
-  std::sort(candidates.begin(), candidates.end());
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.from < b.from; });
+  // Within a span the arm reaches the target; the shoulder limit may exclude part of it.
+  // The shoulder angle moves continuously with the lean: scan each span, most upright
+  // first, and refine the first feasible lean by bisection.
   ReachSolution last;
-  for (double th : candidates) {
-    last = arm_at(th, t);
+  constexpr int kScan = 64;
+  for (const Span& sp : spans) {
+    last = arm_at(sp.from, t);
     if (last.reached()) return last;
+    double before = sp.from;
+    for (int i = 1; i <= kScan; ++i) {
+      const double th = sp.from + (sp.to - sp.from) * i / kScan;
+      last = arm_at(th, t);
+      if (!last.reached()) {
+        before = th;
+        continue;
+      }
+      double feasible = th;
+      for (int k = 0; k < 60 && feasible - before > 1e-13; ++k) {
+        const double mid = 0.5 * (before + feasible);
+        (arm_at(mid, t).reached() ? feasible : before) = mid;
+      }
+      return arm_at(feasible, t);
+    }
   }
-  if (!candidates.empty()) {
+  if (!spans.empty()) {
     last.outcome = ReachOutcome::kJointLimit;
     return last;
   }

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "soc/core/error.hpp"
 
 namespace soc {
@@ -11,12 +13,21 @@ BodyParams parse_body(ConfigSection b, const BodyParams& d) {
   p.torso = b.number("torso", d.torso, Range::above(0.0));
   p.upper_arm = b.number("upper_arm", d.upper_arm, Range::above(0.0));
   p.forearm = b.number("forearm", d.forearm, Range::above(0.0));
-  p.lean_min = b.number("lean_min", d.lean_min, Range::closed(-90.0, 90.0));
-  p.lean_max = b.number("lean_max", d.lean_max, Range::closed(p.lean_min, 90.0));
-  p.shoulder_min = b.number("shoulder_min", d.shoulder_min, Range::closed(-180.0, 180.0));
-  p.shoulder_max = b.number("shoulder_max", d.shoulder_max, Range::closed(p.shoulder_min, 180.0));
-  p.elbow_min = b.number("elbow_min", d.elbow_min, Range::closed(0.0, 180.0));
-  p.elbow_max = b.number("elbow_max", d.elbow_max, Range::closed(p.elbow_min, 180.0));
+  // Each limit pair: both in range, then the lower one not above the upper one (the error names both).
+  auto limits = [&](const char* lo_key, double lo_default, const char* hi_key, double hi_default, Range range,
+                    double& lo, double& hi) {
+    lo = b.number(lo_key, lo_default, range);
+    hi = b.number(hi_key, hi_default, range);
+    if (lo > hi) {
+      b.fail(b.has(lo_key) ? lo_key : hi_key,
+             fmt::format("the lower limit {} = {} is above the upper limit {} = {}", b.name(lo_key), lo,
+                         b.name(hi_key), hi));
+    }
+  };
+  limits("lean_min", d.lean_min, "lean_max", d.lean_max, Range::closed(-90.0, 90.0), p.lean_min, p.lean_max);
+  limits("shoulder_min", d.shoulder_min, "shoulder_max", d.shoulder_max, Range::closed(-180.0, 180.0),
+         p.shoulder_min, p.shoulder_max);
+  limits("elbow_min", d.elbow_min, "elbow_max", d.elbow_max, Range::closed(0.0, 180.0), p.elbow_min, p.elbow_max);
   p.object_height = b.number("object_height", d.object_height);
   p.step = b.number("step", d.step, Range::at_least(0.0));
   return p;

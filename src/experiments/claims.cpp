@@ -8,7 +8,15 @@
 
 namespace soc {
 
-std::string_view to_string(Comparison c) { return c == Comparison::kAtMost ? "<=" : ">="; }
+std::string_view to_string(Comparison c) {
+  switch (c) {
+    case Comparison::kAtMost: return "<=";
+    case Comparison::kAtLeast: return ">=";
+    case Comparison::kBelow: return "<";
+    case Comparison::kAbove: return ">";
+  }
+  return "?";
+}
 
 std::string_view Claim::verdict() const {
   if (!skipped.empty()) return "SKIP";
@@ -27,7 +35,13 @@ Claim skipped_claim(std::string id, std::string description, std::string reason)
 
 bool Claim::pass() const {
   if (!skipped.empty() || std::isnan(value)) return false;
-  return comparison == Comparison::kAtMost ? value <= threshold : value >= threshold;
+  switch (comparison) {
+    case Comparison::kAtMost: return value <= threshold;
+    case Comparison::kAtLeast: return value >= threshold;
+    case Comparison::kBelow: return value < threshold;
+    case Comparison::kAbove: return value > threshold;
+  }
+  return false;
 }
 
 void write_claims(const std::filesystem::path& file, const std::vector<Claim>& claims) {

@@ -244,12 +244,12 @@ std::vector<Claim> helplessness_claims(const HelplessnessConfig& c, const std::v
     const auto& H = runs[*hard];
     const std::string& ln = c.agents[*low].name;
     const std::string& hn = c.agents[*hard].name;
-    claims.push_back({"H1", fmt::format("{}: fraction of attempts in helpless no higher than {}'s", ln, hn),
+    claims.push_back({"H1", fmt::format("{}: a smaller fraction of attempts in helpless than {}", ln, hn),
                       mean_over_runs(L, [](const HelplessRun& r) { return fraction_in(r, Regime::kHelpless); }),
-                      Comparison::kAtMost,
+                      Comparison::kBelow,
                       mean_over_runs(H, [](const HelplessRun& r) { return fraction_in(r, Regime::kHelpless); })});
-    claims.push_back({"H2", fmt::format("{}: successes over the run at least {}'s", ln, hn),
-                      mean_over_runs(L, total_successes), Comparison::kAtLeast, mean_over_runs(H, total_successes)});
+    claims.push_back({"H2", fmt::format("{}: more successes over the run than {}", ln, hn),
+                      mean_over_runs(L, total_successes), Comparison::kAbove, mean_over_runs(H, total_successes)});
     auto to_hardest = [&](const HelplessRun& r) { return epochs_to_hardest(c, r); };
     std::size_t never_l = 0, never_h = 0;
     for (const auto& r : L) never_l += r.first_success_epoch == 0 ? 1 : 0;
@@ -279,7 +279,7 @@ std::vector<Claim> helplessness_claims(const HelplessnessConfig& c, const std::v
                       fmt::format("response entropy rises with frustration: mean Spearman correlation of (f, entropy) "
                                   "over {} runs of all agents",
                                   n),
-                      sum / static_cast<double>(n), Comparison::kAtLeast, 0.0});
+                      sum / static_cast<double>(n), Comparison::kAbove, 0.0});
   }
   return claims;
 }

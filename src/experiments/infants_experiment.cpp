@@ -61,7 +61,33 @@ InfantsConfig parse_infants_config(Config& config) {
   if (std::find(c.protocol.distances.begin(), c.protocol.distances.end(), c.probe) == c.protocol.distances.end()) {
     p.fail("probe", fmt::format("{} is not one of the distances", c.probe));
   }
+  auto no_duplicates = [&](const char* key, const std::vector<double>& v) {
+    std::vector<double> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) p.fail(key, "lists a distance twice");
+  };
+  no_duplicates("distances", c.protocol.distances);
+  no_duplicates("close", c.protocol.close);
+  if (std::find(c.protocol.close.begin(), c.protocol.close.end(), c.probe) != c.protocol.close.end()) {
+    p.fail("probe", fmt::format("{:g} cm is also a close distance; the probe must be presented once per sequence",
+                                c.probe));
+  }
   c.body = parse_body(root.section("body"), infant_body());
+  {
+    const Body body(c.body);
+    if (body.solve_distance(c.probe).reached()) {
+      p.fail("probe", fmt::format("the {:g} cm object is within the infant body's reach ({:.1f} cm); the probe must "
+                                  "be out of reach",
+                                  c.probe, body.max_reach()));
+    }
+    for (double d : c.protocol.close) {
+      if (!body.solve_distance(d).reached()) {
+        p.fail("close", fmt::format("{:g} cm is out of the infant body's reach ({:.1f} cm); the close trials keep the "
+                                    "infant motivated and must be reachable",
+                                    d, body.max_reach()));
+      }
+    }
+  }
 
   ConfigSection m = root.section("model");
   c.infants = static_cast<int>(m.integer("infants_per_group", 8, 1, 100000));
@@ -106,7 +132,6 @@ InfantsConfig parse_infants_config(Config& config) {
   config.check_unknown();
   try {
     validate(c.protocol);
-    Body{c.body};
     Frustration{c.frustration};
   } catch (const std::invalid_argument& e) {
     throw ConfigError(fmt::format("{}: {}", config.file().string(), e.what()));
@@ -244,7 +269,7 @@ std::vector<Claim> infants_claims(const InfantsConfig& c, const Cohorts& cohorts
       claims.push_back({fmt::format("I4[{}]", c.groups[o].name),
                         fmt::format("{} reach less at the 2nd presentation than at the 1st (change, points)",
                                     c.groups[o].label),
-                        pct(o, 2) - pct(o, 1), Comparison::kAtMost, 0.0});
+                        pct(o, 2) - pct(o, 1), Comparison::kBelow, 0.0});
     }
   }
   return claims;

@@ -45,6 +45,11 @@ ReachingConfig parse_reaching_config(Config& config) {
   if (std::find(c.distances.begin(), c.distances.end(), c.probe) == c.distances.end()) {
     s.fail("probe", fmt::format("{} is not one of the distances", c.probe));
   }
+  {
+    std::vector<double> sorted = c.distances;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) s.fail("distances", "lists a distance twice");
+  }
   c.onset_step = s.number("onset_step", 0.0, Range::at_least(0.0));
 
   ConfigSection p = root.section("prediction");
@@ -58,7 +63,7 @@ ReachingConfig parse_reaching_config(Config& config) {
   c.frustration.dt = f.number("dt", 1.0, Range::above(0.0));
   c.frustration.scheme = parse_scheme(f.string("scheme", "exact", {"exact", "euler"}));
   c.frustration.initial = f.number("initial", 1.0);
-  c.onset_level = f.number("onset_level", 0.1);
+  c.onset_level = f.number("onset_level", 0.1, Range::at_least(0.0));
   ConfigSection o = f.section("outcomes");
   c.learner.outcome_failure = o.number("failure", 0.3);
   c.learner.outcome_success = o.number("success", 0.0);
@@ -72,11 +77,16 @@ ReachingConfig parse_reaching_config(Config& config) {
                                                    .elation_max = 1000});
   config.check_unknown();
   try {
-    Body{c.body};
     Frustration{c.frustration};
     RegimeClassifier{c.regimes};
   } catch (const std::invalid_argument& e) {
     throw ConfigError(fmt::format("{}: {}", config.file().string(), e.what()));
+  }
+  // R1 and R2 measure learning that an object is out of reach: the probe must be.
+  if (Body(c.body).solve_distance(c.probe).reached()) {
+    s.fail("probe", fmt::format("the {:g} cm object is within the seated body's reach ({:.1f} cm); the probe must be "
+                                "out of reach",
+                                c.probe, Body(c.body).max_reach()));
   }
   return c;
 }
@@ -218,8 +228,8 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
     claims.push_back(skipped_claim("R3a", "frustration rises before onset", "there is only one session before onset"));
   } else {
     claims.push_back({"R3a",
-                      fmt::format("frustration rises before onset: session {}'s mean is at least session 1's", last_pre),
-                      last_mean, Comparison::kAtLeast, first_mean});
+                      fmt::format("frustration rises before onset: session {}'s mean is above session 1's", last_pre),
+                      last_mean, Comparison::kAbove, first_mean});
   }
   if (c.onset <= c.sessions) {
     claims.push_back({"R3b",

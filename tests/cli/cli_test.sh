@@ -73,7 +73,15 @@ printf 'S.G\n' > small.txt
 expect "layouts of different sizes name maze.layouts" 2 "maze.layouts: .*small.txt is 1x3" \
   -- maze --runs 2 --out out1 --set "maze.layouts=[\"$src/data/mazes/m1.txt\", \"small.txt\"]"
 expect "bad body is a configuration error" 2 "body.torso = -1 is out of range: must be > 0" -- reaching --runs 2 --out out1 --set body.torso=-1
-expect "body limits in order" 2 "body.lean_max = 45 is out of range: must be in \[50, 90\]" -- reaching --runs 2 --out out1 --set body.lean_min=50
+expect "body limits in order" 2 "--set: body.lean_min: the lower limit body.lean_min = 50 is above the upper limit body.lean_max = 45" -- reaching --runs 2 --out out1 --set body.lean_min=50
+expect "a reachable probe is refused" 2 "sessions.probe: the 47 cm object is within the seated body's reach" \
+  -- reaching --runs 2 --out out1 --set sessions.probe=47
+expect "the infants' probe must not be a close distance" 2 "protocol.probe: 37 cm is also a close distance" \
+  -- infants --runs 2 --out out1 --set protocol.probe=37
+expect "close distances must be reachable" 2 "protocol.close: 60 cm is out of the infant body's reach" \
+  -- infants --runs 2 --out out1 --set protocol.close=[30,60] --set protocol.probe=70
+expect "duplicate distances" 2 "sessions.distances: lists a distance twice" \
+  -- reaching --runs 2 --out out1 --set sessions.distances=[30,30,60]
 mkdir -p .out9.tmp-999999999 && touch .out9.tmp-999999999/half.csv
 expect "a run beside a dead run's staging folder" 0 "wrote" -- maze --runs 2 --quiet --out out9
 [ -e .out9.tmp-999999999 ] && bad "stale staging folder removed" || ok "stale staging folder removed"

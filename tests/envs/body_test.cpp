@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "soc/core/random.hpp"
+
 namespace soc {
 namespace {
 
@@ -92,10 +94,11 @@ TEST(Body, ReportsWhyATargetIsOutOfReach) {
   const Body body;
   EXPECT_EQ(body.solve({200.0, 20.0}).outcome, ReachOutcome::kTooFar);
   EXPECT_EQ(body.solve({0.0, -80.0}).outcome, ReachOutcome::kTooFar);
-  // Just in front of the hip, low: the arm would have to bend past the shoulder's range.
-  const ReachSolution close = body.solve({5.0, 20.0});
-  EXPECT_FALSE(close.reached());
-  EXPECT_EQ(close.outcome, ReachOutcome::kJointLimit);
+  // A tight shoulder range that excludes every posture reaching the target: a joint limit.
+  BodyParams tight;
+  tight.shoulder_min = 100.0;
+  tight.shoulder_max = 110.0;
+  EXPECT_EQ(Body(tight).solve({40.0, 20.0}).outcome, ReachOutcome::kJointLimit);
   // With a stiff elbow (at most 10 degrees of flexion) a target near the shoulder is too close.
   BodyParams stiff;
   stiff.elbow_max = 10.0;
@@ -117,9 +120,67 @@ TEST(Body, RejectsBadDimensionsAndLimits) {
   EXPECT_THROW(Body(bad([](BodyParams& p) { p.step = -5.0; })), std::invalid_argument);
   try {
     Body(bad([](BodyParams& p) { p.upper_arm = -2.0; }));
+    ADD_FAILURE() << "no error for a negative upper arm";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("upper_arm"), std::string::npos);
   }
+}
+
+// Completeness: wherever a coarse brute-force search over the lean finds a posture that
+// reaches the target with a margin of 1 degree on every limit, solve() must find one too.
+TEST(Body, FindsEveryPostureABruteForceSearchFinds) {
+  Rng rng(2024);
+  auto in = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  int checked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    BodyParams p;
+    p.torso = in(10, 40);
+    p.upper_arm = in(8, 25);
+    p.forearm = in(8, 25);
+    p.lean_min = in(-30, 20);
+    p.lean_max = in(p.lean_min, 80);
+    p.shoulder_min = in(-180, 60);
+    p.shoulder_max = in(p.shoulder_min, 180);
+    p.elbow_min = in(0, 30);
+    p.elbow_max = in(p.elbow_min, 170);
+    p.step = rng.uniform() < 0.3 ? in(0, 40) : 0.0;
+    const Body body(p);
+    const Point target{in(-20, 90), in(-40, 70)};
+    bool brute = false;
+    for (int i = 0; i <= 400 && !brute; ++i) {
+      const double lean = p.lean_min + (p.lean_max - p.lean_min) * i / 400.0;
+      // The elbow-below arm for this lean, as solve() would build it.
+      const double th = lean * std::numbers::pi / 180.0;
+      const double dx = target.x - p.step - p.torso * std::sin(th);
+      const double dy = target.y - p.torso * std::cos(th);
+      const double r = std::hypot(dx, dy);
+      const double c = (p.upper_arm * p.upper_arm + p.forearm * p.forearm - r * r) / (2 * p.upper_arm * p.forearm);
+      if (c < -1.0 || c > 1.0 || r < 1e-9) continue;
+      const double q2 = std::numbers::pi - std::acos(c);
+      const double a1 = std::atan2(dy, dx) - std::atan2(p.forearm * std::sin(q2), p.upper_arm + p.forearm * std::cos(q2));
+      const double elbow = q2 * 180.0 / std::numbers::pi;
+      double shoulder = a1 * 180.0 / std::numbers::pi + lean;
+      shoulder -= 360.0 * std::floor((shoulder - p.shoulder_min) / 360.0);
+      brute = elbow >= p.elbow_min + 1 && elbow <= p.elbow_max - 1 && shoulder >= p.shoulder_min + 1 &&
+              shoulder <= p.shoulder_max - 1;
+    }
+    const ReachSolution s = body.solve(target);
+    if (brute) {
+      ++checked;
+      ASSERT_TRUE(s.reached()) << "trial " << trial << ": target (" << target.x << ", " << target.y
+                               << ") is reachable but solve() says " << to_string(s.outcome);
+    }
+    if (s.reached()) {
+      const Point h = body.hand(s.lean, s.shoulder, s.elbow);
+      ASSERT_NEAR(h.x, target.x, 1e-9) << trial;
+      ASSERT_NEAR(h.y, target.y, 1e-9) << trial;
+      ASSERT_GE(s.shoulder, p.shoulder_min - 1e-9) << trial;
+      ASSERT_LE(s.shoulder, p.shoulder_max + 1e-9) << trial;
+      ASSERT_GE(s.lean, p.lean_min - 1e-9) << trial;
+      ASSERT_LE(s.lean, p.lean_max + 1e-9) << trial;
+    }
+  }
+  EXPECT_GT(checked, 300);
 }
 
 }  // namespace

@@ -99,7 +99,8 @@ TEST(ReachingExperiment, ClaimsAtAReducedRunCount) {
 }
 
 TEST(ReachingExperiment, BadBodyIsAConfigurationError) {
-  for (const char* bad : {"body.torso=-1", "body.lean_min=50", "body.elbow_max=190", "sessions.probe=55"}) {
+  for (const char* bad : {"body.torso=-1", "body.lean_min=50", "body.elbow_max=190", "sessions.probe=55",
+                          "sessions.probe=47", "sessions.distances=[30, 60, 30]", "frustration.onset_level=-5"}) {
     Config c = Config::from_file(find_data_file("configs/reaching.toml"));
     c.set(bad);
     try {
@@ -107,9 +108,7 @@ TEST(ReachingExperiment, BadBodyIsAConfigurationError) {
       ADD_FAILURE() << bad << ": no error";
     } catch (const ConfigError& e) {
       const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      const std::string what = e.what();
-      EXPECT_TRUE(what.find(key) != std::string::npos || what.find("lean_max") != std::string::npos)
-          << bad << ": " << what;
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << bad << ": " << e.what();
     }
   }
 }

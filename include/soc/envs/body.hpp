@@ -31,9 +31,12 @@
 // of reach. A walking body (step > 0) moves the hip forward by `step`.
 //
 // solve() prefers the most upright posture: the smallest lean for which the arm
-// reaches the target within its limits. Leans for which the shoulder-target
-// distance is within the arm's range form at most two intervals, found in
-// closed form; the shoulder limit is checked at their ends, most upright first.
+// reaches the target within its limits. The leans for which the shoulder-target
+// distance is within the arm's span form at most two intervals (per turn of the
+// angle), found in closed form; within them the shoulder limit can exclude a part,
+// so each interval is scanned from its upright end and the first feasible lean is
+// refined by bisection to 1e-13 rad. The arm is the elbow-below configuration
+// (flexion raises the forearm), the human one for reaching forward.
 #include <string_view>
 
 namespace soc {

@@ -10,7 +10,8 @@
 
 namespace soc {
 
-enum class Comparison { kAtMost, kAtLeast };
+/// How the measured value must compare with the threshold: <=, >=, < or >.
+enum class Comparison { kAtMost, kAtLeast, kBelow, kAbove };
 
 struct Claim {
   std::string id;
