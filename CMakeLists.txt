@@ -31,6 +31,7 @@ add_library(soc_core STATIC
   src/agents/agent.cpp
   src/agents/reacher.cpp
   src/agents/goal_selector.cpp
+  src/agents/comparison.cpp
   src/envs/maze.cpp
   src/envs/body.cpp
   src/envs/infant_protocol.cpp
@@ -44,6 +45,7 @@ add_library(soc_core STATIC
   src/experiments/reaching_experiment.cpp
   src/experiments/infants_experiment.cpp
   src/experiments/helplessness_experiment.cpp
+  src/experiments/compare_experiment.cpp
   src/io/config.cpp
   src/io/csv.cpp
   src/io/output_dir.cpp

@@ -13,6 +13,7 @@
 #include "soc/core/frustration.hpp"
 #include "soc/core/random.hpp"
 #include "soc/core/softmax.hpp"
+#include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/runner.hpp"
 #include "soc/io/config.hpp"
@@ -121,6 +122,27 @@ void BM_TightLoopBaseline(benchmark::State& state) {
   state.SetItemsProcessed(steps);
 }
 BENCHMARK(BM_TightLoopBaseline)->Unit(benchmark::kMillisecond);
+
+// Each agent of soc compare, one whole run on the paper's blocking maze. Dyna-Q+'s
+// planning (10 simulated backups per real step) is the costliest part of the comparison.
+void BM_CompareAgentRun(benchmark::State& state) {
+  soc::Config config = soc::Config::from_file(soc::find_data_file("configs/compare.toml"));
+  config.set("run.runs=1");
+  const soc::CompareConfig c = soc::parse_compare_config(config);
+  const soc::CompareMaze& maze = c.mazes.front();
+  const soc::NamedAgent& agent = c.agents[static_cast<std::size_t>(state.range(0))];
+  std::int64_t steps = 0;
+  std::uint64_t run = 0;
+  for (auto _ : state) {
+    const soc::MazeRun r = soc::run_maze_once(maze.schedule, maze.cap, c.rewards, maze.epochs, agent,
+                                              soc::make_stream(0, "bench", agent.name, run++));
+    steps += steps_taken(r, maze.cap);
+    benchmark::DoNotOptimize(r.steps.data());
+  }
+  state.SetItemsProcessed(steps);
+  state.SetLabel(agent.name);
+}
+BENCHMARK(BM_CompareAgentRun)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
 void BM_SoftmaxSample4(benchmark::State& state) {
   soc::Rng rng(1);

@@ -12,6 +12,7 @@ set(SOC_TEST_SOURCES
   agents/q_table_test.cpp
   agents/agent_test.cpp
   agents/goal_selector_test.cpp
+  agents/comparison_test.cpp
   envs/maze_test.cpp
   envs/body_test.cpp
   envs/infant_protocol_test.cpp
@@ -21,6 +22,7 @@ set(SOC_TEST_SOURCES
   experiments/reaching_experiment_test.cpp
   experiments/infants_experiment_test.cpp
   experiments/helplessness_experiment_test.cpp
+  experiments/compare_experiment_test.cpp
 )
 add_executable(soc_tests ${SOC_TEST_SOURCES})
 target_link_libraries(soc_tests PRIVATE soc::core GTest::gtest_main)

@@ -68,7 +68,11 @@ void finish_options(CLI::App* cmd, Cli& cli) {
 
 int report(const soc::ExperimentResult& r) {
   fmt::print("{}: wrote {} in {:.1f} s\n", r.experiment, r.out.string(), r.wall_seconds);
-  fmt::print("claims:\n{}", soc::format_claims(r.claims));
+  if (r.claims.empty()) {
+    fmt::print("claims: none (this experiment checks no claim of the paper)\n");
+  } else {
+    fmt::print("claims:\n{}", soc::format_claims(r.claims));
+  }
   const std::size_t failed = r.failed_claims();
   if (failed > 0) {
     fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv)\n", r.experiment, failed, r.claims.size(),
@@ -99,6 +103,10 @@ int main(int argc, char** argv) {
     add_run_options(cmd, cli, true);
     cmd->footer(fmt::format("Default configuration: {}. Outputs: CSV tables, claims.csv, manifest.json, figures.",
                             e.default_config));
+    if (e.name == "compare") {
+      cmd->add_flag("--sweep", cli.options.sweep,
+                    "instead: each agent's main parameter over the [sweep.values] grid on the [sweep] maze");
+    }
     experiment_cmds.emplace_back(cmd, &e);
   }
   CLI::App* replicate = app.add_subcommand("replicate", "every experiment of the paper, its figures and report.md");

@@ -8,6 +8,25 @@
 
 namespace soc {
 
+namespace {
+QParams parse_q(ConfigSection a, const QParams& d) {
+  QParams q;
+  q.gamma = a.number("gamma", d.gamma, Range::closed(0.0, 1.0));
+  q.alpha = a.number("alpha", d.alpha, Range::half_open(0.0, 1.0));
+  q.initial = a.number("q_init", d.initial);
+  return q;
+}
+
+template <class F>
+auto checked(ConfigSection& a, F&& build) {
+  try {
+    return build();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(a.where("type") + ": [" + a.dotted() + "]: " + e.what());
+  }
+}
+}  // namespace
+
 BodyParams parse_body(ConfigSection b, const BodyParams& d) {
   BodyParams p;
   p.torso = b.number("torso", d.torso, Range::above(0.0));
@@ -48,9 +67,7 @@ QSoftmaxSpec parse_q_softmax(ConfigSection a, const std::vector<std::string>& ev
                              const std::vector<double>& default_outcomes) {
   QSoftmaxSpec s;
   const std::string kind = a.string("temperature", "annealed", {"constant", "annealed", "frustration"});
-  s.q.gamma = a.number("gamma", 0.99, Range::closed(0.0, 1.0));
-  s.q.alpha = a.number("alpha", 1.0, Range::half_open(0.0, 1.0));
-  s.q.initial = a.number("q_init", 0.0);
+  s.q = parse_q(a, QParams{});
   if (kind == "constant") {
     s.temperature.kind = TemperatureKind::kConstant;
     s.temperature.value = a.number("value", 1.0, Range::above(0.0));
@@ -84,11 +101,78 @@ QSoftmaxSpec parse_q_softmax(ConfigSection a, const std::vector<std::string>& ev
   return s;
 }
 
+const std::vector<std::string>& agent_types() {
+  static const std::vector<std::string> types = {"q-softmax", "epsilon-greedy", "meta", "vdbe", "dyna-q+"};
+  return types;
+}
+
+
+AgentSpec parse_agent(ConfigSection a, const std::vector<std::string>& event_names,
+                      const std::vector<double>& default_outcomes) {
+  const std::string type = a.string("type", "q-softmax", agent_types());
+  if (type == "q-softmax") return parse_q_softmax(a, event_names, default_outcomes);
+  if (type == "epsilon-greedy") {
+    EpsilonGreedySpec s;
+    s.q = parse_q(a, s.q);
+    s.epsilon = a.number("epsilon", 0.1, Range::closed(0.0, 1.0));
+    checked(a, [&] { return EpsilonGreedyAgent(s, 1, 1).q().states(); });
+    return s;
+  }
+  if (type == "meta") {
+    MetaSpec s;
+    s.q = parse_q(a, s.q);
+    s.perturb = a.boolean("perturb", true);
+    if (s.perturb) {
+      s.beta0 = a.number("beta0", s.beta0, Range::above(0.0));
+      s.mu = a.number("mu", s.mu, Range::at_least(0.0));
+      s.noise = a.number("noise", s.noise, Range::at_least(0.0));
+      s.hold = static_cast<int>(a.integer("hold", s.hold, 1, 100000000));
+    } else {
+      s.beta_scale = a.number("beta_scale", s.beta_scale, Range::above(0.0));
+    }
+    s.tau_mid = a.number("tau_mid", s.tau_mid, Range::at_least(1.0));
+    s.tau_long = a.number("tau_long", s.tau_long, Range::at_least(s.tau_mid));
+    s.beta_min = a.number("beta_min", s.beta_min, Range::above(0.0));
+    s.beta_max = a.number("beta_max", s.beta_max, Range::at_least(s.beta_min));
+    checked(a, [&] { return MetaAgent(s, 1, 1).q().states(); });
+    return s;
+  }
+  if (type == "vdbe") {
+    VdbeSpec s;
+    s.q = parse_q(a, s.q);
+    s.sigma = a.number("sigma", s.sigma, Range::above(0.0));
+    s.tau = a.number("tau", s.tau, Range::above(0.0));
+    s.epsilon0 = a.number("epsilon0", s.epsilon0, Range::closed(0.0, 1.0));
+    checked(a, [&] { return VdbeAgent(s, 1, 1).q().states(); });
+    return s;
+  }
+  DynaSpec s;
+  s.q = parse_q(a, s.q);
+  s.epsilon = a.number("epsilon", s.epsilon, Range::closed(0.0, 1.0));
+  s.planning = static_cast<int>(a.integer("planning", s.planning, 0, 100000));
+  s.kappa = a.number("kappa", s.kappa, Range::at_least(0.0));
+  checked(a, [&] { return DynaQPlusAgent(s, 1, 1).q().states(); });
+  return s;
+}
+
+std::unique_ptr<Agent> make_agent(const AgentSpec& spec, int states, int actions) {
+  return std::visit(
+      [&](const auto& s) -> std::unique_ptr<Agent> {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, QSoftmaxSpec>) return std::make_unique<QSoftmaxAgent>(s, states, actions);
+        if constexpr (std::is_same_v<S, EpsilonGreedySpec>) return std::make_unique<EpsilonGreedyAgent>(s, states, actions);
+        if constexpr (std::is_same_v<S, MetaSpec>) return std::make_unique<MetaAgent>(s, states, actions);
+        if constexpr (std::is_same_v<S, VdbeSpec>) return std::make_unique<VdbeAgent>(s, states, actions);
+        if constexpr (std::is_same_v<S, DynaSpec>) return std::make_unique<DynaQPlusAgent>(s, states, actions);
+      },
+      spec);
+}
+
 std::vector<NamedAgent> parse_agents(ConfigSection agents, const std::vector<std::string>& event_names,
                                      const std::vector<double>& default_outcomes) {
   std::vector<NamedAgent> out;
   for (const std::string& name : agents.table_keys()) {
-    out.push_back({name, parse_q_softmax(agents.section(name), event_names, default_outcomes)});
+    out.push_back({name, parse_agent(agents.section(name), event_names, default_outcomes)});
   }
   if (out.empty()) throw ConfigError(agents.where("") + ": no agents: add at least one [agents.NAME] table");
   return out;

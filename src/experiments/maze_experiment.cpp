@@ -106,11 +106,22 @@ void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, i
 }  // namespace
 
 MazeRun run_maze_once(const MazeExperimentConfig& config, const NamedAgent& agent, std::uint64_t run_index) {
-  MazeEnv env(config.schedule, config.cap, config.rewards);
-  QSoftmaxAgent a(agent.spec, env.states(), env.actions());
-  Rng rng = make_stream(config.run.seed, kExperiment, agent.name, run_index);
+  return run_maze_once(config.schedule, config.cap, config.rewards, config.epochs, agent,
+                       make_stream(config.run.seed, kExperiment, agent.name, run_index));
+}
+
+MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
+                      const NamedAgent& agent, Rng rng) {
+  MazeEnv env(schedule, cap, rewards);
   MazeRun out;
-  run_epochs(env, a, a.controller(), config.epochs, rng, out);
+  if (const auto* q = std::get_if<QSoftmaxSpec>(&agent.spec)) {
+    // The paper's agents: the concrete type, so the step loop inlines.
+    QSoftmaxAgent a(*q, env.states(), env.actions());
+    run_epochs(env, a, a.controller(), epochs, rng, out);
+  } else {
+    const std::unique_ptr<Agent> a = make_agent(agent.spec, env.states(), env.actions());
+    run_epochs(env, *a, static_cast<const FrustrationController*>(nullptr), epochs, rng, out);
+  }
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
+#include "soc/experiments/compare.hpp"
 #include "soc/experiments/helplessness.hpp"
 #include "soc/experiments/infants.hpp"
 #include "soc/experiments/maze.hpp"
@@ -20,6 +21,9 @@ const std::vector<ExperimentDef>& experiments() {
        "configs/infants.toml", infants_experiment, plot_infants},
       {"helplessness", "beyond the paper: learned helplessness, goal lowering and response variation",
        "configs/helplessness.toml", helplessness_experiment, plot_helplessness, false},
+      {"compare", "every exploration method on every changing maze, with statistics and rankings (--sweep: "
+                  "parameter sensitivity)",
+       "configs/compare.toml", compare_experiment, plot_compare, false, false},
   };
   return all;
 }

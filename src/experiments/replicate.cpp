@@ -22,6 +22,7 @@ int replicate(const RunOptions& options) {
   std::vector<ExperimentResult> results;
   std::vector<bool> from_paper;
   for (const ExperimentDef& e : experiments()) {
+    if (!e.in_replicate) continue;
     from_paper.push_back(e.from_paper);
     RunOptions o = options;
     o.out = out.staging() / e.name;

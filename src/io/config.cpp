@@ -318,6 +318,28 @@ std::vector<std::string> ConfigSection::strings(std::string_view key, const std:
   return v;
 }
 
+std::vector<double> ConfigSection::numbers(std::string_view key, const std::vector<double>& fallback, Range range) {
+  std::vector<double> v = fallback;
+  if (const toml::node* n = lookup(config_->impl_->doc, path_, key)) {
+    if (!n->is_array()) fail(key, fmt::format("expected an array of numbers, got {}", type_name(*n)));
+    v.clear();
+    for (const toml::node& e : *n->as_array()) {
+      if (e.is_integer()) {
+        v.push_back(static_cast<double>(e.as_integer()->get()));
+      } else if (e.is_floating_point()) {
+        v.push_back(e.as_floating_point()->get());
+      } else {
+        fail(key, fmt::format("expected an array of numbers, got an element {}", type_name(e)));
+      }
+    }
+  }
+  for (double x : v) {
+    if (!range.contains(x)) fail(key, fmt::format("element {} is out of range: must be {}", x, range.describe()));
+  }
+  record(key) = v;
+  return v;
+}
+
 std::vector<std::int64_t> ConfigSection::integers(std::string_view key, const std::vector<std::int64_t>& fallback,
                                                   std::int64_t low, std::int64_t high) {
   std::vector<std::int64_t> v = fallback;

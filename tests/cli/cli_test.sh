@@ -181,5 +181,18 @@ for l in $links; do [ -e "rep/$l" ] || missing="$missing $l"; done
 grep -q '| M4 |' rep/report.md && grep -q '| R2 |' rep/report.md && grep -q 'I2\[walkers,3\]' rep/report.md \
   && ok "report.md has the claims" || bad "report.md has the claims"
 
+# --- soc compare, small, and its sweep
+expect "compare" 0 "claims: none" -- compare --runs 4 --quiet --out cmp
+for f in curves.csv metrics.csv ranking.csv claims.csv manifest.json compare_blocking.svg compare_shortcut.png \
+         compare_detour.svg compare_large.png compare_recovery.svg compare_recovery.png; do
+  [ -s "cmp/$f" ] && ok "cmp/$f" || bad "cmp/$f"
+done
+[ "$(head -1 cmp/metrics.csv)" = "maze,agent,metric,mean,ci_low,ci_high,runs,never" ] && ok "metrics.csv header" || bad "metrics.csv header"
+[ "$(grep -c '^all (mean rank),' cmp/ranking.csv)" -eq 7 ] && ok "ranking.csv: a mean rank per agent" || bad "ranking.csv: a mean rank per agent"
+expect "compare --sweep" 0 "wrote" -- compare --sweep --quiet --out cmps --set sweep.runs=2
+[ "$(wc -l < cmps/sweep.csv)" -eq $((1 + 4 + 5 + 5 + 5 + 5 + 4 + 5)) ] && ok "sweep.csv: a row per agent and value" || bad "sweep.csv rows" "$(wc -l < cmps/sweep.csv)"
+[ -s cmps/compare_sweep.png ] && ok "sweep figure" || bad "sweep figure"
+expect "--sweep is a compare option only" 2 "sweep" -- maze --sweep
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -34,21 +34,21 @@ TEST(MazeExperiment, PaperConfigurationIsWhatThePaperSays) {
   EXPECT_EQ(c.schedule.switch_after, std::vector<int>{80});
   ASSERT_EQ(c.agents.size(), 4u);  // the paper's three and the constant-temperature control
   const auto& low = c.agents[agent_index(c, "annealed-0.001")];
-  EXPECT_EQ(low.spec.temperature.floor, 0.001);
-  EXPECT_EQ(low.spec.temperature.tau0, 9.0);
-  EXPECT_EQ(low.spec.temperature.decay, 0.9);
-  EXPECT_EQ(c.agents[agent_index(c, "annealed-0.05")].spec.temperature.floor, 0.05);
+  EXPECT_EQ(low.q_softmax().temperature.floor, 0.001);
+  EXPECT_EQ(low.q_softmax().temperature.tau0, 9.0);
+  EXPECT_EQ(low.q_softmax().temperature.decay, 0.9);
+  EXPECT_EQ(c.agents[agent_index(c, "annealed-0.05")].q_softmax().temperature.floor, 0.05);
   const auto& control = c.agents[agent_index(c, "constant-0.1")];
-  EXPECT_EQ(control.spec.temperature.kind, TemperatureKind::kConstant);
-  EXPECT_EQ(control.spec.temperature.value, 0.1);
+  EXPECT_EQ(control.q_softmax().temperature.kind, TemperatureKind::kConstant);
+  EXPECT_EQ(control.q_softmax().temperature.value, 0.1);
   const auto& f = c.agents[agent_index(c, "frustration")];
   EXPECT_EQ(f.name, "frustration");
-  ASSERT_TRUE(f.spec.controller.has_value());
-  EXPECT_EQ(f.spec.controller->frustration.leak, 1.0);
-  EXPECT_EQ(f.spec.outcomes[0], 0.1);
-  EXPECT_EQ(f.spec.outcomes[1], -0.5);
-  EXPECT_EQ(f.spec.outcomes[2], 10.0);
-  EXPECT_EQ(f.spec.q.gamma, 0.99);
+  ASSERT_TRUE(f.q_softmax().controller.has_value());
+  EXPECT_EQ(f.q_softmax().controller->frustration.leak, 1.0);
+  EXPECT_EQ(f.q_softmax().outcomes[0], 0.1);
+  EXPECT_EQ(f.q_softmax().outcomes[1], -0.5);
+  EXPECT_EQ(f.q_softmax().outcomes[2], 10.0);
+  EXPECT_EQ(f.q_softmax().q.gamma, 0.99);
 }
 
 TEST(MazeExperiment, SameSeedSameResultsWhateverTheThreadCount) {

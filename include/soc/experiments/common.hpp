@@ -22,6 +22,7 @@ struct RunOptions {
   int threads = 0;                              ///< --threads, 0 = every core
   std::filesystem::path out;                    ///< --out
   bool quiet = false;                           ///< no progress line
+  bool sweep = false;                           ///< soc compare --sweep: the parameter sweep instead
   std::string command_line;                     ///< recorded in the manifest
 };
 

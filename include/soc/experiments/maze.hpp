@@ -48,6 +48,9 @@ struct MazeRun {
 };
 
 MazeRun run_maze_once(const MazeExperimentConfig& config, const NamedAgent& agent, std::uint64_t run_index);
+/// One run of any agent on a schedule, with the given stream (used by soc compare).
+MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
+                      const NamedAgent& agent, Rng rng);
 
 struct MazeResults {
   std::vector<std::vector<MazeRun>> runs;  ///< [agent][run]

@@ -20,6 +20,7 @@ struct ExperimentDef {
   std::function<ExperimentResult(const RunOptions&)> run;
   std::function<bool(const std::filesystem::path&)> plot;
   bool from_paper = true;  ///< false: an experiment beyond the paper (its own section of the report)
+  bool in_replicate = true;  ///< run by soc replicate
 };
 
 const std::vector<ExperimentDef>& experiments();

@@ -57,6 +57,8 @@ class ConfigSection {
   std::string string(std::string_view key, std::string_view fallback,
                      const std::vector<std::string>& choices = {});
   std::vector<std::string> strings(std::string_view key, const std::vector<std::string>& fallback);
+  /// An array of numbers (integers allowed), each within `range`.
+  std::vector<double> numbers(std::string_view key, const std::vector<double>& fallback, Range range = {});
   std::vector<std::int64_t> integers(std::string_view key, const std::vector<std::int64_t>& fallback,
                                      std::int64_t low, std::int64_t high);
   /// A file path; a relative one is taken relative to the folder of the file

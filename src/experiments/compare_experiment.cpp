@@ -1,0 +1,432 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/core/stats.hpp"
+#include "soc/experiments/compare.hpp"
+#include "soc/experiments/maze.hpp"
+#include "soc/experiments/runner.hpp"
+#include "soc/io/csv.hpp"
+#include "soc/io/output_dir.hpp"
+#include "soc/io/plot.hpp"
+#include "soc/io/progress.hpp"
+
+namespace soc {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr std::string_view kExperiment = "compare";
+constexpr int kPreWindow = 20;
+const std::vector<std::string>& maze_events() {
+  static const std::vector<std::string> names = {"move", "bump", "goal"};
+  return names;
+}
+const std::vector<double>& paper_outcomes() {
+  static const std::vector<double> values = {0.1, -0.5, 10.0};
+  return values;
+}
+}  // namespace
+
+std::optional<int> recovery_epochs(std::span<const int> steps, int switch_after, double shortest, int window,
+                                   double factor) {
+  const int epochs = static_cast<int>(steps.size());
+  const double limit = factor * shortest;
+  // Scan back from the last full window: `ok_from` is the first start from which every window passes.
+  int ok_from = -1;
+  for (int start = epochs - window; start >= switch_after; --start) {  // 0-based start of a window
+    double sum = 0.0;
+    for (int i = start; i < start + window; ++i) sum += steps[static_cast<std::size_t>(i)];
+    if (sum / window > limit) break;
+    ok_from = start;
+  }
+  if (ok_from < 0) return std::nullopt;
+  return ok_from + 1 - switch_after;  // epoch number (1-based) minus the switch epoch
+}
+
+std::string main_parameter(const AgentSpec& spec) {
+  return std::visit(
+      [](const auto& s) -> std::string {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
+          if (s.controller) return "leak";
+          return s.temperature.kind == TemperatureKind::kConstant ? "value" : "floor";
+        }
+        if constexpr (std::is_same_v<S, EpsilonGreedySpec>) return "epsilon";
+        if constexpr (std::is_same_v<S, MetaSpec>) return s.perturb ? "mu" : "beta_scale";
+        if constexpr (std::is_same_v<S, VdbeSpec>) return "sigma";
+        if constexpr (std::is_same_v<S, DynaSpec>) return "kappa";
+      },
+      spec);
+}
+
+AgentSpec with_main_parameter(const AgentSpec& spec, double v) {
+  AgentSpec out = spec;
+  std::visit(
+      [&](auto& s) {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
+          if (s.controller) {
+            s.controller->frustration.leak = v;
+          } else if (s.temperature.kind == TemperatureKind::kConstant) {
+            s.temperature.value = v;
+          } else {
+            s.temperature.floor = v;
+          }
+        }
+        if constexpr (std::is_same_v<S, EpsilonGreedySpec>) s.epsilon = v;
+        if constexpr (std::is_same_v<S, MetaSpec>) (s.perturb ? s.mu : s.beta_scale) = v;
+        if constexpr (std::is_same_v<S, VdbeSpec>) s.sigma = v;
+        if constexpr (std::is_same_v<S, DynaSpec>) s.kappa = v;
+      },
+      out);
+  try {
+    make_agent(out, 1, 1);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("sweep value {} for {}: {}", v, main_parameter(spec), e.what()));
+  }
+  return out;
+}
+
+CompareConfig parse_compare_config(Config& config) {
+  CompareConfig c;
+  ConfigSection root = config.root();
+  c.run = read_run_settings(root.section("run"), 100);
+  ConfigSection rw = root.section("rewards");
+  c.rewards.move = rw.number("move", 0.0);
+  c.rewards.bump = rw.number("bump", -0.5);
+  c.rewards.goal = rw.number("goal", 10.0);
+  ConfigSection mazes = root.section("mazes");
+  for (const std::string& name : mazes.table_keys()) {
+    ConfigSection m = mazes.section(name);
+    CompareMaze cm;
+    cm.name = name;
+    cm.epochs = static_cast<int>(m.integer("epochs", 140, 2, 1000000));
+    cm.cap = static_cast<int>(m.integer("cap", 5000, 1, 1000000000));
+    const auto files = m.paths("layouts", {});
+    if (files.size() != 2) m.fail("layouts", "needs exactly two maze files: before and after the change");
+    for (const auto& f : files) cm.schedule.layouts.push_back(MazeLayout::load(f));
+    cm.schedule.switch_after = {static_cast<int>(m.integer("switch_after", cm.epochs / 2, kPreWindow, cm.epochs - 1))};
+    try {
+      cm.schedule.validate();
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("{}: {}: {}", m.where("layouts"), m.name("layouts"), e.what()));
+    }
+    c.mazes.push_back(std::move(cm));
+  }
+  if (c.mazes.empty()) throw ConfigError(mazes.where("") + ": no mazes: add at least one [mazes.NAME] table");
+  c.agents = parse_agents(root.section("agents"), maze_events(), paper_outcomes());
+  ConfigSection sw = root.section("sweep");
+  c.sweep_maze = sw.string("maze", c.mazes.front().name);
+  if (std::none_of(c.mazes.begin(), c.mazes.end(), [&](const CompareMaze& m) { return m.name == c.sweep_maze; })) {
+    sw.fail("maze", fmt::format("\"{}\" is not one of the [mazes]", c.sweep_maze));
+  }
+  c.sweep_runs = sw.integer("runs", 50, 1, 10000000);
+  ConfigSection values = sw.section("values");
+  for (const NamedAgent& a : c.agents) {
+    if (!values.has(a.name)) continue;
+    const std::vector<double> vals = values.numbers(a.name, {});
+    if (vals.empty()) values.fail(a.name, "needs at least one value");
+    for (double v : vals) {  // validates every value now
+      try {
+        with_main_parameter(a.spec, v);
+      } catch (const ConfigError& e) {
+        values.fail(a.name, e.what());
+      }
+    }
+    c.sweeps.push_back({a.name, main_parameter(a.spec), vals});
+  }
+  config.check_unknown();
+  return c;
+}
+
+namespace {
+
+struct MetricSet {
+  std::vector<double> pre, auc, capped, recovery_censored;
+  std::vector<double> recovered;  // recovery epochs of the runs that recovered
+  std::size_t never = 0;
+};
+
+MetricSet metrics_of(const CompareMaze& m, const std::vector<MazeRun>& runs) {
+  MetricSet out;
+  const int s = m.schedule.switch_after.front();
+  const double sp = m.schedule.layouts.back().shortest_path();
+  for (const MazeRun& r : runs) {
+    double pre = 0.0, auc = 0.0, capped = 0.0;
+    for (int e = s - kPreWindow; e < s; ++e) pre += r.steps[static_cast<std::size_t>(e)];
+    for (int e = s; e < m.epochs; ++e) {
+      auc += r.steps[static_cast<std::size_t>(e)];
+      capped += r.steps[static_cast<std::size_t>(e)] > m.cap ? 1.0 : 0.0;
+    }
+    out.pre.push_back(pre / kPreWindow);
+    out.auc.push_back(auc);
+    out.capped.push_back(capped / (m.epochs - s));
+    const auto rec = recovery_epochs(r.steps, s, sp);
+    if (rec) {
+      out.recovered.push_back(*rec);
+      out.recovery_censored.push_back(*rec);
+    } else {
+      ++out.never;
+      out.recovery_censored.push_back(m.epochs - s + 1);
+    }
+  }
+  return out;
+}
+
+using Grid = std::vector<std::vector<std::vector<MazeRun>>>;  // [maze][agent][run]
+
+Grid run_grid(const CompareConfig& c, const std::vector<NamedAgent>& agents, const std::vector<std::size_t>& mazes,
+              std::int64_t runs, int threads, Progress* progress, const std::string& stream_prefix) {
+  const auto n_runs = static_cast<std::size_t>(runs);
+  Grid g(mazes.size(), std::vector<std::vector<MazeRun>>(agents.size(), std::vector<MazeRun>(n_runs)));
+  parallel_for(
+      mazes.size() * agents.size() * n_runs, threads,
+      [&](std::size_t task) {
+        const std::size_t r = task % n_runs;
+        const std::size_t a = (task / n_runs) % agents.size();
+        const std::size_t m = task / n_runs / agents.size();
+        const CompareMaze& maze = c.mazes[mazes[m]];
+        g[m][a][r] = run_maze_once(maze.schedule, maze.cap, c.rewards, maze.epochs, agents[a],
+                                   make_stream(c.run.seed, stream_prefix + maze.name, agents[a].name, r));
+      },
+      progress);
+  return g;
+}
+
+Interval ci_of(const std::vector<double>& xs, const RunSettings& run, const std::string& key) {
+  if (xs.empty()) return {std::nan(""), std::nan("")};
+  Rng rng = make_stream(run.seed, "compare/bootstrap", key, 0);
+  return bootstrap_mean_ci(xs, run.bootstrap, run.confidence, rng);
+}
+
+void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Grid& g) {
+  CsvWriter curves(dir / "curves.csv", {"maze", "agent", "epoch", "mean", "ci_low", "ci_high", "median"});
+  CsvWriter metrics(dir / "metrics.csv", {"maze", "agent", "metric", "mean", "ci_low", "ci_high", "runs", "never"});
+  CsvWriter ranking(dir / "ranking.csv", {"maze", "agent", "auc_mean", "rank"});
+  std::vector<double> mean_rank(c.agents.size(), 0.0);
+  for (std::size_t m = 0; m < c.mazes.size(); ++m) {
+    const CompareMaze& maze = c.mazes[m];
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t a = 0; a < c.agents.size(); ++a) {
+      const std::string& an = c.agents[a].name;
+      for (int e = 0; e < maze.epochs; ++e) {
+        std::vector<double> xs;
+        for (const MazeRun& r : g[m][a]) xs.push_back(r.steps[static_cast<std::size_t>(e)]);
+        const Interval ci = ci_of(xs, c.run, fmt::format("{}/{}/curve/{}", maze.name, an, e));
+        curves.row(maze.name, an, e + 1, mean(xs), ci.low, ci.high, median(xs));
+      }
+      const MetricSet ms = metrics_of(maze, g[m][a]);
+      auto row = [&](const char* metric, const std::vector<double>& xs, std::size_t never) {
+        const Interval ci = ci_of(xs, c.run, fmt::format("{}/{}/{}", maze.name, an, metric));
+        metrics.row(maze.name, an, metric, xs.empty() ? std::nan("") : mean(xs), ci.low, ci.high, xs.size(), never);
+      };
+      row("pre_mean_steps", ms.pre, 0);
+      row("recovery_epochs", ms.recovered, ms.never);
+      row("recovery_epochs_censored", ms.recovery_censored, ms.never);
+      row("capped_fraction_after", ms.capped, 0);
+      row("auc_after", ms.auc, 0);
+      order.emplace_back(mean(ms.auc), a);
+    }
+    std::sort(order.begin(), order.end());
+    for (std::size_t rank = 0; rank < order.size(); ++rank) {
+      ranking.row(maze.name, c.agents[order[rank].second].name, order[rank].first, rank + 1);
+      mean_rank[order[rank].second] += static_cast<double>(rank + 1) / static_cast<double>(c.mazes.size());
+    }
+  }
+  for (std::size_t a = 0; a < c.agents.size(); ++a) ranking.row("all (mean rank)", c.agents[a].name, "", mean_rank[a]);
+  curves.close();
+  metrics.close();
+  ranking.close();
+}
+
+}  // namespace
+
+bool plot_compare(const fs::path& dir) {
+  std::ifstream in(dir / "manifest.json");
+  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc compare output?)", dir.string()));
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded()) throw ConfigError(fmt::format("{}/manifest.json: not valid JSON", dir.string()));
+  static const std::array<const char*, 10> colours = {"#c0392b", "#2471a3", "#229954", "#8e44ad", "#d68910",
+                                                      "#17a589", "#5d6d7e", "#a04000", "#1b2631", "#f1948a"};
+  bool ok = true;
+  if (fs::exists(dir / "sweep.csv")) {
+    const CsvTable t = read_csv(dir / "sweep.csv");
+    const std::size_t ca = t.column("agent"), cv = t.column("relative_value"), cm = t.column("post_mean_steps"),
+                      lo = t.column("ci_low"), hi = t.column("ci_high");
+    std::vector<std::string> agents;
+    for (const auto& r : t.rows) {
+      if (std::find(agents.begin(), agents.end(), r[ca]) == agents.end()) agents.push_back(r[ca]);
+    }
+    std::ofstream dat(dir / "sweep.dat", std::ios::binary | std::ios::trunc);
+    for (const auto& a : agents) {
+      dat << "# " << a << ": value/default post_mean_steps lo hi\n";
+      for (const auto& r : t.rows) {
+        if (r[ca] == a) dat << r[cv] << ' ' << r[cm] << ' ' << r[lo] << ' ' << r[hi] << '\n';
+      }
+      dat << "\n\n";
+    }
+    dat.close();
+    std::string body =
+        "set logscale xy\nset xlabel 'main parameter / its default'\n"
+        "set ylabel 'mean steps per epoch after the change'\nset key outside right box\nset grid lc rgb '#dddddd'\n";
+    std::string plots;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      plots += fmt::format("'sweep.dat' index {0} using 1:2:3:4 with yerrorlines lw 2 pt 7 lc rgb '{1}' title {2}, ",
+                           i, colours[i % colours.size()], gnuplot_quote(agents[i]));
+    }
+    plots.resize(plots.size() - 2);
+    body += "plot " + plots + "\n";
+    return run_gnuplot(dir, "compare_sweep", svg_and_png("compare_sweep", body, 960, 540));
+  }
+  const CsvTable curves = read_csv(dir / "curves.csv");
+  const std::size_t cm = curves.column("maze"), ca = curves.column("agent"), ce = curves.column("epoch"),
+                    cmean = curves.column("mean"), clo = curves.column("ci_low"), chi = curves.column("ci_high");
+  std::vector<std::string> mazes, agents;
+  for (const auto& r : curves.rows) {
+    if (std::find(mazes.begin(), mazes.end(), r[cm]) == mazes.end()) mazes.push_back(r[cm]);
+    if (std::find(agents.begin(), agents.end(), r[ca]) == agents.end()) agents.push_back(r[ca]);
+  }
+  for (const auto& maze : mazes) {
+    const std::string name = "compare_" + maze;
+    std::ofstream dat(dir / (name + ".dat"), std::ios::binary | std::ios::trunc);
+    for (const auto& a : agents) {
+      dat << "# " << a << "\n";
+      for (const auto& r : curves.rows) {
+        if (r[cm] == maze && r[ca] == a) dat << r[ce] << ' ' << r[cmean] << ' ' << r[clo] << ' ' << r[chi] << '\n';
+      }
+      dat << "\n\n";
+    }
+    dat.close();
+    const auto& mz = m.at("config").at("mazes").at(maze);
+    const int sw = mz.at("switch_after").get<int>();
+    std::string body = fmt::format(
+        "set logscale y\nset xlabel 'epoch'\nset ylabel 'steps to the goal (mean, 95% CI)'\n"
+        "set title {}\nset key outside right box\nset grid ytics lc rgb '#dddddd'\n"
+        "set style fill transparent solid 0.18 noborder\n"
+        "set arrow from {}.5, graph 0 to {}.5, graph 1 nohead dt 2 lw 1.5 lc rgb '#444444'\n",
+        gnuplot_quote("maze: " + maze), sw, sw);
+    std::string plots;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const char* col = colours[i % colours.size()];
+      plots += fmt::format("'{0}.dat' index {1} using 1:3:4 with filledcurves lc rgb '{2}' notitle, "
+                           "'{0}.dat' index {1} using 1:2 with lines lw 2 lc rgb '{2}' title {3}, ",
+                           name, i, col, gnuplot_quote(agents[i]));
+    }
+    plots.resize(plots.size() - 2);
+    body += "plot " + plots + "\n";
+    ok = run_gnuplot(dir, name, svg_and_png(name, body, 1000, 520)) && ok;
+  }
+  // The summary: recovery epochs (never = all epochs after the change + 1) per agent and maze.
+  const CsvTable metrics = read_csv(dir / "metrics.csv");
+  const std::size_t mm = metrics.column("maze"), ma = metrics.column("agent"), mt = metrics.column("metric"),
+                    mv = metrics.column("mean");
+  std::ofstream dat(dir / "compare_recovery.dat", std::ios::binary | std::ios::trunc);
+  dat << "# agent";
+  for (const auto& maze : mazes) dat << ' ' << maze;
+  dat << "   (mean recovery epochs, never counted as all epochs after the change + 1)\n";
+  for (const auto& a : agents) {
+    dat << '"' << a << '"';
+    for (const auto& maze : mazes) {
+      for (const auto& r : metrics.rows) {
+        if (r[mm] == maze && r[ma] == a && r[mt] == "recovery_epochs_censored") dat << ' ' << r[mv];
+      }
+    }
+    dat << '\n';
+  }
+  dat.close();
+  std::string body =
+      "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.85 border rgb '#333333'\n"
+      "set ylabel 'epochs to recover after the change'\nset key outside right box\nset grid ytics lc rgb '#dddddd'\n"
+      "set xtics rotate by -30\nset yrange [0:*]\n";
+  std::string plots;
+  for (std::size_t i = 0; i < mazes.size(); ++i) {
+    plots += fmt::format("'compare_recovery.dat' using {}:xtic(1) lc rgb '{}' title {}, ", i + 2,
+                         colours[i % colours.size()], gnuplot_quote(mazes[i]));
+  }
+  plots.resize(plots.size() - 2);
+  body += "plot " + plots + "\n";
+  ok = run_gnuplot(dir, "compare_recovery", svg_and_png("compare_recovery", body, 1000, 520)) && ok;
+  return ok;
+}
+
+ExperimentResult compare_experiment(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Config config = load_config(options, "configs/compare.toml");
+  const CompareConfig c = parse_compare_config(config);
+  const int threads = resolve_threads(options.threads);
+  OutputDir out(options.out.empty() ? fs::path(options.sweep ? "results/compare-sweep" : "results/compare")
+                                    : options.out);
+  if (!options.sweep) {
+    std::vector<std::size_t> all(c.mazes.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    Progress progress("compare runs", c.mazes.size() * c.agents.size() * static_cast<std::size_t>(c.run.runs),
+                      !options.quiet);
+    const Grid g = run_grid(c, c.agents, all, c.run.runs, threads, &progress, "compare/");
+    progress.finish();
+    write_compare_tables(out.staging(), c, g);
+    std::vector<std::string> figures;
+    for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
+    figures.push_back("compare_recovery.svg");
+    return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, {}, options.command_line,
+                             plot_compare, figures);
+  }
+  // The sweep: each listed agent's main parameter over its values, on one maze.
+  std::size_t maze = 0;
+  while (c.mazes[maze].name != c.sweep_maze) ++maze;
+  std::vector<NamedAgent> variants;
+  std::vector<std::pair<const SweepSpec*, double>> what;
+  for (const SweepSpec& s : c.sweeps) {
+    const auto base = std::find_if(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == s.agent; });
+    for (double v : s.values) {
+      variants.push_back({fmt::format("{}@{}={}", s.agent, s.parameter, v), with_main_parameter(base->spec, v)});
+      what.emplace_back(&s, v);
+    }
+  }
+  if (variants.empty()) throw ConfigError(config.file().string() + ": --sweep: no [sweep.values] for any agent");
+  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(c.sweep_runs), !options.quiet);
+  const Grid g = run_grid(c, variants, {maze}, c.sweep_runs, threads, &progress, "compare-sweep/");
+  progress.finish();
+  CsvWriter t(out / "sweep.csv", {"maze", "agent", "parameter", "value", "relative_value", "post_mean_steps", "ci_low",
+                                  "ci_high", "pre_mean_steps", "never_recovered"});
+  const CompareMaze& mz = c.mazes[maze];
+  const double after = mz.epochs - mz.schedule.switch_after.front();
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const MetricSet ms = metrics_of(mz, g[0][i]);
+    std::vector<double> post;
+    for (double a : ms.auc) post.push_back(a / after);
+    const Interval ci = ci_of(post, c.run, variants[i].name);
+    const auto base = std::find_if(c.agents.begin(), c.agents.end(),
+                                   [&](const NamedAgent& a) { return a.name == what[i].first->agent; });
+    // The default value, to put every agent's sweep on one relative axis.
+    double def = std::nan("");
+    std::visit(
+        [&](const auto& s) {
+          using S = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
+            def = s.controller ? s.controller->frustration.leak
+                               : s.temperature.kind == TemperatureKind::kConstant ? s.temperature.value
+                                                                                  : s.temperature.floor;
+          }
+          if constexpr (std::is_same_v<S, EpsilonGreedySpec>) def = s.epsilon;
+          if constexpr (std::is_same_v<S, MetaSpec>) def = s.perturb ? s.mu : s.beta_scale;
+          if constexpr (std::is_same_v<S, VdbeSpec>) def = s.sigma;
+          if constexpr (std::is_same_v<S, DynaSpec>) def = s.kappa;
+        },
+        base->spec);
+    t.row(mz.name, what[i].first->agent, what[i].first->parameter, what[i].second, what[i].second / def, mean(post),
+          ci.low, ci.high, mean(ms.pre), static_cast<double>(ms.never) / static_cast<double>(ms.pre.size()));
+  }
+  t.close();
+  RunSettings s = c.run;
+  s.runs = c.sweep_runs;
+  return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options.command_line,
+                           plot_compare, {"compare_sweep.svg"});
+}
+
+}  // namespace soc

@@ -1,0 +1,111 @@
+#include "soc/agents/comparison.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "soc/envs/maze.hpp"
+#include "soc/experiments/agent_config.hpp"
+#include "soc/experiments/maze.hpp"
+
+namespace soc {
+namespace {
+
+TEST(GreedyAction, BreaksTiesUniformly) {
+  Rng rng(1);
+  const std::array<double, 4> q = {1.0, 3.0, 3.0, 2.0};
+  std::array<int, 4> n{};
+  for (int i = 0; i < 20000; ++i) ++n[static_cast<std::size_t>(greedy_action(q, rng))];
+  EXPECT_EQ(n[0] + n[3], 0);
+  EXPECT_NEAR(n[1], 10000, 450);
+  const std::array<double, 3> one = {0.0, 5.0, 1.0};
+  EXPECT_EQ(greedy_action(one, rng), 1);
+}
+
+TEST(EpsilonGreedy, ExploresAtItsRate) {
+  EpsilonGreedyAgent a({.epsilon = 0.2}, 1, 4);
+  a.observe({0, 2, 10.0, 0, true, 0});  // Q(0,2) = 10
+  Rng rng(4);
+  int greedy = 0;
+  for (int i = 0; i < 40000; ++i) greedy += a.act(0, rng) == 2 ? 1 : 0;
+  EXPECT_NEAR(greedy / 40000.0, 0.8 + 0.2 / 4, 0.01);  // greedy, or a random pick that happens to be it
+}
+
+TEST(Meta, RunningAveragesAndTheDeterministicBeta) {
+  MetaAgent a({.perturb = false, .tau_mid = 2.0, .tau_long = 4.0, .beta_scale = 1.0}, 2, 2);
+  EXPECT_DOUBLE_EQ(a.beta(), 1.0);  // exp(0 - 0)
+  a.observe({0, 0, 8.0, 1, false, 0});
+  EXPECT_DOUBLE_EQ(a.r_mid(), 4.0);   // 0 + (8 - 0) / 2
+  EXPECT_DOUBLE_EQ(a.r_long(), 2.0);  // 0 + (8 - 0) / 4
+  EXPECT_DOUBLE_EQ(a.beta(), std::exp(2.0));
+  a.observe({0, 0, 0.0, 1, false, 0});
+  EXPECT_DOUBLE_EQ(a.r_mid(), 2.0);   // 4 + (0 - 4) / 2
+  EXPECT_DOUBLE_EQ(a.r_long(), 1.5);  // 2 + (0 - 2) / 4
+  EXPECT_DOUBLE_EQ(a.temperature(), std::exp(-0.5));
+}
+
+TEST(Meta, PerturbationThatRaisedRewardIsKept) {
+  MetaAgent a({.perturb = true, .beta0 = 1.0, .tau_mid = 2.0, .tau_long = 4.0, .mu = 0.5, .noise = 1.0, .hold = 1000},
+              2, 2);
+  Rng rng(3);
+  a.act(0, rng);  // draws the perturbation s
+  const double s = std::log(a.beta()) - a.b();
+  a.observe({0, 0, 8.0, 1, false, 0});  // r_mid - r_long = 2: b moves by mu * 2 * s
+  EXPECT_NEAR(a.b(), 0.5 * 2.0 * s, 1e-12);
+}
+
+TEST(Vdbe, EpsilonFollowsTheValueDifference) {
+  VdbeAgent a({.sigma = 1.0, .tau = 1.0, .epsilon0 = 1.0}, 2, 4);
+  // A backup that changes Q by 2: x = e^-2, f = (1 - x)/(1 + x); eps = f/4 + 3/4 * 1.
+  a.observe({0, 1, 2.0, 1, true, 0});
+  const double x = std::exp(-2.0);
+  EXPECT_DOUBLE_EQ(a.epsilon(0), 0.25 * (1 - x) / (1 + x) + 0.75);
+  // No change: f = 0, eps shrinks by 3/4.
+  const double before = a.epsilon(0);
+  a.observe({0, 1, 2.0, 1, true, 0});
+  EXPECT_DOUBLE_EQ(a.epsilon(0), 0.75 * before);
+  EXPECT_EQ(a.epsilon(1), 1.0);
+}
+
+TEST(DynaQPlus, PlanningPropagatesTheModelWithTheBonus) {
+  // Two states; the real step 0 -a0-> 1 (terminal, reward 10). With many planning steps
+  // the model replays it: Q(0,0) -> 10 + bonus; untried pairs of state 0 get the bonus.
+  DynaQPlusAgent a({.q = {.gamma = 0.9, .alpha = 1.0}, .epsilon = 0.0, .planning = 200, .kappa = 0.5}, 2, 2);
+  Rng rng(7);
+  a.act(0, rng);
+  a.observe({0, 0, 10.0, 1, true, 0});
+  // time = 1, the pair was tried at step 1: bonus 0.5 * sqrt(0) = 0: Q(0,0) stays 10.
+  EXPECT_DOUBLE_EQ(a.q().value(0, 0), 10.0);
+  // The untried action 1 of state 0: "stay, reward 0" plus 0.5 * sqrt(1 - 0) = 0.5,
+  // bootstrapping from max Q(0,.) = 10: 0.5 + 0.9 * 10 = 9.5.
+  EXPECT_DOUBLE_EQ(a.q().value(0, 1), 9.5);
+}
+
+MazeSchedule blocking() {
+  MazeSchedule s;
+  s.layouts.push_back(MazeLayout::load(find_data_file("data/mazes/m1.txt")));
+  s.switch_after = {};
+  return s;
+}
+
+// Each comparison agent learns a static maze: its last epochs are near the shortest path (12).
+TEST(ComparisonAgents, EachLearnsAStaticMaze) {
+  const std::vector<NamedAgent> agents = {
+      {"epsilon-greedy", EpsilonGreedySpec{.epsilon = 0.05}},
+      {"meta", MetaSpec{}},
+      {"meta-simple", MetaSpec{.perturb = false}},
+      {"vdbe", VdbeSpec{}},
+      {"dyna-q+", DynaSpec{}},
+  };
+  for (const NamedAgent& a : agents) {
+    double last = 0.0;
+    for (std::uint64_t run = 0; run < 5; ++run) {
+      const MazeRun r = run_maze_once(blocking(), 5000, {}, 60, a, Rng(run));
+      for (int e = 50; e < 60; ++e) last += r.steps[static_cast<std::size_t>(e)];
+    }
+    EXPECT_LT(last / 50.0, 2.0 * 12) << a.name;
+  }
+}
+
+}  // namespace
+}  // namespace soc

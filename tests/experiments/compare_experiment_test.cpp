@@ -1,0 +1,84 @@
+#include "soc/experiments/compare.hpp"
+
+#include <gtest/gtest.h>
+
+#include "soc/core/error.hpp"
+#include "soc/experiments/maze.hpp"
+
+namespace soc {
+namespace {
+
+TEST(Recovery, FirstEpochFromWhichEveryWindowPasses) {
+  // Switch after epoch 3; shortest 10, so windows must average <= 15.
+  const std::vector<int> steps = {10, 10, 10, 500, 100, 20, 12, 12, 14, 11, 13, 12};
+  // Windows from epoch 6 (20,12,12,14,11: 13.8) on all pass; from epoch 5 (100,...) not.
+  EXPECT_EQ(recovery_epochs(steps, 3, 10.0), std::optional<int>(3));  // epoch 6 - 3
+  // A relapse late in the run: no epoch from which every later window passes.
+  const std::vector<int> relapse = {10, 10, 10, 12, 12, 12, 12, 12, 12, 90, 90, 12};
+  EXPECT_EQ(recovery_epochs(relapse, 3, 10.0), std::nullopt);
+  // Never reaching the goal.
+  const std::vector<int> stuck = {10, 10, 10, 5001, 5001, 5001, 5001, 5001, 5001};
+  EXPECT_EQ(recovery_epochs(stuck, 3, 10.0), std::nullopt);
+  // Recovered right away.
+  const std::vector<int> fine = {10, 10, 10, 10, 10, 10, 10, 10};
+  EXPECT_EQ(recovery_epochs(fine, 3, 10.0), std::optional<int>(1));
+}
+
+CompareConfig small(std::int64_t runs) {
+  Config c = Config::from_file(find_data_file("configs/compare.toml"));
+  c.set("run.runs=" + std::to_string(runs));
+  return parse_compare_config(c);
+}
+
+TEST(Compare, ConfigurationHasEveryMazeAndAgent) {
+  const CompareConfig c = small(1);
+  ASSERT_EQ(c.mazes.size(), 4u);
+  for (const CompareMaze& m : c.mazes) {
+    EXPECT_EQ(m.schedule.layouts.size(), 2u) << m.name;
+    EXPECT_GT(m.schedule.layouts[0].shortest_path(), 0) << m.name;
+  }
+  EXPECT_EQ(c.agents.size(), 7u);
+  EXPECT_EQ(c.sweeps.size(), 7u);
+  for (const SweepSpec& s : c.sweeps) EXPECT_FALSE(s.values.empty()) << s.agent;
+}
+
+TEST(Compare, MainParametersAreSetAndChecked) {
+  const CompareConfig c = small(1);
+  for (const NamedAgent& a : c.agents) {
+    const AgentSpec changed = with_main_parameter(a.spec, 0.5);
+    EXPECT_FALSE(main_parameter(changed).empty()) << a.name;
+  }
+  const auto eg = std::find_if(c.agents.begin(), c.agents.end(), [](const NamedAgent& a) { return a.name == "epsilon-greedy"; });
+  EXPECT_EQ(std::get<EpsilonGreedySpec>(with_main_parameter(eg->spec, 0.3)).epsilon, 0.3);
+  EXPECT_THROW(with_main_parameter(eg->spec, 1.5), ConfigError);  // epsilon above 1
+}
+
+TEST(Compare, SameSeedSameRunsWhateverTheThreadCount) {
+  CompareConfig c = small(3);
+  const CompareMaze& m = c.mazes.front();
+  for (const NamedAgent& a : c.agents) {
+    const MazeRun one = run_maze_once(m.schedule, m.cap, c.rewards, m.epochs, a, make_stream(0, "compare/x", a.name, 1));
+    const MazeRun two = run_maze_once(m.schedule, m.cap, c.rewards, m.epochs, a, make_stream(0, "compare/x", a.name, 1));
+    EXPECT_EQ(one.steps, two.steps) << a.name;
+  }
+}
+
+TEST(Compare, BadConfigurationsNameTheKey) {
+  for (const char* bad : {"agents.vdbe.sigma=0", "agents.meta.tau_long=10", "agents.epsilon-greedy.epsilon=2",
+                          "agents.epsilon-greedy.type=\"boltzmann\"", "sweep.maze=\"nowhere\"",
+                          "sweep.values.vdbe=[0.5, -1]", "mazes.blocking.switch_after=5"}) {
+    Config c = Config::from_file(find_data_file("configs/compare.toml"));
+    c.set(bad);
+    try {
+      parse_compare_config(c);
+      ADD_FAILURE() << bad << ": no error";
+    } catch (const ConfigError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+      const std::string last = key.substr(key.rfind('.') + 1);
+      EXPECT_NE(std::string(e.what()).find(last), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace soc
