@@ -5,6 +5,7 @@ if(PROJECT_IS_TOP_LEVEL)
   option(SOC_BUILD_TESTS "Build the GoogleTest suite" ON)
   option(SOC_BUILD_BENCH "Build the Google Benchmark programs" ON)
   option(SOC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+  option(SOC_BUILD_PYTHON "Build the Python module (pybind11)" ON)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
   endif()
@@ -35,6 +36,7 @@ add_library(soc_core STATIC
   src/envs/maze.cpp
   src/envs/body.cpp
   src/envs/infant_protocol.cpp
+  src/envs/reaching_env.cpp
   src/experiments/registry.cpp
   src/experiments/replicate.cpp
   src/experiments/runner.cpp
@@ -53,6 +55,7 @@ add_library(soc_core STATIC
   src/io/progress.cpp
 )
 add_library(soc::core ALIAS soc_core)
+set_target_properties(soc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
 set_target_properties(soc_core PROPERTIES EXPORT_NAME core)
 target_compile_features(soc_core PUBLIC cxx_std_20)
 target_include_directories(soc_core PUBLIC
@@ -82,6 +85,9 @@ if(PROJECT_IS_TOP_LEVEL AND SOC_BUILD_BENCH)
 endif()
 if(PROJECT_IS_TOP_LEVEL)
   add_subdirectory(examples)
+endif()
+if(PROJECT_IS_TOP_LEVEL AND SOC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Install: the library, its headers, the command, the paper configurations and

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev             # tests and benchmarks
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   gnuplot-nox fonts-dejavu-core             # figures
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python module
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -24,5 +25,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release ${SOC_CMAKE_ARGS:-} >/dev/null
+# Debian's Python, whatever else is first on the PATH: the module is built for it.
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython_EXECUTABLE=/usr/bin/python3 ${SOC_CMAKE_ARGS:-} >/dev/null
 cmake --build build --parallel

@@ -105,7 +105,7 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
 ExperimentResult finish_experiment(OutputDir& out, const std::string& experiment, const Config& config,
                                    const RunSettings& settings, int threads,
                                    std::chrono::steady_clock::time_point start, std::vector<Claim> claims,
-                                   const std::string& command_line,
+                                   const RunOptions& options,
                                    const std::function<bool(const fs::path&)>& plot,
                                    const std::vector<std::string>& figures) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -113,10 +113,10 @@ ExperimentResult finish_experiment(OutputDir& out, const std::string& experiment
   r.experiment = experiment;
   r.claims = std::move(claims);
   write_claims(out / "claims.csv", r.claims);
-  write_manifest(out.staging(), experiment, config, settings, threads, elapsed(), r.claims, command_line);
-  if (plot(out.staging())) r.figures = figures;
+  write_manifest(out.staging(), experiment, config, settings, threads, elapsed(), r.claims, options.command_line);
+  if (options.figures && plot(out.staging())) r.figures = figures;
   r.wall_seconds = elapsed();
-  write_manifest(out.staging(), experiment, config, settings, threads, r.wall_seconds, r.claims, command_line);
+  write_manifest(out.staging(), experiment, config, settings, threads, r.wall_seconds, r.claims, options.command_line);
   out.commit();
   r.out = out.final_path();
   return r;

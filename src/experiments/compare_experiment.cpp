@@ -373,7 +373,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     std::vector<std::string> figures;
     for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
     figures.push_back("compare_recovery.svg");
-    return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, {}, options.command_line,
+    return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, {}, options,
                              plot_compare, figures);
   }
   // The sweep: each listed agent's main parameter over its values, on one maze.
@@ -425,7 +425,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   t.close();
   RunSettings s = c.run;
   s.runs = c.sweep_runs;
-  return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options.command_line,
+  return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options,
                            plot_compare, {"compare_sweep.svg"});
 }
 

@@ -529,7 +529,7 @@ ExperimentResult helplessness_experiment(const RunOptions& options) {
   progress.finish();
   write_helplessness_tables(out.staging(), c, runs);
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start,
-                           helplessness_claims(c, runs), options.command_line, plot_helplessness,
+                           helplessness_claims(c, runs), options, plot_helplessness,
                            {"helplessness_successes.svg", "helplessness_regimes.svg", "helplessness_entropy.svg"});
 }
 

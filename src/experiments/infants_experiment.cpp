@@ -406,7 +406,7 @@ ExperimentResult infants_experiment(const RunOptions& options) {
   progress.finish();
   write_infants_tables(out.staging(), c, cohorts);
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, infants_claims(c, cohorts),
-                           options.command_line, plot_infants, {"fig2.svg"});
+                           options, plot_infants, {"fig2.svg"});
 }
 
 }  // namespace soc

@@ -372,7 +372,7 @@ ExperimentResult maze_experiment(const RunOptions& options) {
 
   write_maze_tables(out.staging(), c, results);
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, maze_claims(c, results),
-                           options.command_line, plot_maze, {"fig5.svg"});
+                           options, plot_maze, {"fig5.svg"});
 }
 
 }  // namespace soc

@@ -417,7 +417,7 @@ ExperimentResult reaching_experiment(const RunOptions& options) {
   progress.finish();
   write_reaching_tables(out.staging(), c, runs);
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, reaching_claims(c, runs),
-                           options.command_line, plot_reaching, {"fig6.svg", "fig7.svg"});
+                           options, plot_reaching, {"fig6.svg", "fig7.svg"});
 }
 
 }  // namespace soc

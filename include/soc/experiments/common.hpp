@@ -23,6 +23,7 @@ struct RunOptions {
   std::filesystem::path out;                    ///< --out
   bool quiet = false;                           ///< no progress line
   bool sweep = false;                           ///< soc compare --sweep: the parameter sweep instead
+  bool figures = true;                          ///< draw the figures (soc.run from Python turns them off)
   std::string command_line;                     ///< recorded in the manifest
 };
 
@@ -66,7 +67,7 @@ class OutputDir;
 ExperimentResult finish_experiment(OutputDir& out, const std::string& experiment, const Config& config,
                                    const RunSettings& settings, int threads,
                                    std::chrono::steady_clock::time_point start, std::vector<Claim> claims,
-                                   const std::string& command_line,
+                                   const RunOptions& options,
                                    const std::function<bool(const std::filesystem::path&)>& plot,
                                    const std::vector<std::string>& figures);
 

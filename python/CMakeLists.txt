@@ -1,0 +1,32 @@
+# The Python module: _soc (pybind11) plus the pure-Python package around it, assembled in
+# build/python/soc so that `PYTHONPATH=build/python python3 -c "import soc"` works.
+find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(_soc src/module.cpp src/core.cpp src/agents.cpp src/envs.cpp src/experiments.cpp)
+target_link_libraries(_soc PRIVATE soc::core)
+set_target_properties(_soc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/soc)
+add_custom_command(TARGET _soc POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/soc/__init__.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/soc/gym.py ${PROJECT_BINARY_DIR}/python/soc/)
+
+if(SOC_BUILD_TESTS)
+  add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SOC_BIN=$<TARGET_FILE:soc>;SOC_SOURCE=${PROJECT_SOURCE_DIR}")
+  # The examples are tests too: they run and check what they print.
+  add_test(NAME python_example_bandit COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/bandit.py)
+  add_test(NAME python_example_maze
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/maze_steps.py
+                   ${PROJECT_BINARY_DIR}/maze_steps.png)
+  set_tests_properties(python_example_bandit python_example_maze PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SOC_DATA_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+endif()
+
+# cmake --install build --component python: the package into the interpreter's site-packages
+# (or -DSOC_PYTHON_DIR=...), with the configurations and mazes it runs.
+set(SOC_PYTHON_DIR "${Python_SITEARCH}" CACHE PATH "Where `cmake --install --component python` puts the soc package")
+install(TARGETS _soc LIBRARY DESTINATION ${SOC_PYTHON_DIR}/soc COMPONENT python EXCLUDE_FROM_ALL)
+install(FILES soc/__init__.py soc/gym.py DESTINATION ${SOC_PYTHON_DIR}/soc COMPONENT python EXCLUDE_FROM_ALL)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs ${PROJECT_SOURCE_DIR}/data DESTINATION ${SOC_PYTHON_DIR}/soc/share
+        COMPONENT python EXCLUDE_FROM_ALL)

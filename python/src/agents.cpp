@@ -1,0 +1,132 @@
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "bindings.hpp"
+#include "soc/agents/agent.hpp"
+#include "soc/core/error.hpp"
+#include "soc/envs/maze.hpp"
+#include "soc/experiments/agent_config.hpp"
+#include "soc/io/config.hpp"
+
+namespace py = pybind11;
+
+namespace soc::python {
+
+namespace {
+
+// A Python value as TOML (numbers, booleans, strings, and dicts of them as inline tables).
+std::string toml_value(const py::handle& v, const std::string& key) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
+  if (py::isinstance<py::float_>(v)) return fmt::format("{}", v.cast<double>());
+  if (py::isinstance<py::str>(v)) {
+    std::string out = "\"";
+    for (char c : v.cast<std::string>()) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  }
+  if (py::isinstance<py::dict>(v)) {
+    std::string out = "{ ";
+    bool first = true;
+    for (auto item : v.cast<py::dict>()) {
+      out += (first ? "" : ", ") + item.first.cast<std::string>() + " = " + toml_value(item.second, key);
+      first = false;
+    }
+    return out + " }";
+  }
+  throw ConfigError(fmt::format("make_agent: parameter {}: expected a number, a bool, a string or a dict", key));
+}
+
+// The agent names make_agent knows, as (type, temperature) in the configuration.
+std::pair<std::string, std::string> base_of(const std::string& name) {
+  if (name == "frustration") return {"q-softmax", "frustration"};
+  if (name == "annealed") return {"q-softmax", "annealed"};
+  if (name == "constant") return {"q-softmax", "constant"};
+  if (name == "meta-simple") return {"meta", ""};
+  for (const std::string& t : agent_types()) {
+    if (t == name && t != "q-softmax") return {t, ""};
+  }
+  throw ConfigError(fmt::format("make_agent: unknown agent \"{}\"; known: frustration, annealed, constant, "
+                                "epsilon-greedy, meta, meta-simple, vdbe, dyna-q+",
+                                name));
+}
+
+// The paper's outcome defaults for the maze (move, bump, goal), as in configs/maze.toml.
+const std::vector<std::string>& maze_events() {
+  static const std::vector<std::string> e = {"move", "bump", "goal"};
+  return e;
+}
+const std::vector<double>& maze_outcomes() {
+  static const std::vector<double> v = {0.1, -0.5, 10.0};
+  return v;
+}
+
+int event_index(const py::handle& e) {
+  if (py::isinstance<py::int_>(e)) return e.cast<int>();
+  const auto name = e.cast<std::string>();
+  for (std::size_t i = 0; i < maze_events().size(); ++i) {
+    if (maze_events()[i] == name) return static_cast<int>(i);
+  }
+  throw ConfigError("observe: event must be 'move', 'bump', 'goal' or an index, got '" + name + "'");
+}
+
+}  // namespace
+
+std::unique_ptr<Agent> build_agent(const std::string& name, int states, int actions, const py::kwargs& params) {
+  const auto [type, temperature] = base_of(name);
+  std::ostringstream toml;
+  toml << "[agent]\ntype = \"" << type << "\"\n";
+  if (!temperature.empty() && !params.contains("temperature")) toml << "temperature = \"" << temperature << "\"\n";
+  if (name == "meta-simple" && !params.contains("perturb")) toml << "perturb = false\n";
+  for (auto item : params) {
+    const auto key = item.first.cast<std::string>();
+    toml << key << " = " << toml_value(item.second, key) << "\n";
+  }
+  Config config = Config::from_string(toml.str(), fmt::format("make_agent(\"{}\")", name));
+  const AgentSpec spec = parse_agent(config.root().section("agent"), maze_events(), maze_outcomes());
+  config.check_unknown();
+  return make_agent(spec, states, actions);
+}
+
+void init_agents(py::module_& m) {
+  py::class_<Agent>(m, "Agent",
+                    "A tabular agent: act(state, rng) -> action; observe(state, action, reward, next_state, "
+                    "terminated, event) after each step; reset() for a new run.")
+      .def("act", &Agent::act, py::arg("state"), py::arg("rng"), "The action for `state`, drawn with `rng`.")
+      .def(
+          "observe",
+          [](Agent& a, int state, int action, double reward, int next_state, bool terminated, const py::object& event) {
+            a.observe({state, action, reward, next_state, terminated, event_index(event)});
+          },
+          py::arg("state"), py::arg("action"), py::arg("reward"), py::arg("next_state"), py::arg("terminated"),
+          py::arg("event") = "move",
+          "Learns from one transition; `event` ('move', 'bump', 'goal') selects the outcome fed to frustration.")
+      .def("reset", &Agent::reset, "Forgets everything learned.")
+      .def_property_readonly("temperature", &Agent::temperature, "The temperature of the next action (NaN if none).")
+      .def_property_readonly("frustration", &Agent::frustration, "The frustration level (NaN without frustration).")
+      .def_property_readonly(
+          "regime",
+          [](const Agent& a) -> py::object {
+            const auto r = a.regime();
+            return r ? py::cast(std::string(to_string(*r))) : py::none();
+          },
+          "The regime of the frustration trace, or None.");
+
+  m.def(
+      "make_agent",
+      [](const std::string& name, int states, int actions, const py::kwargs& params) {
+        return build_agent(name, states, actions, params);
+      },
+      py::arg("name"), py::arg("states"), py::arg("actions") = kMazeActions,
+      "An agent by name ('frustration', 'annealed', 'constant', 'epsilon-greedy', 'meta', 'meta-simple', 'vdbe', "
+      "'dyna-q+') with the parameters of its configuration table as keywords, validated as in a config file: an "
+      "unknown or out-of-range parameter raises soc.ConfigError naming it.");
+}
+
+}  // namespace soc::python

@@ -1,0 +1,126 @@
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "soc/core/controller.hpp"
+#include "soc/core/random.hpp"
+#include "soc/core/softmax.hpp"
+#include "soc/core/temperature.hpp"
+
+namespace py = pybind11;
+
+namespace soc::python {
+
+namespace {
+RegimeParams regimes_from(const py::dict& d) {
+  RegimeParams r;
+  for (auto item : d) {
+    const auto key = item.first.cast<std::string>();
+    if (key == "optimal_low") r.optimal_low = item.second.cast<double>();
+    else if (key == "frustrated_above") r.frustrated_above = item.second.cast<double>();
+    else if (key == "helpless_above") r.helpless_above = item.second.cast<double>();
+    else if (key == "helpless_after") r.helpless_after = item.second.cast<std::int64_t>();
+    else if (key == "elation_drop") r.elation_drop = item.second.cast<double>();
+    else if (key == "elation_after") r.elation_after = item.second.cast<std::int64_t>();
+    else if (key == "elation_max") r.elation_max = item.second.cast<std::int64_t>();
+    else {
+      throw std::invalid_argument("regimes: unknown key " + key +
+                                  "; valid keys: optimal_low, frustrated_above, helpless_above, helpless_after, "
+                                  "elation_drop, elation_after, elation_max");
+    }
+  }
+  return r;
+}
+
+std::vector<double> values_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& q) {
+  if (q.ndim() != 1) throw std::invalid_argument("q must be one-dimensional");
+  return std::vector<double>(q.data(), q.data() + q.size());
+}
+}  // namespace
+
+void init_core(py::module_& m) {
+  py::class_<Rng>(m, "Rng", "An explicit random stream (PCG64). Every stochastic call takes one.")
+      .def(py::init<std::uint64_t>(), py::arg("key") = 0, "A stream from a 64-bit key.")
+      .def_static(
+          "stream",
+          [](std::uint64_t seed, const std::string& experiment, const std::string& agent, std::uint64_t run) {
+            return make_stream(seed, experiment, agent, run);
+          },
+          py::arg("seed"), py::arg("experiment"), py::arg("agent"), py::arg("run"),
+          "The stream soc gives run `run` of `agent` in `experiment` with root seed `seed`: the same numbers "
+          "as the soc command.")
+      .def("uniform", &Rng::uniform, "A uniform double in [0, 1) (53 random bits).")
+      .def("below", &Rng::below, py::arg("n"), "A uniform integer in [0, n).")
+      .def("normal", &Rng::normal, "A standard normal deviate (Box-Muller).");
+
+  py::class_<FrustrationController>(
+      m, "Frustration",
+      "Frustration, a leaky integrator of outcomes (df/dt = -leak*f + A_o), with the softmax temperature "
+      "max(floor, scale*f), the learning factor E_f = 1 - exp(-f/k) and the regime classifier of the paper's Fig. 3.")
+      .def(py::init([](double leak, double dt, const std::string& scheme, double initial, double floor, double scale,
+                       double k, const py::dict& regimes) {
+             ControllerParams p;
+             p.frustration = {.leak = leak, .dt = dt, .initial = initial, .scheme = parse_scheme(scheme)};
+             p.temperature = {.kind = TemperatureKind::kFrustration, .floor = floor, .scale = scale};
+             p.learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 1.0, .k = k};
+             p.regimes = regimes_from(regimes);
+             return FrustrationController(p);
+           }),
+           py::arg("leak") = 1.0, py::arg("dt") = 1.0, py::arg("scheme") = "exact", py::arg("initial") = 0.0,
+           py::arg("floor") = 0.001, py::arg("scale") = 1.0, py::arg("k") = 2.0, py::arg("regimes") = py::dict(),
+           "leak >= 0, dt > 0, scheme 'exact' or 'euler', floor > 0; regimes: a dict of the classifier's thresholds.")
+      .def("update", &FrustrationController::observe, py::arg("outcome"),
+           "Integrates one outcome A_o; returns the new frustration.")
+      .def_property_readonly("value", &FrustrationController::frustration, "The frustration level f.")
+      .def("set_value", &FrustrationController::set_frustration, py::arg("f"),
+           "Sets f directly (e.g. the reset at walking onset) and classifies it.")
+      .def("e_f", &FrustrationController::error_factor, "E_f = 1 - exp(-f/k) (the paper's eq. 5).")
+      .def_property_readonly("temperature", &FrustrationController::temperature, "max(floor, scale * f).")
+      .def_property_readonly("learning_rate", &FrustrationController::learning_rate, "E_f clamped to [0, 1].")
+      .def_property_readonly(
+          "regime", [](const FrustrationController& c) { return std::string(to_string(c.regime())); },
+          "'control', 'frustrated', 'helpless' or 'elation'.")
+      .def("reset", &FrustrationController::reset, "Back to the initial level and regime.");
+
+  py::class_<TemperatureSource>(m, "Temperature",
+                                "A softmax temperature source: 'constant' (value), 'annealed' (max(floor, tau0 * "
+                                "decay^t)) or 'frustration' (max(floor, scale * f)).")
+      .def(py::init([](const std::string& kind, double value, double tau0, double decay, double floor, double scale) {
+             return TemperatureSource({.kind = parse_temperature_kind(kind),
+                                       .value = value,
+                                       .tau0 = tau0,
+                                       .decay = decay,
+                                       .floor = floor,
+                                       .scale = scale});
+           }),
+           py::arg("kind") = "annealed", py::arg("value") = 1.0, py::arg("tau0") = 9.0, py::arg("decay") = 0.9,
+           py::arg("floor") = 0.001, py::arg("scale") = 1.0)
+      .def("current", &TemperatureSource::current, py::arg("frustration") = 0.0, "The temperature for the next action.")
+      .def("advance", &TemperatureSource::advance, "One step of the annealing clock.")
+      .def("reset", &TemperatureSource::reset, "Back to t = 0.");
+
+  m.def(
+      "softmax_sample",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, double temperature, Rng& rng) {
+        const std::vector<double> v = values_of(q);
+        return softmax_sample(v, temperature, rng);
+      },
+      py::arg("q"), py::arg("temperature"), py::arg("rng"),
+      "Draws an index with probability exp(q/T)/sum exp(q/T), computed stably (one uniform draw).");
+  m.def(
+      "softmax_probabilities",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, double temperature) {
+        const std::vector<double> p = softmax_probabilities(values_of(q), temperature);
+        return py::array_t<double>(static_cast<py::ssize_t>(p.size()), p.data());
+      },
+      py::arg("q"), py::arg("temperature"), "The softmax distribution, as a NumPy array.");
+  m.def(
+      "softmax_entropy",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, double temperature) {
+        return softmax_entropy(values_of(q), temperature);
+      },
+      py::arg("q"), py::arg("temperature"), "Entropy (nats) of the softmax distribution.");
+  m.def("error_factor", &error_factor, py::arg("f"), py::arg("k") = 2.0, "E_f = 1 - exp(-f/k) (the paper's eq. 5).");
+}
+
+}  // namespace soc::python

@@ -1,0 +1,175 @@
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "bindings.hpp"
+#include "soc/core/random.hpp"
+#include "soc/envs/maze.hpp"
+#include "soc/envs/reaching_env.hpp"
+
+namespace py = pybind11;
+
+namespace soc::python {
+
+namespace {
+
+/// A discrete space described by plain attributes (as gymnasium.spaces.Discrete).
+struct Discrete {
+  int n = 0;
+};
+
+MazeLayout layout_of(const std::string& s) {
+  // Maze text has line breaks; anything else is a file path.
+  if (s.find('\n') != std::string::npos) return MazeLayout::parse(s, "<maze text>");
+  return MazeLayout::load(s);
+}
+
+class PyMazeEnv {
+ public:
+  PyMazeEnv(const std::vector<std::string>& layouts, const std::vector<int>& schedule, int cap, const py::dict& rewards)
+      : env_(make(layouts, schedule, cap, rewards)) {}
+
+  py::tuple reset(const std::optional<std::uint64_t>& /*seed*/) {
+    const MazeReset r = env_.reset();
+    py::dict info;
+    info["epoch"] = r.epoch;
+    info["layout"] = r.layout;
+    return py::make_tuple(r.observation, info);
+  }
+  py::tuple step(int action) {
+    const MazeStep s = env_.step(action);
+    py::dict info;
+    info["event"] = std::string(to_string(s.event));
+    info["steps"] = env_.steps();
+    return py::make_tuple(s.observation, s.reward, s.terminated, s.truncated, info);
+  }
+  [[nodiscard]] Discrete observation_space() const { return {env_.states()}; }
+  [[nodiscard]] Discrete action_space() const { return {env_.actions()}; }
+  [[nodiscard]] const MazeEnv& env() const { return env_; }
+
+ private:
+  static MazeEnv make(const std::vector<std::string>& layouts, const std::vector<int>& schedule, int cap,
+                      const py::dict& rewards) {
+    MazeSchedule s;
+    for (const auto& l : layouts) s.layouts.push_back(layout_of(l));
+    s.switch_after = schedule;
+    MazeRewards r;
+    for (auto item : rewards) {
+      const auto key = item.first.cast<std::string>();
+      const auto v = item.second.cast<double>();
+      if (key == "move") r.move = v;
+      else if (key == "bump") r.bump = v;
+      else if (key == "goal") r.goal = v;
+      else throw std::invalid_argument("rewards: unknown key " + key + "; valid keys: move, bump, goal");
+    }
+    return MazeEnv(std::move(s), cap, r);
+  }
+  MazeEnv env_;
+};
+
+class PyReachingEnv {
+ public:
+  PyReachingEnv(const std::vector<double>& distances, int repeats, bool shuffled, const py::dict& body)
+      : env_(make(distances, repeats, shuffled, body)) {}
+
+  py::tuple reset(const std::optional<std::uint64_t>& seed) {
+    if (seed) rng_ = make_stream(*seed, "reaching-env", "", 0);
+    const int obs = env_.reset(rng_);
+    py::dict info;
+    info["trial"] = 0;
+    info["distance"] = env_.params().distances[static_cast<std::size_t>(obs)];
+    return py::make_tuple(obs, info);
+  }
+  py::tuple step(int action) {
+    const ReachingStep s = env_.step(action);
+    py::dict info;
+    info["success"] = s.success;
+    info["distance"] = s.distance;
+    info["trial"] = env_.trial();
+    return py::make_tuple(s.observation, s.reward, s.terminated, s.truncated, info);
+  }
+  [[nodiscard]] Discrete observation_space() const { return {env_.observations()}; }
+  [[nodiscard]] Discrete action_space() const { return {env_.actions()}; }
+  [[nodiscard]] const ReachingEnv& env() const { return env_; }
+
+ private:
+  static ReachingEnv make(const std::vector<double>& distances, int repeats, bool shuffled, const py::dict& body) {
+    ReachingEnvParams p;
+    p.distances = distances;
+    p.repeats = repeats;
+    p.shuffled = shuffled;
+    for (auto item : body) {
+      const auto key = item.first.cast<std::string>();
+      const auto v = item.second.cast<double>();
+      BodyParams& b = p.body;
+      if (key == "torso") b.torso = v;
+      else if (key == "upper_arm") b.upper_arm = v;
+      else if (key == "forearm") b.forearm = v;
+      else if (key == "lean_min") b.lean_min = v;
+      else if (key == "lean_max") b.lean_max = v;
+      else if (key == "shoulder_min") b.shoulder_min = v;
+      else if (key == "shoulder_max") b.shoulder_max = v;
+      else if (key == "elbow_min") b.elbow_min = v;
+      else if (key == "elbow_max") b.elbow_max = v;
+      else if (key == "object_height") b.object_height = v;
+      else if (key == "step") b.step = v;
+      else {
+        throw std::invalid_argument("body: unknown key " + key +
+                                    "; valid keys: torso, upper_arm, forearm, lean_min, lean_max, shoulder_min, "
+                                    "shoulder_max, elbow_min, elbow_max, object_height, step");
+      }
+    }
+    return ReachingEnv(p);
+  }
+  ReachingEnv env_;
+  Rng rng_{0};
+};
+
+}  // namespace
+
+void init_envs(py::module_& m) {
+  py::class_<Discrete>(m, "Discrete", "A discrete space of `n` elements, 0 .. n-1.")
+      .def_readonly("n", &Discrete::n)
+      .def("__repr__", [](const Discrete& d) { return "Discrete(" + std::to_string(d.n) + ")"; });
+
+  py::class_<PyMazeEnv>(m, "MazeEnv",
+                        "A grid maze that changes between epochs, in the Gymnasium convention. `layouts`: maze "
+                        "files (or maze text: '#' wall, '.' free, 'S' start, 'G' goal); `schedule`: the epochs after "
+                        "which the next layout takes over; `cap`: steps after which an epoch is truncated.")
+      .def(py::init<const std::vector<std::string>&, const std::vector<int>&, int, const py::dict&>(),
+           py::arg("layouts"), py::arg("schedule") = std::vector<int>{}, py::arg("cap") = 5000,
+           py::arg("rewards") = py::dict())
+      .def("reset", &PyMazeEnv::reset, py::arg("seed") = py::none(),
+           "Starts the next epoch: (observation, info). The maze is deterministic; `seed` is accepted and unused.")
+      .def("step", &PyMazeEnv::step, py::arg("action"),
+           "(observation, reward, terminated, truncated, info): terminated at the goal, truncated at the cap; "
+           "info['event'] is 'move', 'bump' or 'goal'.")
+      .def_property_readonly("observation_space", &PyMazeEnv::observation_space)
+      .def_property_readonly("action_space", &PyMazeEnv::action_space)
+      .def_property_readonly(
+          "shortest_path", [](const PyMazeEnv& e) { return e.env().layout().shortest_path(); },
+          "Moves on a shortest path of the current layout.")
+      .def_property_readonly(
+          "epoch", [](const PyMazeEnv& e) { return e.env().epoch(); }, "The current epoch (1 for the first).");
+
+  py::class_<PyReachingEnv>(m, "ReachingEnv",
+                            "The reaching task: an episode is a session of trials with objects at `distances` (cm), "
+                            "each `repeats` times; action 0 = do not reach, 1 = reach; reward 1 when the know-how "
+                            "module says the reach succeeds. `body`: a dict of body dimensions (cm, degrees).")
+      .def(py::init<const std::vector<double>&, int, bool, const py::dict&>(),
+           py::arg("distances") = std::vector<double>{30, 37, 47, 60, 70}, py::arg("repeats") = 6,
+           py::arg("shuffled") = true, py::arg("body") = py::dict())
+      .def("reset", &PyReachingEnv::reset, py::arg("seed") = py::none(),
+           "Starts a session: (observation, info). With a seed the trial order's stream restarts from it.")
+      .def("step", &PyReachingEnv::step, py::arg("action"),
+           "(observation, reward, terminated, truncated, info): terminated after the session's last trial.")
+      .def_property_readonly("observation_space", &PyReachingEnv::observation_space)
+      .def_property_readonly("action_space", &PyReachingEnv::action_space)
+      .def(
+          "reachable", [](const PyReachingEnv& e, int obs) { return e.env().reachable(obs); }, py::arg("observation"),
+          "Whether the body reaches the distance of an observation.");
+}
+
+}  // namespace soc::python

@@ -1,0 +1,62 @@
+import math
+
+import numpy as np
+import pytest
+
+import soc
+
+
+def test_frustration_matches_the_cpp_exact_values():
+    # The same hand-computed values as tests/core/frustration_test.cpp.
+    f = soc.Frustration(leak=1.0, dt=1.0, scheme="exact")
+    assert f.update(0.1) == pytest.approx(0.06321205588285576, abs=1e-16)
+    assert f.update(-0.5) == pytest.approx(-0.29280586362079586, abs=1e-16)
+    assert f.update(10.0) == pytest.approx(6.213488330805037, abs=1e-15)
+    assert f.value == pytest.approx(6.213488330805037, abs=1e-15)
+    assert f.e_f() == pytest.approx(1 - math.exp(-6.213488330805037 / 2), abs=1e-15)
+    e = soc.Frustration(leak=1.0, scheme="euler")
+    assert e.update(0.1) == 0.1 and e.update(-0.5) == -0.5
+
+
+def test_frustration_drives_temperature_and_regime():
+    f = soc.Frustration(leak=0.0, floor=0.01, regimes={"frustrated_above": 1.0, "helpless_above": 3.0,
+                                                       "helpless_after": 2})
+    assert f.temperature == 0.01 and f.regime == "control"
+    f.update(2.0)
+    assert f.temperature == 2.0 and f.regime == "frustrated"
+    f.update(2.0)
+    f.update(0.0)
+    assert f.regime == "helpless"
+    f.reset()
+    assert f.value == 0.0
+
+
+def test_softmax_sampling_and_probabilities():
+    p = soc.softmax_probabilities([0.0, 1.0], 1.0)
+    assert isinstance(p, np.ndarray)
+    assert p[1] == pytest.approx(math.e / (1 + math.e), abs=1e-15)
+    rng = soc.Rng(42)
+    counts = np.bincount([soc.softmax_sample(np.array([0.0, 1.0]), 1.0, rng) for _ in range(20000)], minlength=2)
+    assert counts[1] / 20000 == pytest.approx(p[1], abs=0.015)
+    assert soc.softmax_entropy([1.0, 1.0, 1.0, 1.0], 1.0) == pytest.approx(math.log(4))
+    t = soc.Temperature("annealed", tau0=9.0, decay=0.9, floor=0.05)
+    t.advance()
+    assert t.current() == pytest.approx(8.1)
+
+
+def test_bad_arguments_raise_config_error_naming_the_parameter():
+    with pytest.raises(soc.ConfigError, match="leak"):
+        soc.Frustration(leak=-1.0)
+    with pytest.raises(soc.ConfigError, match="floor"):
+        soc.Frustration(floor=0.0)
+    with pytest.raises(soc.ConfigError, match="scheme"):
+        soc.Frustration(scheme="rk4")
+    with pytest.raises(soc.ConfigError, match="temperature"):
+        soc.softmax_sample([0.0, 1.0], 0.0, soc.Rng(1))
+    with pytest.raises(soc.ConfigError, match="laek"):
+        soc.make_agent("frustration", 49, laek=0.5)
+    with pytest.raises(soc.ConfigError, match="epsilon"):
+        soc.make_agent("epsilon-greedy", 49, epsilon=2.0)
+    with pytest.raises(soc.ConfigError, match="unknown agent"):
+        soc.make_agent("sarsa", 49)
+    assert issubclass(soc.ConfigError, ValueError)

@@ -1,0 +1,68 @@
+import os
+
+import pytest
+
+import soc
+
+ROOT = os.environ.get("SOC_SOURCE", os.path.join(os.path.dirname(__file__), "..", ".."))
+M1 = os.path.join(ROOT, "data", "mazes", "m1.txt")
+M2 = os.path.join(ROOT, "data", "mazes", "m2.txt")
+
+
+def test_maze_follows_the_gymnasium_contract():
+    env = soc.MazeEnv(["S.G\n"], [], cap=3)
+    assert env.observation_space.n == 3 and env.action_space.n == 4
+    first = env.reset(seed=0)
+    assert isinstance(first, tuple) and len(first) == 2
+    obs, info = first
+    assert obs == 0 and info["epoch"] == 1
+    result = env.step(0)  # up: off the grid, a bump
+    assert isinstance(result, tuple) and len(result) == 5
+    obs, reward, terminated, truncated, info = result
+    assert (obs, reward, terminated, truncated, info["event"]) == (0, -0.5, False, False, "bump")
+    env.step(1)
+    obs, reward, terminated, truncated, info = env.step(1)
+    assert terminated and not truncated and reward == 10.0 and info["event"] == "goal"
+    env.reset()
+    for _ in range(2):
+        obs, reward, terminated, truncated, info = env.step(3)
+    assert not truncated
+    obs, reward, terminated, truncated, info = env.step(3)
+    assert truncated and not terminated  # the cap
+
+
+def test_maze_schedule_and_errors():
+    env = soc.MazeEnv([M1, M2], [80], 5000)
+    assert env.shortest_path == 12
+    with pytest.raises(soc.ConfigError, match="ragged row"):
+        soc.MazeEnv(["S..\n..\n..G\n"], [])
+    with pytest.raises(soc.ConfigError, match="action"):
+        env.reset()
+        env.step(7)
+
+
+def test_reaching_env_contract_and_know_how():
+    env = soc.ReachingEnv(distances=[30, 60], repeats=3)
+    assert env.observation_space.n == 2 and env.action_space.n == 2
+    assert env.reachable(0) and not env.reachable(1)
+    obs, info = env.reset(seed=3)
+    steps = 0
+    terminated = False
+    while not terminated:
+        obs, reward, terminated, truncated, info = env.step(1)
+        assert not truncated
+        assert reward == (1.0 if info["distance"] == 30 else 0.0)  # the know-how module decides
+        steps += 1
+    assert steps == 6
+    with pytest.raises(Exception):
+        env.step(1)  # after the episode
+    with pytest.raises(soc.ConfigError, match="torso"):
+        soc.ReachingEnv(body={"torso": -1.0})
+
+
+def test_gym_registration_when_gymnasium_is_there():
+    gymnasium = pytest.importorskip("gymnasium")
+    soc.gym.register()
+    env = gymnasium.make("soc/Maze-v0")
+    obs, info = env.reset(seed=0)
+    assert env.action_space.n == 4

@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Writes docs/python.md from the soc module's docstrings (their only copy is in the bindings).
+
+    PYTHONPATH=build/python /usr/bin/python3 scripts/python_docs.py > docs/python.md
+"""
+import inspect
+
+import soc
+
+INTRO = """# soc from Python
+
+The C++ core of soc as the Python module `soc` (pybind11): one source of truth, the C++ code, at
+C++ speed, with NumPy arrays. Results are the same as the `soc` command's for the same seed.
+
+## Install
+
+`./test.sh` (or `scripts/setup.sh`) builds the module into `build/python/soc`, for Debian's Python
+(`/usr/bin/python3`, with `python3-numpy`; no PyPI needed). Use it from there,
+
+    PYTHONPATH=build/python python3 -c "import soc; print(soc.__version__)"
+
+or install it into the interpreter's site-packages, with the configurations and mazes it runs:
+
+    cmake --install build --component python          # -DSOC_PYTHON_DIR=... to choose the folder
+
+## A first session
+
+```python
+import soc
+
+f = soc.Frustration(leak=1.0)            # df/dt = -leak*f + A_o, exact scheme
+f.update(-0.5); f.value, f.e_f(), f.regime, f.temperature
+
+env = soc.MazeEnv(["data/mazes/m1.txt", "data/mazes/m2.txt"], schedule=[80], cap=5000)
+agent = soc.make_agent("frustration", env.observation_space.n)
+rng = soc.Rng.stream(0, "maze", "frustration", 0)    # the stream of `soc maze`'s run 0
+s, info = env.reset()
+a = agent.act(s, rng)
+s2, r, terminated, truncated, info = env.step(a)
+agent.observe(s, a, r, s2, terminated, info["event"])
+
+summary = soc.run("maze", runs=100, agents__frustration__leak=0.5)   # a DataFrame if pandas is there
+```
+
+Examples: `examples/python/bandit.py` (the frustration module in a hand-written bandit) and
+`examples/python/maze_steps.py` (the maze step by step, plotted with matplotlib). Errors of
+configuration or parameters raise `soc.ConfigError` (a `ValueError`) with the core's message, which
+names the parameter. With `gymnasium` installed, `soc.gym.register()` registers `soc/Maze-v0` and
+`soc/Reaching-v0`.
+
+## API
+"""
+
+
+def doc_of(obj):
+    return inspect.cleandoc(obj.__doc__ or "").strip()
+
+
+def main():
+    out = [INTRO]
+    for name in sorted(soc.__all__, key=str.lower):
+        obj = getattr(soc, name)
+        if name == "__version__" or inspect.ismodule(obj):
+            continue
+        out.append(f"### `soc.{name}`\n")
+        out.append(doc_of(obj) + "\n")
+        if inspect.isclass(obj):
+            for member, value in sorted(vars(obj).items()):
+                if member.startswith("_") and member != "__init__":
+                    continue
+                text = doc_of(value)
+                if not text or text.startswith("Initialize self"):
+                    continue
+                out.append(f"- `{member}`: " + text.replace("\n", "\n  ") + "\n")
+        out.append("")
+    out.append("### `soc.gym.register()`\n")
+    out.append(doc_of(soc.gym.register) + "\n")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()

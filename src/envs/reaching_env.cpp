@@ -1,0 +1,52 @@
+#include "soc/envs/reaching_env.hpp"
+
+#include <numeric>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "soc/envs/infant_protocol.hpp"
+
+namespace soc {
+
+ReachingEnv::ReachingEnv(const ReachingEnvParams& params) : params_(params) {
+  if (params.distances.empty()) throw std::invalid_argument("distances must not be empty");
+  if (params.repeats < 1) throw std::invalid_argument("repeats must be >= 1");
+  const Body body(params.body);
+  for (double d : params.distances) {
+    if (!(d > 0.0)) throw std::invalid_argument(fmt::format("distances must be > 0, got {}", d));
+    reachable_.push_back(body.solve_distance(d).reached() ? 1 : 0);
+  }
+}
+
+int ReachingEnv::reset(Rng& rng) {
+  order_.clear();
+  std::vector<int> block(params_.distances.size());
+  for (int r = 0; r < params_.repeats; ++r) {
+    std::iota(block.begin(), block.end(), 0);
+    if (params_.shuffled) shuffle(block, rng);
+    order_.insert(order_.end(), block.begin(), block.end());
+  }
+  next_ = 0;
+  started_ = true;
+  return order_.front();
+}
+
+ReachingStep ReachingEnv::step(int action) {
+  if (!started_ || next_ >= static_cast<int>(order_.size())) {
+    throw std::logic_error("ReachingEnv::step called before reset() or after the episode ended");
+  }
+  if (action != 0 && action != 1) throw std::invalid_argument(fmt::format("action must be 0 or 1, got {}", action));
+  const int obs = order_[static_cast<std::size_t>(next_)];
+  ReachingStep s;
+  s.distance = params_.distances[static_cast<std::size_t>(obs)];
+  s.reached_for = action == 1;
+  s.success = s.reached_for && reachable_[static_cast<std::size_t>(obs)] != 0;
+  s.reward = s.success ? 1.0 : 0.0;
+  ++next_;
+  s.terminated = next_ >= static_cast<int>(order_.size());
+  s.observation = s.terminated ? obs : order_[static_cast<std::size_t>(next_)];
+  return s;
+}
+
+}  // namespace soc
