@@ -10,7 +10,12 @@ import soc
 INTRO = """# soc from Python
 
 The C++ core of soc as the Python module `soc` (pybind11): one source of truth, the C++ code, at
-C++ speed, with NumPy arrays. Results are the same as the `soc` command's for the same seed.
+C++ speed, with NumPy arrays. `soc.run` runs the command's experiments and gives its results for
+the same seed; a Python loop over `MazeEnv` with the stream `soc.Rng.stream(seed, "maze", agent,
+run)` reproduces `soc maze` step for step (tested for the frustration and annealed agents).
+`ReachingEnv` draws its trial orders from a stream of its own (`reset(seed=...)`), not from the
+reaching experiment's. For `compare`, `soc.run` returns the learning curves (`curves.csv`); its
+metrics and rankings are in the command's output folder.
 
 ## Install
 

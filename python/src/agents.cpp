@@ -68,7 +68,13 @@ const std::vector<double>& maze_outcomes() {
 }
 
 int event_index(const py::handle& e) {
-  if (py::isinstance<py::int_>(e)) return e.cast<int>();
+  if (py::isinstance<py::int_>(e)) {
+    const int i = e.cast<int>();
+    if (i < 0 || i >= static_cast<int>(maze_events().size())) {
+      throw ConfigError(fmt::format("observe: event must be in [0, {}), got {}", maze_events().size(), i));
+    }
+    return i;
+  }
   const auto name = e.cast<std::string>();
   for (std::size_t i = 0; i < maze_events().size(); ++i) {
     if (maze_events()[i] == name) return static_cast<int>(i);
@@ -94,26 +100,56 @@ std::unique_ptr<Agent> build_agent(const std::string& name, int states, int acti
   return make_agent(spec, states, actions);
 }
 
+namespace {
+// The sizes an agent was made with, checked on every call from Python (the C++ step is unchecked).
+struct Checked {
+  std::unique_ptr<Agent> agent;
+  int states;
+  int actions;
+  void state(int s, const char* what) const {
+    if (s < 0 || s >= states) {
+      throw ConfigError(fmt::format("{} must be in [0, {}), got {}", what, states, s));
+    }
+  }
+};
+}  // namespace
+
 void init_agents(py::module_& m) {
-  py::class_<Agent>(m, "Agent",
+  py::class_<Checked>(m, "Agent",
                     "A tabular agent: act(state, rng) -> action; observe(state, action, reward, next_state, "
                     "terminated, event) after each step; reset() for a new run.")
-      .def("act", &Agent::act, py::arg("state"), py::arg("rng"), "The action for `state`, drawn with `rng`.")
+      .def(
+          "act",
+          [](Checked& a, int state, Rng& rng) {
+            a.state(state, "state");
+            return a.agent->act(state, rng);
+          },
+          py::arg("state"), py::arg("rng"), py::keep_alive<1, 3>(),
+          "The action for `state`, drawn with `rng` (which the agent keeps alive: Dyna-Q+ plans with it).")
       .def(
           "observe",
-          [](Agent& a, int state, int action, double reward, int next_state, bool terminated, const py::object& event) {
-            a.observe({state, action, reward, next_state, terminated, event_index(event)});
+          [](Checked& a, int state, int action, double reward, int next_state, bool terminated, const py::object& event) {
+            a.state(state, "state");
+            a.state(next_state, "next_state");
+            if (action < 0 || action >= a.actions) {
+              throw ConfigError(fmt::format("action must be in [0, {}), got {}", a.actions, action));
+            }
+            a.agent->observe({state, action, reward, next_state, terminated, event_index(event)});
           },
           py::arg("state"), py::arg("action"), py::arg("reward"), py::arg("next_state"), py::arg("terminated"),
           py::arg("event") = "move",
           "Learns from one transition; `event` ('move', 'bump', 'goal') selects the outcome fed to frustration.")
-      .def("reset", &Agent::reset, "Forgets everything learned.")
-      .def_property_readonly("temperature", &Agent::temperature, "The temperature of the next action (NaN if none).")
-      .def_property_readonly("frustration", &Agent::frustration, "The frustration level (NaN without frustration).")
+      .def("reset", [](Checked& a) { a.agent->reset(); }, "Forgets everything learned.")
+      .def_property_readonly(
+          "temperature", [](const Checked& a) { return a.agent->temperature(); },
+          "The temperature of the next action (NaN if none).")
+      .def_property_readonly(
+          "frustration", [](const Checked& a) { return a.agent->frustration(); },
+          "The frustration level (NaN without frustration).")
       .def_property_readonly(
           "regime",
-          [](const Agent& a) -> py::object {
-            const auto r = a.regime();
+          [](const Checked& a) -> py::object {
+            const auto r = a.agent->regime();
             return r ? py::cast(std::string(to_string(*r))) : py::none();
           },
           "The regime of the frustration trace, or None.");
@@ -121,7 +157,9 @@ void init_agents(py::module_& m) {
   m.def(
       "make_agent",
       [](const std::string& name, int states, int actions, const py::kwargs& params) {
-        return build_agent(name, states, actions, params);
+        if (states < 1) throw ConfigError(fmt::format("make_agent: states must be >= 1, got {}", states));
+        if (actions < 1) throw ConfigError(fmt::format("make_agent: actions must be >= 1, got {}", actions));
+        return Checked{build_agent(name, states, actions, params), states, actions};
       },
       py::arg("name"), py::arg("states"), py::arg("actions") = kMazeActions,
       "An agent by name ('frustration', 'annealed', 'constant', 'epsilon-greedy', 'meta', 'meta-simple', 'vdbe', "

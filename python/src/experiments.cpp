@@ -61,6 +61,7 @@ void init_experiments(py::module_& m) {
       [](const std::string& name, std::optional<std::int64_t> runs, std::optional<std::int64_t> seed, int threads,
          const std::vector<std::string>& overrides, bool sweep) {
         const ExperimentDef& e = find_experiment(name);
+        if (sweep && name != "compare") throw ConfigError("soc.run: sweep=True is for \"compare\" only");
         RunOptions o;
         o.runs = runs;
         o.seed = seed;
@@ -70,8 +71,18 @@ void init_experiments(py::module_& m) {
         o.figures = false;
         o.sweep = sweep;
         o.command_line = fmt::format("soc.run(\"{}\")", name);
-        const std::filesystem::path dir =
-            std::filesystem::temp_directory_path() / fmt::format("soc-python-{}-{}", ::getpid(), name);
+        // A folder of this call's own (concurrent calls from several threads do not collide),
+        // removed whatever happens.
+        std::string pattern = (std::filesystem::temp_directory_path() / "soc-python-XXXXXX").string();
+        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("soc.run: cannot create a temporary folder");
+        const std::filesystem::path dir(pattern);
+        struct Cleanup {
+          std::filesystem::path dir;
+          ~Cleanup() {
+            std::error_code ec;
+            std::filesystem::remove_all(dir, ec);
+          }
+        } cleanup{dir};
         o.out = dir / "out";
         ExperimentResult r;
         {
@@ -93,8 +104,6 @@ void init_experiments(py::module_& m) {
           d["verdict"] = std::string(c.verdict());
           claims.append(d);
         }
-        std::error_code ec;
-        std::filesystem::remove_all(dir, ec);
         return py::make_tuple(summary, claims);
       },
       py::arg("name"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,

@@ -60,3 +60,26 @@ def test_bad_arguments_raise_config_error_naming_the_parameter():
     with pytest.raises(soc.ConfigError, match="unknown agent"):
         soc.make_agent("sarsa", 49)
     assert issubclass(soc.ConfigError, ValueError)
+
+
+def test_agent_calls_are_range_checked():
+    a = soc.make_agent("epsilon-greedy", 4)
+    rng = soc.Rng(1)
+    with pytest.raises(soc.ConfigError, match="state"):
+        a.act(10**6, rng)
+    with pytest.raises(soc.ConfigError, match="next_state"):
+        a.observe(0, 1, 0.0, 10**7, False)
+    with pytest.raises(soc.ConfigError, match="action"):
+        a.observe(0, 9, 0.0, 1, False)
+    with pytest.raises(soc.ConfigError, match="event"):
+        a.observe(0, 1, 0.0, 1, False, 3)
+    with pytest.raises(soc.ConfigError, match="states"):
+        soc.make_agent("frustration", 0)
+
+
+def test_dyna_plans_with_a_stream_it_keeps_alive():
+    a = soc.make_agent("dyna-q+", 2, 2)
+    a.act(0, soc.Rng(7))  # a temporary stream: the agent keeps it alive for its planning
+    a.observe(0, 1, 1.0, 1, True)
+    a.reset()
+    a.observe(0, 1, 1.0, 1, True)  # no act() since reset(): no planning, and no stale stream

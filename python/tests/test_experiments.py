@@ -86,3 +86,26 @@ def test_the_gil_is_released_during_run():
     assert elapsed > 0.2, "the run was too short to tell"
     # With the GIL held, the ticking thread could not run at all while soc.run did.
     assert len(during) >= 10, (len(during), elapsed, before)
+
+
+def test_concurrent_runs_do_not_collide():
+    results, errors = [], []
+
+    def one():
+        try:
+            results.append(np.asarray(soc.run("maze", runs=3, seed=1, threads=1)["mean"]))
+        except Exception as e:  # noqa: BLE001 - the test reports any failure
+            errors.append(e)
+
+    threads = [threading.Thread(target=one) for _ in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    assert len(results) == 3 and all(np.array_equal(results[0], r) for r in results)
+
+
+def test_sweep_is_for_compare_only():
+    with pytest.raises(soc.ConfigError, match="compare"):
+        soc.run("maze", runs=1, sweep=True)

@@ -49,7 +49,7 @@ int EpsilonGreedyAgent::act(int state, Rng& rng) {
 MetaAgent::MetaAgent(const MetaSpec& spec, int states, int actions) : spec_(spec), q_(states, actions, spec.q) {
   require_finite_above("beta0", spec.beta0, 0.0);
   require_finite_at_least("tau_mid", spec.tau_mid, 1.0);
-  require_finite_at_least("tau_long", spec.tau_long, spec.tau_mid);
+  require_finite_above("tau_long", spec.tau_long, spec.tau_mid);  // equal averages could never differ
   require_finite_at_least("mu", spec.mu, 0.0);
   require_finite_at_least("noise", spec.noise, 0.0);
   if (spec.hold < 1) throw std::invalid_argument("hold must be >= 1");
@@ -142,6 +142,7 @@ void DynaQPlusAgent::reset() {
   visited_.assign(static_cast<std::size_t>(q_.states()), 0);
   visited_list_.clear();
   time_ = 0;
+  rng_ = nullptr;
 }
 
 int DynaQPlusAgent::act(int state, Rng& rng) {

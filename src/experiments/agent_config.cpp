@@ -131,7 +131,7 @@ AgentSpec parse_agent(ConfigSection a, const std::vector<std::string>& event_nam
       s.beta_scale = a.number("beta_scale", s.beta_scale, Range::above(0.0));
     }
     s.tau_mid = a.number("tau_mid", s.tau_mid, Range::at_least(1.0));
-    s.tau_long = a.number("tau_long", s.tau_long, Range::at_least(s.tau_mid));
+    s.tau_long = a.number("tau_long", s.tau_long, Range::above(s.tau_mid));
     s.beta_min = a.number("beta_min", s.beta_min, Range::above(0.0));
     s.beta_max = a.number("beta_max", s.beta_max, Range::at_least(s.beta_min));
     checked(a, [&] { return MetaAgent(s, 1, 1).q().states(); });

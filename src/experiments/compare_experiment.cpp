@@ -111,7 +111,8 @@ CompareConfig parse_compare_config(Config& config) {
     const auto files = m.paths("layouts", {});
     if (files.size() != 2) m.fail("layouts", "needs exactly two maze files: before and after the change");
     for (const auto& f : files) cm.schedule.layouts.push_back(MazeLayout::load(f));
-    cm.schedule.switch_after = {static_cast<int>(m.integer("switch_after", cm.epochs / 2, kPreWindow, cm.epochs - 1))};
+    // At least one full 5-epoch window after the change, or recovery could never be measured.
+    cm.schedule.switch_after = {static_cast<int>(m.integer("switch_after", cm.epochs / 2, kPreWindow, cm.epochs - 5))};
     try {
       cm.schedule.validate();
     } catch (const ConfigError& e) {
@@ -389,8 +390,10 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     }
   }
   if (variants.empty()) throw ConfigError(config.file().string() + ": --sweep: no [sweep.values] for any agent");
-  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(c.sweep_runs), !options.quiet);
-  const Grid g = run_grid(c, variants, {maze}, c.sweep_runs, threads, &progress, "compare-sweep/");
+  // --runs sets the sweep's runs too (otherwise [sweep] runs).
+  const std::int64_t sweep_runs = options.runs ? *options.runs : c.sweep_runs;
+  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(sweep_runs), !options.quiet);
+  const Grid g = run_grid(c, variants, {maze}, sweep_runs, threads, &progress, "compare-sweep/");
   progress.finish();
   CsvWriter t(out / "sweep.csv", {"maze", "agent", "parameter", "value", "relative_value", "post_mean_steps", "ci_low",
                                   "ci_high", "pre_mean_steps", "never_recovered"});
@@ -424,7 +427,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   }
   t.close();
   RunSettings s = c.run;
-  s.runs = c.sweep_runs;
+  s.runs = sweep_runs;
   return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options,
                            plot_compare, {"compare_sweep.svg"});
 }

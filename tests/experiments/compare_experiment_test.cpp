@@ -1,5 +1,10 @@
 #include "soc/experiments/compare.hpp"
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "soc/core/error.hpp"
@@ -53,14 +58,29 @@ TEST(Compare, MainParametersAreSetAndChecked) {
   EXPECT_THROW(with_main_parameter(eg->spec, 1.5), ConfigError);  // epsilon above 1
 }
 
-TEST(Compare, SameSeedSameRunsWhateverTheThreadCount) {
-  CompareConfig c = small(3);
-  const CompareMaze& m = c.mazes.front();
-  for (const NamedAgent& a : c.agents) {
-    const MazeRun one = run_maze_once(m.schedule, m.cap, c.rewards, m.epochs, a, make_stream(0, "compare/x", a.name, 1));
-    const MazeRun two = run_maze_once(m.schedule, m.cap, c.rewards, m.epochs, a, make_stream(0, "compare/x", a.name, 1));
-    EXPECT_EQ(one.steps, two.steps) << a.name;
+TEST(Compare, SameSeedSameBytesWhateverTheThreadCount) {
+  namespace fs = std::filesystem;
+  const fs::path base = fs::temp_directory_path() / ("soc_compare_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  std::vector<std::string> tables;
+  for (int threads : {1, 3}) {
+    RunOptions o;
+    o.runs = 3;
+    o.threads = threads;
+    o.quiet = true;
+    o.figures = false;
+    o.out = base / ("t" + std::to_string(threads));
+    compare_experiment(o);
+    std::string all;
+    for (const char* f : {"curves.csv", "metrics.csv", "ranking.csv"}) {
+      std::ifstream in(o.out / f);
+      all += std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    tables.push_back(all);
   }
+  EXPECT_FALSE(tables[0].empty());
+  EXPECT_EQ(tables[0], tables[1]);
+  fs::remove_all(base);
 }
 
 TEST(Compare, BadConfigurationsNameTheKey) {

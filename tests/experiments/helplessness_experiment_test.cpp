@@ -85,7 +85,8 @@ TEST(Helplessness, AgentsFollowTheirGoalPolicies) {
     bool any = false;
     for (std::size_t i = 0; i < static_cast<std::size_t>(c.walking_after * c.attempts); ++i) {
       any = any || r.attempts[i].goal < 3;
-      if (r.attempts[i].goal < 3) EXPECT_TRUE(i == 0 || r.attempts[i - 1].goal <= 3);
+      // The goal moves one level at a time.
+      if (i > 0) EXPECT_LE(std::abs(int(r.attempts[i].goal) - int(r.attempts[i - 1].goal)), 1);
     }
     lowered += any ? 1 : 0;
   }

@@ -61,7 +61,7 @@ struct MetaSpec {
   bool perturb = true;      ///< false: the deterministic beta = beta_scale * exp(r_mid - r_long)
   double beta0 = 10.0;      ///< initial inverse temperature, b starts at log(beta0); > 0
   double tau_mid = 100.0;   ///< steps, >= 1
-  double tau_long = 1000.0; ///< steps, >= tau_mid
+  double tau_long = 1000.0; ///< steps, > tau_mid
   double mu = 0.1;          ///< meta learning rate, >= 0
   double noise = 0.5;       ///< standard deviation of the perturbation s, >= 0
   int hold = 100;           ///< steps a perturbation is held, >= 1
@@ -132,7 +132,9 @@ class DynaQPlusAgent final : public Agent {
   void observe(const Transition& t) override;
   [[nodiscard]] double temperature() const override { return std::numeric_limits<double>::quiet_NaN(); }
   [[nodiscard]] const QTable& q() const noexcept { return q_; }
-  /// Runs the planning steps; called by observe() with the agent's own stream.
+  /// Runs the planning steps. observe() calls it with the stream passed to the last act()
+  /// (the run's stream: act() and observe() alternate); without an act() since reset() it
+  /// does not plan. The stream must outlive that act()-observe() pair.
   void plan(Rng& rng);
 
  private:

@@ -25,7 +25,7 @@
 //
 // Claims:
 //   H1 the goal-lowering agent spends a smaller fraction of attempts in helpless than always-hardest
-//   H2 it has at least as many successes over the run as always-hardest
+//   H2 it has more successes over the run than always-hardest
 //   H3 after walking onset it first succeeds at the hardest goal no later, on average,
 //      than always-hardest plus 20%
 //   H4 response entropy rises with frustration: mean Spearman correlation over runs > 0
