@@ -5,6 +5,8 @@ find_package(pybind11 CONFIG REQUIRED)
 
 pybind11_add_module(_soc src/module.cpp src/core.cpp src/agents.cpp src/envs.cpp src/experiments.cpp)
 target_link_libraries(_soc PRIVATE soc::core)
+# pybind11 links with -flto; let the link use the build's jobs rather than one serial LTRANS pass.
+target_link_options(_soc PRIVATE -flto=auto)
 set_target_properties(_soc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/soc)
 add_custom_command(TARGET _soc POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/soc/__init__.py

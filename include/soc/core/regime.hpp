@@ -5,9 +5,9 @@
 //            f
 //  helpless  |            ______________          f > helpless_above for
 //  threshold +- - - - - -/- - - - - - - \- -      at least helpless_after updates
-//            |          /                \
+//            |          /                \   (f: the frustration trace)
 //  frustrated+- - - - -/- - - - - - - - - \- -    f > frustrated_above
-//  threshold |        /                    \
+//  threshold |        /                    \    (t: updates)
 //  optimal   |_______/  (control)           \     sudden fall (>= elation_drop in one
 //  level  ---+- - - - - - - - - - - - - - - -\__  update) after >= elation_after updates
 //            |                        elation      above frustrated_above: elation, until f is
