@@ -20,6 +20,7 @@ from ._soc import (  # noqa: E402
     Rng,
     Temperature,
     __version__,
+    data_file,
     error_factor,
     experiments,
     make_agent,
@@ -68,6 +69,6 @@ from . import _soc  # noqa: E402
 
 __all__ = [
     "Agent", "ConfigError", "Discrete", "Frustration", "MazeEnv", "ReachingEnv", "Rng", "Temperature",
-    "__version__", "error_factor", "experiments", "gym", "make_agent", "run", "softmax_entropy",
+    "__version__", "data_file", "error_factor", "experiments", "gym", "make_agent", "run", "softmax_entropy",
     "softmax_probabilities", "softmax_sample",
 ]

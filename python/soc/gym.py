@@ -1,13 +1,11 @@
 """Gymnasium registration: soc.gym.register() makes soc/Maze-v0 and soc/Reaching-v0 available to
 gymnasium.make() when the gymnasium package is installed (it is not needed otherwise)."""
-import os
 
 
 def _data(path):
-    from . import _soc  # noqa: F401
+    from ._soc import data_file
 
-    root = os.environ.get("SOC_DATA_DIR") or os.path.join(os.path.dirname(__file__), "..", "..", "..")
-    return os.path.normpath(os.path.join(root, path))
+    return data_file(path)
 
 
 def register():

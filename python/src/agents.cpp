@@ -1,4 +1,5 @@
 #include <pybind11/stl.h>
+#include <pybind11/numpy.h>
 
 #include <cmath>
 #include <sstream>
@@ -146,6 +147,19 @@ void init_agents(py::module_& m) {
       .def_property_readonly(
           "frustration", [](const Checked& a) { return a.agent->frustration(); },
           "The frustration level (NaN without frustration).")
+      .def_property_readonly(
+          "q",
+          [](const Checked& a) {
+            const QTable& q = a.agent->q();
+            py::array_t<double> out({q.states(), q.actions()});
+            auto view = out.mutable_unchecked<2>();
+            for (int s = 0; s < q.states(); ++s) {
+              const std::span<const double> row = q.row(s);
+              for (int i = 0; i < q.actions(); ++i) view(s, i) = row[static_cast<std::size_t>(i)];
+            }
+            return out;
+          },
+          "A copy of the action values learned so far, a NumPy array of shape (states, actions).")
       .def_property_readonly(
           "regime",
           [](const Checked& a) -> py::object {

@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include "soc/core/error.hpp"
+#include "soc/experiments/common.hpp"
 #include "soc/experiments/registry.hpp"
 #include "soc/io/csv.hpp"
 
@@ -50,6 +51,11 @@ py::dict columns_of(const CsvTable& t) {
 }  // namespace
 
 void init_experiments(py::module_& m) {
+  m.def(
+      "data_file", [](const std::string& relative) { return find_data_file(relative).string(); },
+      py::arg("relative"),
+      "The path of a file shipped with soc, e.g. 'data/mazes/m1.txt' or 'configs/maze.toml': under "
+      "$SOC_DATA_DIR, the installed package or the source tree. Raises soc.ConfigError when it is not there.");
   m.def("experiments", [] {
     std::vector<std::string> names;
     for (const ExperimentDef& e : experiments()) names.push_back(e.name);

@@ -14,6 +14,9 @@ def test_frustration_matches_the_cpp_exact_values():
     assert f.update(10.0) == pytest.approx(6.213488330805037, abs=1e-15)
     assert f.value == pytest.approx(6.213488330805037, abs=1e-15)
     assert f.e_f() == pytest.approx(1 - math.exp(-6.213488330805037 / 2), abs=1e-15)
+    g = soc.Frustration(leak=2.0, dt=0.5)  # keep e^-1, gain (1 - e^-1) / 2, as in the C++ test
+    assert g.update(1.0) == pytest.approx(0.31606027941427883, abs=1e-16)
+    assert g.update(1.0) == pytest.approx(0.43233235838169365, abs=1e-16)
     e = soc.Frustration(leak=1.0, scheme="euler")
     assert e.update(0.1) == 0.1 and e.update(-0.5) == -0.5
 
@@ -81,5 +84,14 @@ def test_dyna_plans_with_a_stream_it_keeps_alive():
     a = soc.make_agent("dyna-q+", 2, 2)
     a.act(0, soc.Rng(7))  # a temporary stream: the agent keeps it alive for its planning
     a.observe(0, 1, 1.0, 1, True)
+    q = a.q
+    assert q.shape == (2, 2)
+    # alpha 0.5: the real backup alone gives 0.5; the planning backups replay it (1 - 2^-k) and
+    # give the untried action of state 0 its bonus, which it bootstraps from Q(0, 1).
+    assert q[0, 1] > 0.5 and math.log2(1 - q[0, 1]).is_integer()
+    assert 0 < q[0, 0] < q[0, 1]
+    assert (q[1] == 0).all()
     a.reset()
+    assert (a.q == 0).all()
     a.observe(0, 1, 1.0, 1, True)  # no act() since reset(): no planning, and no stale stream
+    assert a.q.tolist() == [[0.0, 0.5], [0.0, 0.0]]

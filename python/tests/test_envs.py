@@ -1,4 +1,6 @@
 import os
+import sys
+import types
 
 import pytest
 
@@ -54,8 +56,8 @@ def test_reaching_env_contract_and_know_how():
         assert reward == (1.0 if info["distance"] == 30 else 0.0)  # the know-how module decides
         steps += 1
     assert steps == 6
-    with pytest.raises(Exception):
-        env.step(1)  # after the episode
+    with pytest.raises(RuntimeError, match="after the episode ended"):
+        env.step(1)
     with pytest.raises(soc.ConfigError, match="torso"):
         soc.ReachingEnv(body={"torso": -1.0})
 
@@ -66,3 +68,51 @@ def test_gym_registration_when_gymnasium_is_there():
     env = gymnasium.make("soc/Maze-v0")
     obs, info = env.reset(seed=0)
     assert env.action_space.n == 4
+
+
+def _fake_gymnasium():
+    """The few parts of gymnasium that soc.gym uses, so that registration is tested without it."""
+    gym = types.ModuleType("gymnasium")
+    spaces = types.ModuleType("gymnasium.spaces")
+
+    class Discrete:
+        def __init__(self, n):
+            self.n = n
+
+    class Env:
+        def reset(self, *, seed=None, options=None):
+            self.seeded = seed
+
+    registry = {}
+
+    def register(id, entry_point):
+        registry[id] = entry_point
+
+    def make(id, **kwargs):
+        return registry[id](**kwargs)
+
+    spaces.Discrete = Discrete
+    gym.Env, gym.spaces, gym.registry, gym.register, gym.make = Env, spaces, registry, register, make
+    return gym, spaces
+
+
+def test_gym_registration_with_a_stand_in_gymnasium(monkeypatch):
+    gym, spaces = _fake_gymnasium()
+    monkeypatch.setitem(sys.modules, "gymnasium", gym)
+    monkeypatch.setitem(sys.modules, "gymnasium.spaces", spaces)
+    soc.gym.register()
+    assert os.path.samefile(soc.data_file("data/mazes/m1.txt"), M1)
+    with pytest.raises(soc.ConfigError, match="cannot find"):
+        soc.data_file("data/mazes/none.txt")
+    assert set(gym.registry) == {"soc/Maze-v0", "soc/Reaching-v0"}
+    maze = gym.make("soc/Maze-v0")  # the paper's M1/M2 found from the installed or built package
+    assert maze.observation_space.n == 49 and maze.action_space.n == 4
+    obs, info = maze.reset(seed=0)
+    assert obs == soc.MazeEnv([M1, M2], [80], 5000).reset(seed=0)[0] and info["epoch"] == 1
+    result = maze.step(0)
+    assert len(result) == 5
+    reaching = gym.make("soc/Reaching-v0", distances=[30, 60], repeats=1)
+    obs, info = reaching.reset(seed=1)
+    assert reaching.action_space.n == 2
+    obs, reward, terminated, truncated, info = reaching.step(1)
+    assert reward == (1.0 if info["distance"] == 30 else 0.0)

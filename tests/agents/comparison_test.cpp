@@ -31,6 +31,17 @@ TEST(EpsilonGreedy, ExploresAtItsRate) {
   EXPECT_NEAR(greedy / 40000.0, 0.8 + 0.2 / 4, 0.01);  // greedy, or a random pick that happens to be it
 }
 
+TEST(EpsilonGreedy, BacksUpLikeThePaperAgent) {
+  EpsilonGreedyAgent a({.q = {.gamma = 0.99, .alpha = 1.0}, .epsilon = 0.1}, 2, 4);
+  a.observe({1, 2, 10.0, 1, true, 2});  // terminal: Q(1,2) = 10
+  EXPECT_DOUBLE_EQ(a.q().value(1, 2), 10.0);
+  a.observe({0, 3, -0.5, 1, false, 1});  // Q(0,3) = -0.5 + 0.99 * max Q(1,.) = 9.4
+  EXPECT_DOUBLE_EQ(a.q().value(0, 3), -0.5 + 0.99 * 10.0);
+  EpsilonGreedyAgent half({.q = {.gamma = 0.99, .alpha = 0.5}, .epsilon = 0.1}, 2, 4);
+  half.observe({0, 1, 4.0, 1, true, 2});  // alpha form: 0 + 0.5 * (4 - 0) = 2
+  EXPECT_DOUBLE_EQ(half.q().value(0, 1), 2.0);
+}
+
 TEST(Meta, RunningAveragesAndTheDeterministicBeta) {
   MetaAgent a({.perturb = false, .tau_mid = 2.0, .tau_long = 4.0, .beta_scale = 1.0}, 2, 2);
   EXPECT_DOUBLE_EQ(a.beta(), 1.0);  // exp(0 - 0)
@@ -48,10 +59,17 @@ TEST(Meta, PerturbationThatRaisedRewardIsKept) {
   MetaAgent a({.perturb = true, .beta0 = 1.0, .tau_mid = 2.0, .tau_long = 4.0, .mu = 0.5, .noise = 1.0, .hold = 1000},
               2, 2);
   Rng rng(3);
-  a.act(0, rng);  // draws the perturbation s
-  const double s = std::log(a.beta()) - a.b();
-  a.observe({0, 0, 8.0, 1, false, 0});  // r_mid - r_long = 2: b moves by mu * 2 * s
+  Rng same(3);
+  const double s = 1.0 * same.normal();  // the perturbation the first act draws: noise * N(0, 1)
+  ASSERT_NE(s, 0.0);
+  const double b0 = a.b();
+  EXPECT_DOUBLE_EQ(b0, 0.0);  // log(beta0)
+  a.act(0, rng);
+  EXPECT_NEAR(std::log(a.beta()), b0 + s, 1e-12);  // beta = exp(b + s)
+  a.observe({0, 0, 8.0, 1, false, 0});  // r_mid - r_long = 4 - 2 = 2: b moves by mu * 2 * s
   EXPECT_NEAR(a.b(), 0.5 * 2.0 * s, 1e-12);
+  a.observe({0, 0, 8.0, 1, false, 0});  // r_mid 6, r_long 3.5: b moves by a further 0.5 * 2.5 * s
+  EXPECT_NEAR(a.b(), 0.5 * 2.0 * s + 0.5 * 2.5 * s, 1e-12);
 }
 
 TEST(Vdbe, EpsilonFollowsTheValueDifference) {

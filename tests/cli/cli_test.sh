@@ -11,7 +11,7 @@ pass=0
 fail=0
 
 ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && sed 's/^/     | /' <<<"$2"; }
+bad() { fail=$((fail + 1)); echo "FAIL $1"; if [ -n "${2:-}" ]; then sed 's/^/     | /' <<<"$2"; fi; return 0; }
 
 # expect NAME CODE PATTERN -- ARGS...: soc exits with CODE and its output matches PATTERN.
 expect() {
@@ -91,6 +91,24 @@ mkdir foreign && echo precious > foreign/notes.txt
 expect "refuses to replace a foreign folder" 2 "not a soc output" -- maze --runs 2 --out foreign
 [ "$(cat foreign/notes.txt)" = precious ] && ok "foreign folder untouched" || bad "foreign folder untouched"
 
+# A run killed in the middle leaves no output folder, only its staging folder, which
+# the next run with the same --out removes.
+mkdir killtest && (
+  cd killtest || exit 1
+  "$soc" maze --runs 100000 --threads 1 --quiet --out k >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 100); do ls -a | grep -q '^\.k\.tmp-' && break; sleep 0.1; done
+  kill -TERM "$pid"; wait "$pid" 2>/dev/null
+  [ -e k ] && echo "killed: output folder exists" >&2
+  ls -a | grep -q '^\.k\.tmp-' || echo "killed: no staging folder seen" >&2
+  "$soc" maze --runs 2 --quiet --out k >/dev/null 2>&1 || echo "killed: the next run failed" >&2
+  ls -a | grep -q '^\.k\.tmp-' && echo "killed: staging folder not swept" >&2
+  [ -s k/steps.csv ] || echo "killed: the next run wrote nothing" >&2
+) 2>killtest.err
+[ ! -s killtest.err ] && ok "a killed run leaves no output; the next run sweeps its staging folder" \
+  || bad "a killed run leaves no output" "$(cat killtest.err)"
+rm -rf killtest killtest.err
+
 # --- a small run: the outputs, the claims, determinism across thread counts
 expect "small run" 0 "M4" -- maze --runs 12 --threads 1 --quiet --out t1
 for f in steps.csv summary.csv claims.csv manifest.json fig5.svg fig5.png fig5.gp; do
@@ -100,11 +118,11 @@ head -1 t1/steps.csv | grep -qx 'agent,run,epoch,steps,reached,frustration_mean,
 [ "$(wc -l < t1/steps.csv)" -eq $((4 * 12 * 140 + 1)) ] && ok "steps.csv rows" || bad "steps.csv rows" "$(wc -l < t1/steps.csv)"
 head -1 t1/summary.csv | grep -qx 'agent,epoch,mean,ci_low,ci_high,median,capped_fraction' && ok "summary.csv header" || bad "summary.csv header"
 grep -q '"runs": 12' t1/manifest.json && grep -q '"leak": 1.0' t1/manifest.json && ok "manifest has the resolved configuration" || bad "manifest has the resolved configuration" "$(head -30 t1/manifest.json)"
-"$soc" maze --runs 12 --threads 2 --quiet --out t2 >/dev/null 2>&1
+"$soc" maze --runs 12 --threads 2 --quiet --out t2 >/dev/null 2>&1 || bad "maze on 2 threads"
 cmp -s t1/steps.csv t2/steps.csv && cmp -s t1/summary.csv t2/summary.csv && cmp -s t1/claims.csv t2/claims.csv \
   && ok "same seed, 1 and 2 threads: identical bytes" || bad "same seed, 1 and 2 threads: identical bytes"
-"$soc" maze --runs 12 --seed 7 --quiet --out t3 >/dev/null 2>&1
-cmp -s t1/steps.csv t3/steps.csv && bad "another seed differs" || ok "another seed differs"
+"$soc" maze --runs 12 --seed 7 --quiet --out t3 >/dev/null 2>&1 || bad "maze with seed 7"
+if [ -s t3/steps.csv ] && ! cmp -s t1/steps.csv t3/steps.csv; then ok "another seed differs"; else bad "another seed differs"; fi
 expect "--set reaches the agents" 0 "wrote" -- maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5
 grep -q '"leak": 0.5' t4/manifest.json && ok "--set value in the manifest" || bad "--set value in the manifest"
 expect "rerun replaces its own output" 0 "wrote" -- maze --runs 2 --quiet --out t4
@@ -129,7 +147,7 @@ for f in trials.csv sessions.csv summary.csv probe.csv claims.csv manifest.json 
 done
 head -1 r1/trials.csv | grep -qx 'run,session,trial,distance_cm,reached_for,success,prediction,frustration,regime' \
   && ok "trials.csv header" || bad "trials.csv header" "$(head -1 r1/trials.csv)"
-"$soc" reaching --runs 20 --threads 2 --quiet --out r2 >/dev/null 2>&1
+"$soc" reaching --runs 20 --threads 2 --quiet --out r2 >/dev/null 2>&1 || bad "reaching on 2 threads"
 cmp -s r1/trials.csv r2/trials.csv && cmp -s r1/summary.csv r2/summary.csv && ok "reaching: identical bytes on 1 and 2 threads" \
   || bad "reaching: identical bytes on 1 and 2 threads"
 
@@ -141,7 +159,9 @@ for f in maze/steps.csv maze/summary.csv maze/claims.csv maze/manifest.json maze
          infants/trials.csv infants/infants.csv infants/summary.csv infants/claims.csv infants/manifest.json \
          infants/fig2.svg infants/fig2.png helplessness/epochs.csv helplessness/summary.csv helplessness/agents.csv \
          helplessness/entropy.csv helplessness/claims.csv helplessness/manifest.json helplessness/helplessness_successes.svg \
-         helplessness/helplessness_regimes.png helplessness/helplessness_entropy.png report.md; do
+         helplessness/helplessness_successes.png helplessness/helplessness_regimes.svg \
+         helplessness/helplessness_regimes.png helplessness/helplessness_entropy.svg \
+         helplessness/helplessness_entropy.png manifest.json report.md; do
   [ -s "rep/$f" ] && ok "rep/$f" || bad "rep/$f"
 done
 header_is() { [ "$(head -1 "rep/$1")" = "$2" ] && ok "header of $1" || bad "header of $1" "$(head -1 "rep/$1")"; }
@@ -188,6 +208,28 @@ for f in curves.csv metrics.csv ranking.csv claims.csv manifest.json compare_blo
   [ -s "cmp/$f" ] && ok "cmp/$f" || bad "cmp/$f"
 done
 [ "$(head -1 cmp/metrics.csv)" = "maze,agent,metric,mean,ci_low,ci_high,runs,never" ] && ok "metrics.csv header" || bad "metrics.csv header"
+# The metrics: one row per maze, agent and metric; intervals around their means; counts in range;
+# and the ordering no reading of the results can do without (at 4 runs, far from any margin).
+if python3 - cmp/metrics.csv <<'PY'
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+problems = []
+if len(rows) != 4 * 7 * 5:
+    problems.append(f"{len(rows)} rows, expected {4 * 7 * 5}")
+for r in rows:
+    m, lo, hi = (float(r[k]) for k in ("mean", "ci_low", "ci_high"))
+    if not math.isnan(m) and not lo <= m <= hi:
+        problems.append(f"interval [{lo}, {hi}] misses mean {m}: {r}")
+    if not 0 <= int(r["never"]) <= 4 or not 0 <= int(r["runs"]) <= 4:
+        problems.append(f"counts out of range: {r}")
+capped = {r["agent"]: float(r["mean"]) for r in rows
+          if r["maze"] == "blocking" and r["metric"] == "capped_fraction_after"}
+if not capped["dyna-q+"] < capped["frustration"] < capped["annealed-0.05"]:
+    problems.append(f"blocking, capped fraction after the change: {capped}")
+print("\n".join(problems))
+sys.exit(1 if problems else 0)
+PY
+then ok "metrics.csv: rows, intervals, counts, ordering"; else bad "metrics.csv: rows, intervals, counts, ordering"; fi
 [ "$(grep -c '^all (mean rank),' cmp/ranking.csv)" -eq 7 ] && ok "ranking.csv: a mean rank per agent" || bad "ranking.csv: a mean rank per agent"
 expect "compare --sweep" 0 "wrote" -- compare --sweep --quiet --out cmps --set sweep.runs=2
 [ "$(wc -l < cmps/sweep.csv)" -eq $((1 + 4 + 5 + 5 + 5 + 5 + 4 + 5)) ] && ok "sweep.csv: a row per agent and value" || bad "sweep.csv rows" "$(wc -l < cmps/sweep.csv)"

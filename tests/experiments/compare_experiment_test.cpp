@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -49,9 +50,35 @@ TEST(Compare, ConfigurationHasEveryMazeAndAgent) {
 
 TEST(Compare, MainParametersAreSetAndChecked) {
   const CompareConfig c = small(1);
+  // Each agent's main parameter, by name, read back from the changed spec.
+  const std::map<std::string, std::string> expected_name = {
+      {"annealed-0.05", "floor"}, {"frustration", "leak"}, {"epsilon-greedy", "epsilon"}, {"meta", "mu"},
+      {"meta-simple", "beta_scale"}, {"vdbe", "sigma"}, {"dyna-q+", "kappa"}};
+  const auto read_back = [](const AgentSpec& spec) {
+    return std::visit(
+        [](const auto& s) -> double {
+          using S = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
+            if (s.controller) return s.controller->frustration.leak;
+            return s.temperature.kind == TemperatureKind::kConstant ? s.temperature.value : s.temperature.floor;
+          } else if constexpr (std::is_same_v<S, EpsilonGreedySpec>) {
+            return s.epsilon;
+          } else if constexpr (std::is_same_v<S, MetaSpec>) {
+            return s.perturb ? s.mu : s.beta_scale;
+          } else if constexpr (std::is_same_v<S, VdbeSpec>) {
+            return s.sigma;
+          } else {
+            return s.kappa;
+          }
+        },
+        spec);
+  };
+  ASSERT_EQ(c.agents.size(), expected_name.size());
   for (const NamedAgent& a : c.agents) {
-    const AgentSpec changed = with_main_parameter(a.spec, 0.5);
-    EXPECT_FALSE(main_parameter(changed).empty()) << a.name;
+    ASSERT_TRUE(expected_name.contains(a.name)) << a.name;
+    EXPECT_EQ(main_parameter(a.spec), expected_name.at(a.name)) << a.name;
+    EXPECT_NE(read_back(a.spec), 0.5) << a.name << ": pick a test value the configuration does not use";
+    EXPECT_EQ(read_back(with_main_parameter(a.spec, 0.5)), 0.5) << a.name;
   }
   const auto eg = std::find_if(c.agents.begin(), c.agents.end(), [](const NamedAgent& a) { return a.name == "epsilon-greedy"; });
   EXPECT_EQ(std::get<EpsilonGreedySpec>(with_main_parameter(eg->spec, 0.3)).epsilon, 0.3);

@@ -70,6 +70,39 @@ TEST(Helplessness, ResponseEntropyFollowsTheTemperature) {
   EXPECT_LT(low / n_low, high / n_high);
 }
 
+// The response temperature is max(temperature_floor, temperature_scale * f): a huge floor makes
+// every choice uniform, and a zero scale with a tiny floor makes every choice greedy, so its
+// entropy is log(k) for the k values tied at the maximum, whatever the frustration.
+TEST(Helplessness, ResponseTemperatureIsTheConfiguredFunctionOfFrustration) {
+  HelplessnessConfig c = paper(3);
+  c.temperature_floor = 1e6;
+  int reached = 0;
+  for (const auto& per_agent : run_helplessness(c, 1)) {
+    for (const HelplessRun& r : per_agent) {
+      for (const Attempt& a : r.attempts) {
+        if (!a.reached_for) continue;
+        ++reached;
+        ASSERT_NEAR(a.entropy, std::log(4.0), 1e-9) << "f = " << a.frustration;
+      }
+    }
+  }
+  EXPECT_GT(reached, 100);
+  c.temperature_floor = 1e-9;
+  c.temperature_scale = 0.0;
+  int below_ln4 = 0;
+  for (const auto& per_agent : run_helplessness(c, 1)) {
+    for (const HelplessRun& r : per_agent) {
+      for (const Attempt& a : r.attempts) {
+        if (!a.reached_for) continue;
+        const double k = std::round(std::exp(a.entropy));
+        ASSERT_NEAR(a.entropy, std::log(k), 1e-9) << "f = " << a.frustration;
+        below_ln4 += k < 4 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(below_ln4, 100);  // the values separate: most choices are not four-way ties
+}
+
 TEST(Helplessness, AgentsFollowTheirGoalPolicies) {
   const HelplessnessConfig c = paper(1);
   const HelplessRun easy = run_helpless_once(c, agent(c, "easy"), 0);
@@ -105,11 +138,31 @@ TEST(Helplessness, SameSeedSameRunsWhateverTheThreadCount) {
     for (std::size_t r = 0; r < one[a].size(); ++r) {
       ASSERT_EQ(one[a][r].attempts.size(), two[a][r].attempts.size());
       for (std::size_t i = 0; i < one[a][r].attempts.size(); ++i) {
-        ASSERT_EQ(one[a][r].attempts[i].frustration, two[a][r].attempts[i].frustration);
-        ASSERT_EQ(one[a][r].attempts[i].response, two[a][r].attempts[i].response);
+        const Attempt& x = one[a][r].attempts[i];
+        const Attempt& y = two[a][r].attempts[i];
+        ASSERT_EQ(x.frustration, y.frustration);
+        ASSERT_EQ(x.response, y.response);
+        ASSERT_EQ(x.goal, y.goal);
+        ASSERT_EQ(x.reached_for, y.reached_for);
+        ASSERT_EQ(x.success, y.success);
+        ASSERT_EQ(x.regime, y.regime);
+      }
+      ASSERT_EQ(one[a][r].first_success_epoch, two[a][r].first_success_epoch);
+    }
+  }
+  // Another seed gives other runs.
+  HelplessnessConfig other = c;
+  other.run.seed += 1;
+  const auto three = run_helplessness(other, 1);
+  int differ = 0;
+  for (std::size_t a = 0; a < one.size(); ++a) {
+    for (std::size_t r = 0; r < one[a].size(); ++r) {
+      for (std::size_t i = 0; i < one[a][r].attempts.size(); ++i) {
+        differ += one[a][r].attempts[i].frustration != three[a][r].attempts[i].frustration ? 1 : 0;
       }
     }
   }
+  EXPECT_GT(differ, 0);
 }
 
 TEST(Helplessness, ClaimsAtAReducedRunCount) {

@@ -69,6 +69,16 @@ TEST(InfantsExperiment, SameSeedSameCohortsWhateverTheThreadCount) {
       for (std::size_t i = 0; i < one[k][g].size(); ++i) ASSERT_EQ(one[k][g][i].reached, two[k][g][i].reached);
     }
   }
+  InfantsConfig other = c;
+  other.run.seed += 1;
+  const Cohorts three = run_infants(other, 1);
+  int differ = 0;
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    for (std::size_t g = 0; g < one[k].size(); ++g) {
+      for (std::size_t i = 0; i < one[k][g].size(); ++i) differ += one[k][g][i].reached != three[k][g][i].reached ? 1 : 0;
+    }
+  }
+  EXPECT_GT(differ, 0);  // another seed, other infants
 }
 
 TEST(InfantsExperiment, PercentReachCountsTheProbesPresentations) {

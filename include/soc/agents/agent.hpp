@@ -49,6 +49,8 @@ class Agent {
   /// Frustration level, or NaN for agents without frustration.
   [[nodiscard]] virtual double frustration() const { return std::numeric_limits<double>::quiet_NaN(); }
   [[nodiscard]] virtual std::optional<Regime> regime() const { return std::nullopt; }
+  /// The action values learned so far (every agent of soc is tabular).
+  [[nodiscard]] virtual const QTable& q() const noexcept = 0;
 };
 
 inline constexpr int kMaxEvents = 8;
@@ -88,7 +90,7 @@ class QSoftmaxAgent final : public Agent {
   [[nodiscard]] double frustration() const override;
   [[nodiscard]] std::optional<Regime> regime() const override;
 
-  [[nodiscard]] const QTable& q() const noexcept { return q_; }
+  [[nodiscard]] const QTable& q() const noexcept override { return q_; }
   [[nodiscard]] const FrustrationController* controller() const noexcept {
     return controller_ ? &*controller_ : nullptr;
   }

@@ -49,7 +49,7 @@ class EpsilonGreedyAgent final : public Agent {
   int act(int state, Rng& rng) override;
   void observe(const Transition& t) override { q_.backup(t.state, t.action, t.reward, t.next_state, t.terminated); }
   [[nodiscard]] double temperature() const override { return std::numeric_limits<double>::quiet_NaN(); }
-  [[nodiscard]] const QTable& q() const noexcept { return q_; }
+  [[nodiscard]] const QTable& q() const noexcept override { return q_; }
 
  private:
   QTable q_;
@@ -81,7 +81,7 @@ class MetaAgent final : public Agent {
   [[nodiscard]] double r_mid() const noexcept { return r_mid_; }
   [[nodiscard]] double r_long() const noexcept { return r_long_; }
   [[nodiscard]] double b() const noexcept { return b_; }
-  [[nodiscard]] const QTable& q() const noexcept { return q_; }
+  [[nodiscard]] const QTable& q() const noexcept override { return q_; }
 
  private:
   MetaSpec spec_;
@@ -109,7 +109,7 @@ class VdbeAgent final : public Agent {
   void observe(const Transition& t) override;
   [[nodiscard]] double temperature() const override { return spec_.tau; }
   [[nodiscard]] double epsilon(int state) const { return epsilon_[static_cast<std::size_t>(state)]; }
-  [[nodiscard]] const QTable& q() const noexcept { return q_; }
+  [[nodiscard]] const QTable& q() const noexcept override { return q_; }
 
  private:
   VdbeSpec spec_;
@@ -131,7 +131,7 @@ class DynaQPlusAgent final : public Agent {
   int act(int state, Rng& rng) override;
   void observe(const Transition& t) override;
   [[nodiscard]] double temperature() const override { return std::numeric_limits<double>::quiet_NaN(); }
-  [[nodiscard]] const QTable& q() const noexcept { return q_; }
+  [[nodiscard]] const QTable& q() const noexcept override { return q_; }
   /// Runs the planning steps. observe() calls it with the stream passed to the last act()
   /// (the run's stream: act() and observe() alternate); without an act() since reset() it
   /// does not plan. The stream must outlive that act()-observe() pair.
