@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The cost of soc from Python (time.perf_counter, best of 5):
+"""The cost of soc from Python (time.perf_counter, best of 5 for the per-call costs, of 3 for whole runs):
 
 - one MazeEnv.step call from Python;
 - one full agent step driven from Python (act + step + observe), against the C++ engine;

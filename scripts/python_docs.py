@@ -67,12 +67,17 @@ def main():
         obj = getattr(soc, name)
         if name == "__version__" or inspect.ismodule(obj):
             continue
-        out.append(f"### `soc.{name}`\n")
+        heading = name
+        if inspect.isfunction(obj):  # a Python function: its signature is not in its docstring
+            heading += str(inspect.signature(obj))
+        out.append(f"### `soc.{heading}`\n")
         out.append(doc_of(obj) + "\n")
         if inspect.isclass(obj):
-            for member, value in sorted(vars(obj).items()):
+            for member in sorted(vars(obj)):
                 if member.startswith("_") and member != "__init__":
                     continue
+                # getattr, not vars(): a static method's own docstring, not staticmethod's.
+                value = getattr(obj, member) if not isinstance(vars(obj)[member], property) else vars(obj)[member]
                 text = doc_of(value)
                 if not text or text.startswith("Initialize self"):
                     continue

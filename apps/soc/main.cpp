@@ -17,6 +17,7 @@
 #include "soc/core/error.hpp"
 #include "soc/experiments/registry.hpp"
 #include "soc/experiments/replicate.hpp"
+#include "soc/io/output_dir.hpp"
 #include "soc/version.hpp"
 
 namespace {
@@ -34,9 +35,11 @@ void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
   if (full) {
     cmd->add_option("--config", cli.config, "TOML configuration (default: the experiment's paper configuration)")
         ->check(CLI::ExistingFile);
-    cmd->add_option("--set", cli.options.sets, "override a configuration key: --set agents.frustration.leak=0.5")
+    cmd->add_option("--set", cli.options.sets, "override a configuration key; repeat it for more keys: --set K=V --set K2=V2")
         ->type_name("KEY=VALUE")
-        ->allow_extra_args(false);
+        ->allow_extra_args(false)
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   }
   cmd->add_option("--runs", cli.runs, "independent runs (seeds) per agent")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", cli.seed, "root seed, 0 to 2^63-1; a run's stream derives from (seed, experiment, agent, run)")
@@ -75,8 +78,14 @@ int report(const soc::ExperimentResult& r) {
   }
   const std::size_t failed = r.failed_claims();
   if (failed > 0) {
-    fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv)\n", r.experiment, failed, r.claims.size(),
+    fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv):\n", r.experiment, failed, r.claims.size(),
                r.out.string());
+    for (const soc::Claim& c : r.claims) {
+      if (c.failed()) {
+        fmt::print(stderr, "  {}: measured {:.4g}, needs {} {:.4g}: {}\n", c.id, c.value, soc::to_string(c.comparison),
+                   c.threshold, c.description);
+      }
+    }
     return 1;
   }
   return 0;
@@ -142,10 +151,10 @@ int main(int argc, char** argv) {
       const std::filesystem::path dir(cli.plot_dir);
       std::ifstream in(dir / "manifest.json");
       if (!in) throw soc::ConfigError(fmt::format("{}: no manifest.json; not a soc output folder", dir.string()));
-      const auto manifest = nlohmann::json::parse(in, nullptr, false);
-      if (manifest.is_discarded() || !manifest.contains("experiment")) {
+      if (!soc::is_soc_manifest(dir / "manifest.json")) {
         throw soc::ConfigError(fmt::format("{}/manifest.json: not a soc manifest", dir.string()));
       }
+      const auto manifest = nlohmann::json::parse(in, nullptr, false);
       const std::string name = manifest["experiment"].get<std::string>();
       if (name == "replicate") {
         bool ok = true;

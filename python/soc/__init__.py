@@ -47,10 +47,14 @@ def run(name, runs=None, seed=0, threads=0, overrides=None, with_claims=False, s
     """Runs the experiment `name` ('maze', 'reaching', 'infants', 'helplessness', 'compare') as the soc
     command does, with its default configuration, and returns its summary table.
 
+    `runs` (default: the configuration's), `seed` and `threads` (0: every core) are the command's
+    --runs, --seed and --threads; `sweep=True` runs compare's parameter sweep (compare only).
     `overrides` is a dict of configuration keys (dotted, as for --set) to values; keyword arguments
     are more overrides with '__' for the dots: agents__frustration__leak=0.5. The C++ run releases
-    the GIL. Returns a pandas DataFrame when pandas is installed, else a dict of NumPy arrays; with
-    `with_claims=True`, a pair (summary, claims), claims a list of dicts.
+    the GIL. Returns the experiment's summary.csv (compare: curves.csv; the sweep: sweep.csv) as a
+    pandas DataFrame when pandas is installed, else a dict of NumPy arrays; with `with_claims=True`,
+    a pair (summary, claims), claims a list of dicts with the keys id, description, value,
+    comparison, threshold and verdict ('pass', 'fail' or 'skipped').
     """
     sets = []
     for key, value in dict(overrides or {}, **{k.replace("__", "."): v for k, v in keys.items()}).items():

@@ -36,7 +36,10 @@ std::string toml_value(const py::handle& v, const std::string& key) {
     std::string out = "{ ";
     bool first = true;
     for (auto item : v.cast<py::dict>()) {
-      out += (first ? "" : ", ") + item.first.cast<std::string>() + " = " + toml_value(item.second, key);
+      if (!first) out += ", ";
+      out += item.first.cast<std::string>();
+      out += " = ";
+      out += toml_value(item.second, key);
       first = false;
     }
     return out + " }";

@@ -131,7 +131,7 @@ class PyReachingEnv {
 
 void init_envs(py::module_& m) {
   py::class_<Discrete>(m, "Discrete", "A discrete space of `n` elements, 0 .. n-1.")
-      .def_readonly("n", &Discrete::n)
+      .def_readonly("n", &Discrete::n, "The number of elements.")
       .def("__repr__", [](const Discrete& d) { return "Discrete(" + std::to_string(d.n) + ")"; });
 
   py::class_<PyMazeEnv>(m, "MazeEnv",
@@ -146,8 +146,10 @@ void init_envs(py::module_& m) {
       .def("step", &PyMazeEnv::step, py::arg("action"),
            "(observation, reward, terminated, truncated, info): terminated at the goal, truncated at the cap; "
            "info['event'] is 'move', 'bump' or 'goal'.")
-      .def_property_readonly("observation_space", &PyMazeEnv::observation_space)
-      .def_property_readonly("action_space", &PyMazeEnv::action_space)
+      .def_property_readonly("observation_space", &PyMazeEnv::observation_space,
+                             "Discrete(cells of the grid): the observation is the cell index, row * width + column.")
+      .def_property_readonly("action_space", &PyMazeEnv::action_space,
+                             "Discrete(4): 0 up, 1 right, 2 down, 3 left.")
       .def_property_readonly(
           "shortest_path", [](const PyMazeEnv& e) { return e.env().layout().shortest_path(); },
           "Moves on a shortest path of the current layout.")
@@ -165,8 +167,9 @@ void init_envs(py::module_& m) {
            "Starts a session: (observation, info). With a seed the trial order's stream restarts from it.")
       .def("step", &PyReachingEnv::step, py::arg("action"),
            "(observation, reward, terminated, truncated, info): terminated after the session's last trial.")
-      .def_property_readonly("observation_space", &PyReachingEnv::observation_space)
-      .def_property_readonly("action_space", &PyReachingEnv::action_space)
+      .def_property_readonly("observation_space", &PyReachingEnv::observation_space,
+                             "Discrete(distances): the observation is the index of the object's distance.")
+      .def_property_readonly("action_space", &PyReachingEnv::action_space, "Discrete(2): 0 do not reach, 1 reach.")
       .def(
           "reachable", [](const PyReachingEnv& e, int obs) { return e.env().reachable(obs); }, py::arg("observation"),
           "Whether the body reaches the distance of an observation.");

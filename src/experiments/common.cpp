@@ -94,8 +94,9 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
   nlohmann::json files = nlohmann::json::array();
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  names.push_back("manifest.json");
+  names.push_back("manifest.json");  // there already when the figures are redrawn in place
   std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
   m["files"] = names;
   std::ofstream out(dir / "manifest.json", std::ios::binary | std::ios::trunc);
   out << m.dump(2) << '\n';

@@ -359,6 +359,8 @@ bool plot_compare(const fs::path& dir) {
 ExperimentResult compare_experiment(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Config config = load_config(options, "configs/compare.toml");
+  // With --sweep, --runs is the sweep's runs per value ([sweep] runs), so the manifest says so.
+  if (options.sweep && options.runs) config.set(fmt::format("sweep.runs={}", *options.runs));
   const CompareConfig c = parse_compare_config(config);
   const int threads = resolve_threads(options.threads);
   OutputDir out(options.out.empty() ? fs::path(options.sweep ? "results/compare-sweep" : "results/compare")
@@ -390,8 +392,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     }
   }
   if (variants.empty()) throw ConfigError(config.file().string() + ": --sweep: no [sweep.values] for any agent");
-  // --runs sets the sweep's runs too (otherwise [sweep] runs).
-  const std::int64_t sweep_runs = options.runs ? *options.runs : c.sweep_runs;
+  const std::int64_t sweep_runs = c.sweep_runs;
   Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(sweep_runs), !options.quiet);
   const Grid g = run_grid(c, variants, {maze}, sweep_runs, threads, &progress, "compare-sweep/");
   progress.finish();

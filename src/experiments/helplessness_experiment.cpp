@@ -380,8 +380,9 @@ void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
     t.close();
   }
   {
-    // Response entropy against frustration, in bins of f, pooled over runs.
-    const double width = 0.1;
+    // Response entropy against frustration, in bins of f a tenth wide, pooled over runs (the
+    // edges as b / 10, so that they print as 0.3 rather than 0.30000000000000004).
+    constexpr double kBinsPerUnit = 10.0;
     CsvWriter t(dir / "entropy.csv", {"agent", "frustration_low", "frustration_high", "entropy_mean", "attempts"});
     for (std::size_t a = 0; a < runs.size(); ++a) {
       std::vector<double> sum;
@@ -389,7 +390,7 @@ void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
       for (const HelplessRun& r : runs[a]) {
         for (const Attempt& x : r.attempts) {
           if (!x.reached_for) continue;
-          const auto bin = static_cast<std::size_t>(std::max(0.0, std::floor(x.frustration / width)));
+          const auto bin = static_cast<std::size_t>(std::max(0.0, std::floor(x.frustration * kBinsPerUnit)));
           if (bin >= sum.size()) {
             sum.resize(bin + 1, 0.0);
             count.resize(bin + 1, 0);
@@ -400,7 +401,7 @@ void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
       }
       for (std::size_t b = 0; b < sum.size(); ++b) {
         if (count[b] > 0) {
-          t.row(c.agents[a].name, static_cast<double>(b) * width, static_cast<double>(b + 1) * width,
+          t.row(c.agents[a].name, static_cast<double>(b) / kBinsPerUnit, static_cast<double>(b + 1) / kBinsPerUnit,
                 sum[b] / static_cast<double>(count[b]), count[b]);
         }
       }

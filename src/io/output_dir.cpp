@@ -1,13 +1,15 @@
 #include "soc/io/output_dir.hpp"
 
 #include <signal.h>
-#include <cerrno>
 #include <unistd.h>
 
+#include <cerrno>
+#include <fstream>
 #include <string>
 #include <system_error>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "soc/core/error.hpp"
 
@@ -32,6 +34,16 @@ void sweep_stale(const fs::path& parent, const std::string& name) {
 }
 }  // namespace
 
+bool is_soc_manifest(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) return false;
+  const auto is_string = [&](const char* key) { return m.contains(key) && m[key].is_string(); };
+  const auto is_array = [&](const char* key) { return m.contains(key) && m[key].is_array(); };
+  return is_string("experiment") && is_string("version") && (is_array("files") || is_array("experiments"));
+}
+
 OutputDir::OutputDir(fs::path dir) : final_(std::move(dir)) {
   if (final_.empty()) throw ConfigError("--out: the output folder name is empty");
   if (final_.filename().empty()) final_ = final_.parent_path();
@@ -46,9 +58,9 @@ OutputDir::OutputDir(fs::path dir) : final_(std::move(dir)) {
     if (!fs::is_directory(final_, ec)) {
       throw ConfigError(fmt::format("--out {}: exists and is not a folder", final_.string()));
     }
-    if (!fs::is_empty(final_, ec) && !fs::exists(final_ / "manifest.json", ec)) {
-      throw ConfigError(fmt::format("--out {}: the folder exists and is not a soc output (no manifest.json); "
-                                    "choose another folder",
+    if (!fs::is_empty(final_, ec) && !is_soc_manifest(final_ / "manifest.json")) {
+      throw ConfigError(fmt::format("--out {}: the folder exists and is not a soc output (no manifest.json written "
+                                    "by soc); choose another folder",
                                     final_.string()));
     }
   }

@@ -90,6 +90,9 @@ if [ -e out1 ] || ls -a | grep -q 'tmp-'; then bad "no output left after errors"
 mkdir foreign && echo precious > foreign/notes.txt
 expect "refuses to replace a foreign folder" 2 "not a soc output" -- maze --runs 2 --out foreign
 [ "$(cat foreign/notes.txt)" = precious ] && ok "foreign folder untouched" || bad "foreign folder untouched"
+mkdir webapp && echo '{"name": "my-web-app"}' > webapp/manifest.json && echo precious > webapp/notes.txt
+expect "refuses a folder whose manifest.json is not soc's" 2 "not a soc output" -- maze --runs 2 --out webapp
+[ "$(cat webapp/notes.txt)" = precious ] && ok "that folder untouched" || bad "that folder untouched"
 
 # A run killed in the middle leaves no output folder, only its staging folder, which
 # the next run with the same --out removes.

@@ -50,12 +50,13 @@ TEST(OutputDir, NothingIsLeftWhenTheRunFails) {
 
 TEST(OutputDir, ReplacesAnEarlierOutputButNotAForeignFolder) {
   const fs::path out = scratch("c");
+  constexpr const char* kManifest = R"({"experiment": "maze", "version": "0.1.0", "files": ["old.csv"]})";
   fs::create_directories(out);
-  std::ofstream(out / "manifest.json") << "{}";
+  std::ofstream(out / "manifest.json") << kManifest;
   std::ofstream(out / "old.csv") << "1\n";
   {
     OutputDir dir(out);
-    std::ofstream(dir / "manifest.json") << "{}";
+    std::ofstream(dir / "manifest.json") << kManifest;
     dir.commit();
   }
   EXPECT_FALSE(fs::exists(out / "old.csv"));
@@ -66,6 +67,17 @@ TEST(OutputDir, ReplacesAnEarlierOutputButNotAForeignFolder) {
   std::ofstream(foreign / "thesis.tex") << "precious";
   EXPECT_THROW(OutputDir{foreign}, ConfigError);
   EXPECT_TRUE(fs::exists(foreign / "thesis.tex"));
+  // Somebody else's manifest.json does not make a folder a soc output.
+  for (const char* other : {"{}", R"({"name": "my-web-app"})", "not json", R"(["experiment"])",
+                            R"({"experiment": "maze", "version": "0.1.0"})"}) {
+    std::ofstream(foreign / "manifest.json", std::ios::trunc) << other;
+    EXPECT_FALSE(is_soc_manifest(foreign / "manifest.json")) << other;
+    EXPECT_THROW(OutputDir{foreign}, ConfigError) << other;
+    EXPECT_TRUE(fs::exists(foreign / "thesis.tex"));
+  }
+  std::ofstream(foreign / "manifest.json", std::ios::trunc)
+      << R"({"experiment": "replicate", "version": "0.1.0", "experiments": []})";
+  EXPECT_TRUE(is_soc_manifest(foreign / "manifest.json"));
 }
 
 }  // namespace

@@ -7,11 +7,17 @@
 // killed, the staging folder stays behind, hidden, and the next soc run that
 // writes beside it removes it (its process is gone). So <dir> itself is only
 // ever absent, the earlier output, or the whole new output. A <dir> that exists
-// and is not a soc output (no manifest.json) is never replaced: that is an
-// error, and so is the working folder itself.
+// and is not a soc output (no manifest.json written by soc, see
+// is_soc_manifest) is never replaced: that is an error, and so is the working
+// folder itself.
 #include <filesystem>
 
 namespace soc {
+
+/// True when `file` is a manifest.json written by soc: a JSON object with the
+/// string fields "experiment" and "version", and the list of its "files" (an
+/// experiment's folder) or of its "experiments" (a replicate folder).
+[[nodiscard]] bool is_soc_manifest(const std::filesystem::path& file);
 
 class OutputDir {
  public:
