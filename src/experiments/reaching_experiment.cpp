@@ -119,7 +119,6 @@ ReachingRun run_reaching_once(const ReachingConfig& c, std::uint64_t run_index) 
     if (session == c.onset) {
       f.set_value(c.onset_level);
       regimes.update(f.value());
-      out.frustration_after_onset = f.value();
     }
     const auto& can_reach = session >= c.onset ? reachable_walking : reachable;
     std::fill(p.begin(), p.end(), c.start_prediction);
@@ -218,7 +217,8 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
   for (const ReachingRun& r : runs) {
     first_mean += session_mean_frustration(c, r, 1);
     last_mean += session_mean_frustration(c, r, last_pre);
-    after_onset += r.frustration_after_onset;
+    // The trace as recorded (trials.csv): f after the onset session's first trial.
+    if (c.onset <= c.sessions) after_onset += r.trials[static_cast<std::size_t>((c.onset - 1) * c.trials_per_session())].frustration;
   }
   const auto n = static_cast<double>(runs.size());
   first_mean /= n;
@@ -234,8 +234,8 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
   if (c.onset <= c.sessions) {
     claims.push_back({"R3b",
                       fmt::format("at onset frustration drops by at least 80% of its level in session {} "
-                                  "(from {:.3g} to {:.3g})",
-                                  last_pre, last_mean, after_onset),
+                                  "(from {:.3g}, that session's mean, to {:.3g} after the first trial of session {})",
+                                  last_pre, last_mean, after_onset, c.onset),
                       1.0 - after_onset / last_mean, Comparison::kAtLeast, 0.8});
   } else {
     claims.push_back(skipped_claim("R3b", "frustration drops at onset", "walking onset is after the last session"));

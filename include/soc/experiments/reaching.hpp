@@ -73,7 +73,6 @@ struct ReachingRun {
   std::vector<double> probe_before;         ///< p_probe before each presentation, sessions x repeats
   std::vector<int> failures_to_give_up;     ///< per session: failed probe reaches until p_probe < 0.5
   std::vector<std::uint8_t> censored;       ///< per session: p_probe never fell below 0.5
-  double frustration_after_onset = 0.0;     ///< f right after the reset
 };
 
 ReachingRun run_reaching_once(const ReachingConfig& config, std::uint64_t run_index);
