@@ -33,3 +33,9 @@ gtest_discover_tests(soc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc> SOC_SOURCE=${PROJECT_SOURCE_DIR}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
 set_tests_properties(cli PROPERTIES TIMEOUT 900)
+
+# The installed package: soc::core from find_package(soc) in a project of its own, and the
+# installed command with its installed data.
+add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env SOC_BUILD=${PROJECT_BINARY_DIR} SOC_SOURCE=${PROJECT_SOURCE_DIR}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
+set_tests_properties(install PROPERTIES TIMEOUT 600)
