@@ -8,9 +8,11 @@ target_link_libraries(_soc PRIVATE soc::core)
 # pybind11 links with -flto; let the link use the build's jobs rather than one serial LTRANS pass.
 target_link_options(_soc PRIVATE -flto=auto)
 set_target_properties(_soc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/soc)
-add_custom_command(TARGET _soc POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/soc/__init__.py
-          ${CMAKE_CURRENT_SOURCE_DIR}/soc/gym.py ${PROJECT_BINARY_DIR}/python/soc/)
+# The package's Python files beside the module; configure_file copies them again whenever they
+# change (the build re-runs CMake), so the tests never see a stale copy.
+foreach(file __init__.py gym.py)
+  configure_file(soc/${file} ${PROJECT_BINARY_DIR}/python/soc/${file} COPYONLY)
+endforeach()
 
 if(SOC_BUILD_TESTS)
   add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)

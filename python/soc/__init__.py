@@ -54,7 +54,7 @@ def run(name, runs=None, seed=0, threads=0, overrides=None, with_claims=False, s
     the GIL. Returns the experiment's summary.csv (compare: curves.csv; the sweep: sweep.csv) as a
     pandas DataFrame when pandas is installed, else a dict of NumPy arrays; with `with_claims=True`,
     a pair (summary, claims), claims a list of dicts with the keys id, description, value,
-    comparison, threshold and verdict ('pass', 'fail' or 'skipped').
+    comparison, threshold and verdict ('PASS', 'FAIL' or 'SKIP').
     """
     sets = []
     for key, value in dict(overrides or {}, **{k.replace("__", "."): v for k, v in keys.items()}).items():
