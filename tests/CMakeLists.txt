@@ -39,3 +39,8 @@ set_tests_properties(cli PROPERTIES TIMEOUT 900)
 add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env SOC_BUILD=${PROJECT_BINARY_DIR} SOC_SOURCE=${PROJECT_SOURCE_DIR}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
 set_tests_properties(install PROPERTIES TIMEOUT 600)
+
+# Golden outputs: every experiment's data at a few runs, hashed against tests/golden/SHA256SUMS.
+add_test(NAME golden COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh)
+set_tests_properties(golden PROPERTIES TIMEOUT 600)

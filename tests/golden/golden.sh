@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Golden outputs: each experiment at a few runs, seed 0, hashed (SHA-256) and compared with
+# tests/golden/SHA256SUMS, so that a change that alters any result shows up even when every
+# claim still passes. After an intended change of the model, regenerate the file and say why
+# in the commit:   SOC_BIN=build/soc tests/golden/golden.sh --update
+set -euo pipefail
+soc=$(realpath "${SOC_BIN:?SOC_BIN must name the soc executable}")
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+run() { "$soc" "$@" --quiet --threads 2 >/dev/null || [ $? -eq 1 ]; }  # 1: a claim failed; the data still count
+run maze --runs 3 --out maze
+run reaching --runs 3 --out reaching
+run infants --runs 3 --out infants
+run helplessness --runs 3 --out helplessness
+run compare --runs 2 --out compare
+files=(maze/steps.csv maze/claims.csv reaching/trials.csv reaching/claims.csv infants/trials.csv
+       infants/claims.csv helplessness/epochs.csv helplessness/claims.csv compare/curves.csv compare/metrics.csv)
+if [ "${1:-}" = --update ]; then
+  sha256sum "${files[@]}" > "$here/SHA256SUMS"
+  echo "golden: wrote $here/SHA256SUMS"
+  exit 0
+fi
+if sha256sum --quiet -c "$here/SHA256SUMS"; then
+  echo "ok   golden outputs: ${#files[@]} files identical to tests/golden/SHA256SUMS"
+else
+  echo "FAIL golden outputs differ (above); if the change is intended: SOC_BIN=build/soc tests/golden/golden.sh --update"
+  exit 1
+fi
