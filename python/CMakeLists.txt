@@ -3,10 +3,11 @@
 find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 
-pybind11_add_module(_soc src/module.cpp src/core.cpp src/agents.cpp src/envs.cpp src/experiments.cpp)
+# NO_EXTRAS: pybind11's own LTO flags (-flto, one serial LTRANS pass) and stripping are replaced
+# by CMake's interprocedural optimisation, which links in parallel (-flto=auto).
+pybind11_add_module(_soc NO_EXTRAS src/module.cpp src/core.cpp src/agents.cpp src/envs.cpp src/experiments.cpp)
 target_link_libraries(_soc PRIVATE soc::core)
-# pybind11 links with -flto; let the link use the build's jobs rather than one serial LTRANS pass.
-target_link_options(_soc PRIVATE -flto=auto)
+set_target_properties(_soc PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
 set_target_properties(_soc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/soc)
 # The package's Python files beside the module; configure_file copies them again whenever they
 # change (the build re-runs CMake), so the tests never see a stale copy.
