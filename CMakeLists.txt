@@ -68,6 +68,11 @@ target_link_libraries(soc_core
 target_compile_options(soc_core PRIVATE -fno-math-errno -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<BOOL:${SOC_WARNINGS_AS_ERRORS}>:-Werror>)
 
+# The same bits on every machine: no fused multiply-adds, which GCC forms by default wherever the
+# target has them (aarch64, or x86-64 built for a newer level). Everything built here inherits it;
+# an installed soc::core does not impose it on its users.
+target_compile_options(soc_core PUBLIC $<BUILD_INTERFACE:-ffp-contract=off>)
+
 configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/version.hpp @ONLY)
 # The data the command line finds when it is run from the build tree or the source tree.
 target_compile_definitions(soc_core PRIVATE SOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,11 @@ find_package(pybind11 CONFIG REQUIRED)
 # by CMake's interprocedural optimisation, which links in parallel (-flto=auto).
 pybind11_add_module(_soc NO_EXTRAS src/module.cpp src/core.cpp src/agents.cpp src/envs.cpp src/experiments.cpp)
 target_link_libraries(_soc PRIVATE soc::core)
-set_target_properties(_soc PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+include(CheckIPOSupported)
+check_ipo_supported(RESULT soc_ipo_supported OUTPUT soc_ipo_output LANGUAGES CXX)
+if(soc_ipo_supported)
+  set_target_properties(_soc PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+endif()
 set_target_properties(_soc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/soc)
 # The package's Python files beside the module; configure_file copies them again whenever they
 # change (the build re-runs CMake), so the tests never see a stale copy.

@@ -37,6 +37,7 @@ set_tests_properties(cli PROPERTIES TIMEOUT 900)
 # The installed package: soc::core from find_package(soc) in a project of its own, and the
 # installed command with its installed data.
 add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env SOC_BUILD=${PROJECT_BINARY_DIR} SOC_SOURCE=${PROJECT_SOURCE_DIR}
+         CMAKE=${CMAKE_COMMAND} "CMAKE_GENERATOR=${CMAKE_GENERATOR}" CXX=${CMAKE_CXX_COMPILER}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
 set_tests_properties(install PROPERTIES TIMEOUT 600)
 

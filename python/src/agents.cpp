@@ -110,6 +110,10 @@ struct Checked {
   std::unique_ptr<Agent> agent;
   int states;
   int actions;
+  // The stream of the latest act(): Dyna-Q+ keeps a pointer to it for its planning in observe(),
+  // so it must outlive that call. One reference, replaced on every act (py::keep_alive would add
+  // one per call and never let go).
+  py::object rng{};
   void state(int s, const char* what) const {
     if (s < 0 || s >= states) {
       throw ConfigError(fmt::format("{} must be in [0, {}), got {}", what, states, s));
@@ -126,9 +130,11 @@ void init_agents(py::module_& m) {
           "act",
           [](Checked& a, int state, Rng& rng) {
             a.state(state, "state");
+            // The Python object that owns `rng` (pybind11 finds the registered instance).
+            a.rng = py::cast(&rng, py::return_value_policy::reference);
             return a.agent->act(state, rng);
           },
-          py::arg("state"), py::arg("rng"), py::keep_alive<1, 3>(),
+          py::arg("state"), py::arg("rng"),
           "The action for `state`, drawn with `rng` (which the agent keeps alive: Dyna-Q+ plans with it).")
       .def(
           "observe",
@@ -143,7 +149,13 @@ void init_agents(py::module_& m) {
           py::arg("state"), py::arg("action"), py::arg("reward"), py::arg("next_state"), py::arg("terminated"),
           py::arg("event") = "move",
           "Learns from one transition; `event` ('move', 'bump', 'goal') selects the outcome fed to frustration.")
-      .def("reset", [](Checked& a) { a.agent->reset(); }, "Forgets everything learned.")
+      .def(
+          "reset",
+          [](Checked& a) {
+            a.agent->reset();
+            a.rng = py::none();
+          },
+          "Forgets everything learned.")
       .def_property_readonly(
           "temperature", [](const Checked& a) { return a.agent->temperature(); },
           "The temperature of the next action (NaN if none).")
@@ -176,7 +188,7 @@ void init_agents(py::module_& m) {
       [](const std::string& name, int states, int actions, const py::kwargs& params) {
         if (states < 1) throw ConfigError(fmt::format("make_agent: states must be >= 1, got {}", states));
         if (actions < 1) throw ConfigError(fmt::format("make_agent: actions must be >= 1, got {}", actions));
-        return Checked{build_agent(name, states, actions, params), states, actions};
+        return Checked{build_agent(name, states, actions, params), states, actions, py::none()};
       },
       py::arg("name"), py::arg("states"), py::arg("actions") = kMazeActions,
       "An agent by name ('frustration', 'annealed', 'constant', 'epsilon-greedy', 'meta', 'meta-simple', 'vdbe', "

@@ -1,4 +1,5 @@
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -78,6 +79,18 @@ def test_agent_calls_are_range_checked():
         a.observe(0, 1, 0.0, 1, False, 3)
     with pytest.raises(soc.ConfigError, match="states"):
         soc.make_agent("frustration", 0)
+
+
+def test_an_agent_holds_one_reference_to_its_stream():
+    a = soc.make_agent("epsilon-greedy", 2, 2)
+    rng = soc.Rng(1)
+    a.act(0, rng)
+    held = sys.getrefcount(rng)
+    for _ in range(1000):
+        a.act(0, rng)
+    assert sys.getrefcount(rng) == held  # not one more per call
+    a.act(0, soc.Rng(2))
+    assert sys.getrefcount(rng) == held - 1  # the agent now holds the other stream
 
 
 def test_dyna_plans_with_a_stream_it_keeps_alive():

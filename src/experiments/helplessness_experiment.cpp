@@ -2,6 +2,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -380,30 +381,24 @@ void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
     t.close();
   }
   {
-    // Response entropy against frustration, in bins of f a tenth wide, pooled over runs (the
-    // edges as b / 10, so that they print as 0.3 rather than 0.30000000000000004).
+    // Response entropy against frustration, in bins of f a tenth wide, pooled over runs; f is
+    // negative after successes, and those bins are kept apart too. The edges print as b / 10
+    // (0.3, not 0.30000000000000004).
     constexpr double kBinsPerUnit = 10.0;
     CsvWriter t(dir / "entropy.csv", {"agent", "frustration_low", "frustration_high", "entropy_mean", "attempts"});
     for (std::size_t a = 0; a < runs.size(); ++a) {
-      std::vector<double> sum;
-      std::vector<std::size_t> count;
+      std::map<long long, std::pair<double, std::size_t>> bins;  // bin -> (entropy sum, attempts)
       for (const HelplessRun& r : runs[a]) {
         for (const Attempt& x : r.attempts) {
           if (!x.reached_for) continue;
-          const auto bin = static_cast<std::size_t>(std::max(0.0, std::floor(x.frustration * kBinsPerUnit)));
-          if (bin >= sum.size()) {
-            sum.resize(bin + 1, 0.0);
-            count.resize(bin + 1, 0);
-          }
-          sum[bin] += x.entropy;
-          ++count[bin];
+          auto& [sum, count] = bins[static_cast<long long>(std::floor(x.frustration * kBinsPerUnit))];
+          sum += x.entropy;
+          ++count;
         }
       }
-      for (std::size_t b = 0; b < sum.size(); ++b) {
-        if (count[b] > 0) {
-          t.row(c.agents[a].name, static_cast<double>(b) / kBinsPerUnit, static_cast<double>(b + 1) / kBinsPerUnit,
-                sum[b] / static_cast<double>(count[b]), count[b]);
-        }
+      for (const auto& [b, bin] : bins) {
+        t.row(c.agents[a].name, static_cast<double>(b) / kBinsPerUnit, static_cast<double>(b + 1) / kBinsPerUnit,
+              bin.first / static_cast<double>(bin.second), bin.second);
       }
     }
     t.close();
@@ -503,13 +498,14 @@ bool plot_helplessness(const fs::path& dir) {
     std::string body =
         "set xlabel 'frustration f when the response was chosen'\n"
         "set ylabel 'entropy of the response choice (nats)'\n"
-        "set key bottom right box opaque\nset grid lc rgb '#dddddd'\nset yrange [0:*]\nset xrange [0:4]\n";
+        "set key at graph 0.3, graph 0.9 right top box opaque\nset grid lc rgb '#dddddd'\nset yrange [0:*]\n"
+        "set autoscale xfix\nset arrow from 0, graph 0 to 0, graph 1 nohead dt 2 lc rgb '#999999'\n";
     body += fmt::format("set arrow from graph 0, first {0} to graph 1, first {0} nohead dt 3 lc rgb '#555555'\n"
-                        "set label 'uniform over the responses' at graph 0.02, first {0} offset 0,0.6 font ',10'\n",
+                        "set label 'uniform over the responses' at graph 0.02, first {0} offset 0,-0.8 font ',10'\n",
                         std::log(static_cast<double>(m.at("config").at("responses").size())));
     std::string plots;
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      plots += fmt::format("'entropy.dat' index {0} using 1:2 with linespoints lw 2 pt 7 lc rgb '{1}' title {2}, ", i,
+      plots += fmt::format("'entropy.dat' index {0} using 1:2 with lines lw 2 lc rgb '{1}' title {2}, ", i,
                            colours[i % colours.size()], gnuplot_quote(agents[i]));
     }
     plots.resize(plots.size() - 2);

@@ -98,9 +98,11 @@ expect "refuses a folder whose manifest.json is not soc's" 2 "not a soc output" 
 # the next run with the same --out removes.
 mkdir killtest && (
   cd killtest || exit 1
-  "$soc" maze --runs 100000 --threads 1 --quiet --out k >/dev/null 2>&1 &
+  # timeout: never left running, even if this script is interrupted before the kill.
+  timeout 300 "$soc" maze --runs 100000 --threads 1 --quiet --out k >/dev/null 2>&1 &
   pid=$!
-  for _ in $(seq 100); do ls -a | grep -q '^\.k\.tmp-' && break; sleep 0.1; done
+  trap 'kill "$pid" 2>/dev/null' EXIT
+  for _ in $(seq 600); do ls -a | grep -q '^\.k\.tmp-' && break; sleep 0.1; done
   kill -TERM "$pid"; wait "$pid" 2>/dev/null
   [ -e k ] && echo "killed: output folder exists" >&2
   ls -a | grep -q '^\.k\.tmp-' || echo "killed: no staging folder seen" >&2
@@ -237,6 +239,12 @@ then ok "metrics.csv: rows, intervals, counts, ordering"; else bad "metrics.csv:
 expect "compare --sweep" 0 "wrote" -- compare --sweep --quiet --out cmps --set sweep.runs=2
 [ "$(wc -l < cmps/sweep.csv)" -eq $((1 + 4 + 5 + 5 + 5 + 5 + 4 + 5)) ] && ok "sweep.csv: a row per agent and value" || bad "sweep.csv rows" "$(wc -l < cmps/sweep.csv)"
 [ -s cmps/compare_sweep.png ] && ok "sweep figure" || bad "sweep figure"
+expect "compare --sweep --runs" 0 "wrote" -- compare --sweep --runs 1 --quiet --out cmps1
+grep -q '"runs": 1,' cmps1/manifest.json && [ "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["config"]["sweep"]["runs"])' cmps1/manifest.json)" = 1 ] \
+  && ok "--runs is the sweep's runs, in the manifest" || bad "--runs is the sweep's runs, in the manifest"
+expect "compare --sweep --runs, --set sweep.runs wins" 0 "wrote" -- compare --sweep --runs 1 --set sweep.runs=2 --quiet --out cmps2
+[ "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["config"]["sweep"]["runs"])' cmps2/manifest.json)" = 2 ] \
+  && ok "--set sweep.runs wins over --runs" || bad "--set sweep.runs wins over --runs"
 expect "--sweep is a compare option only" 2 "sweep" -- maze --sweep
 
 echo "$pass passed, $fail failed"

@@ -5,12 +5,15 @@
 set -euo pipefail
 build=${SOC_BUILD:?SOC_BUILD must name the build folder}
 src=${SOC_SOURCE:?SOC_SOURCE must name the source tree}
+cmake=${CMAKE:-cmake}
+generator=${CMAKE_GENERATOR:-Ninja}
+unset SOC_DATA_DIR  # the installed command must find its data by itself
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cmake --install "$build" --prefix "$work/prefix" >/dev/null
-cmake -S "$src/tests/install" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+"$cmake" --install "$build" --prefix "$work/prefix" >/dev/null
+"$cmake" -S "$src/tests/install" -B "$work/consumer" -G "$generator" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DSOC_EXAMPLE_SOURCE="$src/examples/cpp/bandit.cpp" >/dev/null
-cmake --build "$work/consumer" >/dev/null
+"$cmake" --build "$work/consumer" >/dev/null
 "$work/consumer/bandit" >"$work/bandit.out" || { cat "$work/bandit.out"; echo "FAIL the installed library's example"; exit 1; }
 echo "ok   find_package(soc): the bandit example builds and runs against the installed library"
 # The installed command, run from elsewhere, finds its own data under <prefix>/share/soc.

@@ -15,9 +15,12 @@
 // Claims (from the run's data):
 //   R1  before onset, the prediction for the probe (the out-of-reach object, 60 cm)
 //       falls below 0.5 after at most 2 failed reaches on average
-//   R2  in the first session after onset it takes at least twice as many
-//   R3a frustration rises before onset: last pre-onset session's mean >= the first's
-//   R3b at onset it drops by at least 80% of its level in the last pre-onset session
+//   R2  in the first session after onset it takes at least twice as many failed
+//       reaches as in R1
+//   R3a frustration rises before onset: the last pre-onset session's mean is above
+//       the first's
+//   R3b at onset it drops by at least 80% of the last pre-onset session's mean
+//       (measured after the onset session's first trial, as recorded in trials.csv)
 #include <cstdint>
 #include <filesystem>
 #include <string>
