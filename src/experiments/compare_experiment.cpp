@@ -326,29 +326,34 @@ bool plot_compare(const fs::path& dir) {
   // The summary: recovery epochs (never = all epochs after the change + 1) per agent and maze.
   const CsvTable metrics = read_csv(dir / "metrics.csv");
   const std::size_t mm = metrics.column("maze"), ma = metrics.column("agent"), mt = metrics.column("metric"),
-                    mv = metrics.column("mean");
+                    mv = metrics.column("mean"), mlo = metrics.column("ci_low"), mhi = metrics.column("ci_high");
   std::ofstream dat(dir / "compare_recovery.dat", std::ios::binary | std::ios::trunc);
   dat << "# agent";
-  for (const auto& maze : mazes) dat << ' ' << maze;
+  for (const auto& maze : mazes) dat << ' ' << maze << " ci_low ci_high";
   dat << "   (mean recovery epochs, never counted as all epochs after the change + 1)\n";
   for (const auto& a : agents) {
     dat << '"' << a << '"';
     for (const auto& maze : mazes) {
       for (const auto& r : metrics.rows) {
-        if (r[mm] == maze && r[ma] == a && r[mt] == "recovery_epochs_censored") dat << ' ' << r[mv];
+        if (r[mm] == maze && r[ma] == a && r[mt] == "recovery_epochs_censored") {
+          dat << ' ' << r[mv] << ' ' << r[mlo] << ' ' << r[mhi];
+        }
       }
     }
     dat << '\n';
   }
   dat.close();
   std::string body =
-      "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.85 border rgb '#333333'\n"
-      "set ylabel 'epochs to recover after the change'\nset key outside right box\nset grid ytics lc rgb '#dddddd'\n"
-      "set xtics rotate by -30\nset yrange [0:*]\n";
+      "set style data histograms\nset style histogram errorbars gap 1 lw 1\n"
+      "set style fill solid 0.85 border rgb '#333333'\n"
+      "set ylabel 'epochs to recover after the change (mean, 95% CI)'\nset key outside right box\n"
+      "set grid ytics lc rgb '#dddddd'\nset xtics rotate by -30\nset yrange [0:*]\n"
+      "set label 'a run that never recovers counts as all epochs after the change + 1' "
+      "at graph 0.01, graph 0.965 font ',10'\n";
   std::string plots;
   for (std::size_t i = 0; i < mazes.size(); ++i) {
-    plots += fmt::format("'compare_recovery.dat' using {}:xtic(1) lc rgb '{}' title {}, ", i + 2,
-                         colours[i % colours.size()], gnuplot_quote(mazes[i]));
+    plots += fmt::format("'compare_recovery.dat' using {}:{}:{}:xtic(1) lc rgb '{}' title {}, ", 3 * i + 2,
+                         3 * i + 3, 3 * i + 4, colours[i % colours.size()], gnuplot_quote(mazes[i]));
   }
   plots.resize(plots.size() - 2);
   body += "plot " + plots + "\n";
