@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 packages=(
-  g++ cmake ninja-build pkg-config          # the toolchain
+  g++ make cmake ninja-build pkg-config     # the toolchain (make runs the parallel LTO link)
   libgtest-dev libbenchmark-dev             # tests and benchmarks
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   gnuplot-nox fonts-dejavu-core             # figures
