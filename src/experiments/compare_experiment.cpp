@@ -366,12 +366,9 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   Config config = load_config(options, "configs/compare.toml");
   // With --sweep, --runs is the sweep's runs per value ([sweep] runs), so the manifest says so;
   // an explicit --set sweep.runs=N wins, as --set run.runs=N does over --runs.
-  const bool sweep_runs_set = std::any_of(options.sets.begin(), options.sets.end(), [](const std::string& s) {
-    std::string key = s.substr(0, s.find('='));
-    key.erase(key.find_last_not_of(' ') + 1);
-    return key == "sweep.runs";
-  });
-  if (options.sweep && options.runs && !sweep_runs_set) config.set(fmt::format("sweep.runs={}", *options.runs));
+  if (options.sweep && options.runs && config.root().section("sweep").where("runs") != "--set") {
+    config.set(fmt::format("sweep.runs={}", *options.runs));
+  }
   const CompareConfig c = parse_compare_config(config);
   const int threads = resolve_threads(options.threads);
   OutputDir out(options.out.empty() ? fs::path(options.sweep ? "results/compare-sweep" : "results/compare")
