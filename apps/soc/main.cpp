@@ -78,14 +78,8 @@ int report(const soc::ExperimentResult& r) {
   }
   const std::size_t failed = r.failed_claims();
   if (failed > 0) {
-    fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv):\n", r.experiment, failed, r.claims.size(),
-               r.out.string());
-    for (const soc::Claim& c : r.claims) {
-      if (c.failed()) {
-        fmt::print(stderr, "  {}: measured {:.4g}, needs {} {:.4g}: {}\n", c.id, c.value, soc::to_string(c.comparison),
-                   c.threshold, c.description);
-      }
-    }
+    fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv):\n{}", r.experiment, failed, r.claims.size(),
+               r.out.string(), soc::format_failed_claims(r.claims));
     return 1;
   }
   return 0;

@@ -1,5 +1,5 @@
-#include <pybind11/stl.h>
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>
 
 #include <cmath>
 #include <sstream>
@@ -105,20 +105,19 @@ std::unique_ptr<Agent> build_agent(const std::string& name, int states, int acti
 }
 
 namespace {
-// The sizes an agent was made with, checked on every call from Python (the C++ step is unchecked).
+// An agent whose states and actions are checked on every call from Python (the C++ step is
+// unchecked) against the sizes of its Q table.
 struct Checked {
   std::unique_ptr<Agent> agent;
-  int states;
-  int actions;
   // The stream of the latest act(): Dyna-Q+ keeps a pointer to it for its planning in observe(),
   // so it must outlive that call. One reference, replaced on every act (py::keep_alive would add
   // one per call and never let go).
   py::object rng{};
-  void state(int s, const char* what) const {
-    if (s < 0 || s >= states) {
-      throw ConfigError(fmt::format("{} must be in [0, {}), got {}", what, states, s));
-    }
+  static void in_range(int value, int size, const char* what) {
+    if (value < 0 || value >= size) throw ConfigError(fmt::format("{} must be in [0, {}), got {}", what, size, value));
   }
+  void state(int s, const char* what) const { in_range(s, agent->q().states(), what); }
+  void action(int a) const { in_range(a, agent->q().actions(), "action"); }
 };
 }  // namespace
 
@@ -141,9 +140,7 @@ void init_agents(py::module_& m) {
           [](Checked& a, int state, int action, double reward, int next_state, bool terminated, const py::object& event) {
             a.state(state, "state");
             a.state(next_state, "next_state");
-            if (action < 0 || action >= a.actions) {
-              throw ConfigError(fmt::format("action must be in [0, {}), got {}", a.actions, action));
-            }
+            a.action(action);
             a.agent->observe({state, action, reward, next_state, terminated, event_index(event)});
           },
           py::arg("state"), py::arg("action"), py::arg("reward"), py::arg("next_state"), py::arg("terminated"),
@@ -188,7 +185,7 @@ void init_agents(py::module_& m) {
       [](const std::string& name, int states, int actions, const py::kwargs& params) {
         if (states < 1) throw ConfigError(fmt::format("make_agent: states must be >= 1, got {}", states));
         if (actions < 1) throw ConfigError(fmt::format("make_agent: actions must be >= 1, got {}", actions));
-        return Checked{build_agent(name, states, actions, params), states, actions, py::none()};
+        return Checked{build_agent(name, states, actions, params), py::none()};
       },
       py::arg("name"), py::arg("states"), py::arg("actions") = kMazeActions,
       "An agent by name ('frustration', 'annealed', 'constant', 'epsilon-greedy', 'meta', 'meta-simple', 'vdbe', "

@@ -71,4 +71,15 @@ std::string format_claims(const std::vector<Claim>& claims) {
   return out;
 }
 
+std::string format_failed_claims(const std::vector<Claim>& claims, std::string_view prefix) {
+  std::string out;
+  for (const Claim& c : claims) {
+    if (c.failed()) {
+      out += fmt::format("  {}{}: measured {:.4g}, needs {} {:.4g}: {}\n", prefix, c.id, c.value,
+                         to_string(c.comparison), c.threshold, c.description);
+    }
+  }
+  return out;
+}
+
 }  // namespace soc

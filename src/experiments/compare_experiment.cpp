@@ -400,9 +400,8 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     }
   }
   if (variants.empty()) throw ConfigError(config.file().string() + ": --sweep: no [sweep.values] for any agent");
-  const std::int64_t sweep_runs = c.sweep_runs;
-  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(sweep_runs), !options.quiet);
-  const Grid g = run_grid(c, variants, {maze}, sweep_runs, threads, &progress, "compare-sweep/");
+  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(c.sweep_runs), !options.quiet);
+  const Grid g = run_grid(c, variants, {maze}, c.sweep_runs, threads, &progress, "compare-sweep/");
   progress.finish();
   CsvWriter t(out / "sweep.csv", {"maze", "agent", "parameter", "value", "relative_value", "post_mean_steps", "ci_low",
                                   "ci_high", "pre_mean_steps", "never_recovered"});
@@ -436,7 +435,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   }
   t.close();
   RunSettings s = c.run;
-  s.runs = sweep_runs;
+  s.runs = c.sweep_runs;
   return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options,
                            plot_compare, {"compare_sweep.svg"});
 }

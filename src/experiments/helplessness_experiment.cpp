@@ -2,8 +2,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 

@@ -105,14 +105,7 @@ int replicate(const RunOptions& options) {
              (out.final_path() / "report.md").string());
   if (failed > 0) {
     fmt::print(stderr, "replicate: failing claims:\n");
-    for (const auto& r : results) {
-      for (const Claim& c : r.claims) {
-        if (c.failed()) {
-          fmt::print(stderr, "  {}/{}: measured {:.4g}, needs {} {:.4g}: {}\n", r.experiment, c.id, c.value,
-                     to_string(c.comparison), c.threshold, c.description);
-        }
-      }
-    }
+    for (const auto& r : results) fmt::print(stderr, "{}", format_failed_claims(r.claims, r.experiment + "/"));
     return 1;
   }
   return 0;

@@ -239,12 +239,13 @@ then ok "metrics.csv: rows, intervals, counts, ordering"; else bad "metrics.csv:
 expect "compare --sweep" 0 "wrote" -- compare --sweep --quiet --out cmps --set sweep.runs=2
 [ "$(wc -l < cmps/sweep.csv)" -eq $((1 + 4 + 5 + 5 + 5 + 5 + 4 + 5)) ] && ok "sweep.csv: a row per agent and value" || bad "sweep.csv rows" "$(wc -l < cmps/sweep.csv)"
 [ -s cmps/compare_sweep.png ] && ok "sweep figure" || bad "sweep figure"
+sweep_runs_of() { python3 -c 'import json, sys; m = json.load(open(sys.argv[1])); print(m["runs"], m["config"]["sweep"]["runs"])' "$1"; }
 expect "compare --sweep --runs" 0 "wrote" -- compare --sweep --runs 1 --quiet --out cmps1
-grep -q '"runs": 1,' cmps1/manifest.json && [ "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["config"]["sweep"]["runs"])' cmps1/manifest.json)" = 1 ] \
-  && ok "--runs is the sweep's runs, in the manifest" || bad "--runs is the sweep's runs, in the manifest"
+[ "$(sweep_runs_of cmps1/manifest.json)" = "1 1" ] && ok "--runs is the sweep's runs, in the manifest" \
+  || bad "--runs is the sweep's runs, in the manifest" "$(sweep_runs_of cmps1/manifest.json)"
 expect "compare --sweep --runs, --set sweep.runs wins" 0 "wrote" -- compare --sweep --runs 1 --set sweep.runs=2 --quiet --out cmps2
-[ "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["config"]["sweep"]["runs"])' cmps2/manifest.json)" = 2 ] \
-  && ok "--set sweep.runs wins over --runs" || bad "--set sweep.runs wins over --runs"
+[ "$(sweep_runs_of cmps2/manifest.json)" = "2 2" ] && ok "--set sweep.runs wins over --runs" \
+  || bad "--set sweep.runs wins over --runs" "$(sweep_runs_of cmps2/manifest.json)"
 expect "--sweep is a compare option only" 2 "sweep" -- maze --sweep
 
 echo "$pass passed, $fail failed"

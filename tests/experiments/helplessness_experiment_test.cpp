@@ -70,35 +70,35 @@ TEST(Helplessness, ResponseEntropyFollowsTheTemperature) {
   EXPECT_LT(low / n_low, high / n_high);
 }
 
+// Every attempt in which a robot reached, over all agents and runs (on one thread).
+std::vector<Attempt> reaches(const HelplessnessConfig& c) {
+  std::vector<Attempt> out;
+  for (const auto& per_agent : run_helplessness(c, 1)) {
+    for (const HelplessRun& r : per_agent) {
+      for (const Attempt& a : r.attempts) {
+        if (a.reached_for) out.push_back(a);
+      }
+    }
+  }
+  return out;
+}
+
 // The response temperature is max(temperature_floor, temperature_scale * f): a huge floor makes
 // every choice uniform, and a zero scale with a tiny floor makes every choice greedy, so its
 // entropy is log(k) for the k values tied at the maximum, whatever the frustration.
 TEST(Helplessness, ResponseTemperatureIsTheConfiguredFunctionOfFrustration) {
   HelplessnessConfig c = paper(3);
   c.temperature_floor = 1e6;
-  int reached = 0;
-  for (const auto& per_agent : run_helplessness(c, 1)) {
-    for (const HelplessRun& r : per_agent) {
-      for (const Attempt& a : r.attempts) {
-        if (!a.reached_for) continue;
-        ++reached;
-        ASSERT_NEAR(a.entropy, std::log(4.0), 1e-9) << "f = " << a.frustration;
-      }
-    }
-  }
-  EXPECT_GT(reached, 100);
+  const std::vector<Attempt> uniform = reaches(c);
+  EXPECT_GT(uniform.size(), 100u);
+  for (const Attempt& a : uniform) ASSERT_NEAR(a.entropy, std::log(4.0), 1e-9) << "f = " << a.frustration;
   c.temperature_floor = 1e-9;
   c.temperature_scale = 0.0;
   int below_ln4 = 0;
-  for (const auto& per_agent : run_helplessness(c, 1)) {
-    for (const HelplessRun& r : per_agent) {
-      for (const Attempt& a : r.attempts) {
-        if (!a.reached_for) continue;
-        const double k = std::round(std::exp(a.entropy));
-        ASSERT_NEAR(a.entropy, std::log(k), 1e-9) << "f = " << a.frustration;
-        below_ln4 += k < 4 ? 1 : 0;
-      }
-    }
+  for (const Attempt& a : reaches(c)) {
+    const double k = std::round(std::exp(a.entropy));
+    ASSERT_NEAR(a.entropy, std::log(k), 1e-9) << "f = " << a.frustration;
+    below_ln4 += k < 4 ? 1 : 0;
   }
   EXPECT_GT(below_ln4, 100);  // the values separate: most choices are not four-way ties
 }

@@ -35,6 +35,9 @@ Claim skipped_claim(std::string id, std::string description, std::string reason)
 void write_claims(const std::filesystem::path& file, const std::vector<Claim>& claims);
 /// A readable table, one claim a line, with PASS or FAIL.
 std::string format_claims(const std::vector<Claim>& claims);
+/// The failed claims only, one a line, each id after `prefix` (e.g. "maze/"), with the
+/// measured value and what it needed.
+std::string format_failed_claims(const std::vector<Claim>& claims, std::string_view prefix = {});
 std::string_view to_string(Comparison c);
 
 }  // namespace soc
