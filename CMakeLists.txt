@@ -6,6 +6,7 @@ if(PROJECT_IS_TOP_LEVEL)
   option(SOC_BUILD_BENCH "Build the Google Benchmark programs" ON)
   option(SOC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
   option(SOC_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+  option(SOC_FUZZ "Build the libFuzzer targets of fuzz/ (clang; instruments soc_core too)" OFF)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
   endif()
@@ -51,6 +52,8 @@ add_library(soc_core STATIC
   src/io/config.cpp
   src/io/csv.cpp
   src/io/output_dir.cpp
+  src/io/files.cpp
+  src/io/names.cpp
   src/io/plot.cpp
   src/io/progress.cpp
 )
@@ -72,6 +75,7 @@ target_compile_options(soc_core PRIVATE -fno-math-errno -Wall -Wextra -Wpedantic
 # target has them (aarch64, or x86-64 built for a newer level). Everything built here inherits it;
 # an installed soc::core does not impose it on its users.
 target_compile_options(soc_core PUBLIC $<BUILD_INTERFACE:-ffp-contract=off>)
+include(cmake/engine.cmake)  # soc_engine: the lockstep engine's SIMD foundations (Highway)
 
 configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/version.hpp @ONLY)
 # The data the command line finds when it is run from the build tree or the source tree.
@@ -93,6 +97,9 @@ if(PROJECT_IS_TOP_LEVEL)
 endif()
 if(PROJECT_IS_TOP_LEVEL AND SOC_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(PROJECT_IS_TOP_LEVEL AND (SOC_FUZZ OR SOC_BUILD_TESTS))
+  add_subdirectory(fuzz)  # libFuzzer programs, or their replay over fuzz/corpus and fuzz/regressions
 endif()
 
 # Install: the library, its headers, the command, the paper configurations and

@@ -18,6 +18,7 @@ set(SOC_TEST_SOURCES
   envs/infant_protocol_test.cpp
   io/config_test.cpp
   io/output_dir_test.cpp
+  io/hardening_test.cpp
   experiments/maze_experiment_test.cpp
   experiments/reaching_experiment_test.cpp
   experiments/infants_experiment_test.cpp
@@ -33,6 +34,10 @@ gtest_discover_tests(soc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc> SOC_SOURCE=${PROJECT_SOURCE_DIR}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
 set_tests_properties(cli PROPERTIES TIMEOUT 900)
+# The command line against hostile input: injections, a user's files, hangs, overflows.
+add_test(NAME cli_hostile COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc> SOC_SOURCE=${PROJECT_SOURCE_DIR}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh)
+set_tests_properties(cli_hostile PROPERTIES TIMEOUT 900)
 
 # The installed package: soc::core from find_package(soc) in a project of its own, and the
 # installed command with its installed data.
@@ -45,3 +50,6 @@ set_tests_properties(install PROPERTIES TIMEOUT 600)
 add_test(NAME golden COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh)
 set_tests_properties(golden PROPERTIES TIMEOUT 600)
+
+# The engine foundations (soc_engine): exponential, random streams, every Highway target.
+add_subdirectory(engine)

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
@@ -41,7 +40,8 @@ void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   }
-  cmd->add_option("--runs", cli.runs, "independent runs (seeds) per agent")->check(CLI::PositiveNumber);
+  cmd->add_option("--runs", cli.runs, "independent runs (seeds) per agent, 1 to 10^7")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{10'000'000}));
   cmd->add_option("--seed", cli.seed, "root seed, 0 to 2^63-1; a run's stream derives from (seed, experiment, agent, run)")
       ->type_name("UINT");
   cmd->add_option("--threads", cli.options.threads, "worker threads, 0 to 1024 (default 0: every core); results do "
@@ -49,6 +49,9 @@ void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--out", cli.out, "output folder (written whole at the end, or not at all)");
   cmd->add_flag("--quiet,-q", cli.options.quiet, "no progress line on stderr");
+  cmd->add_flag("--force", cli.options.force,
+                "replace --out even when it holds files soc did not write (they are deleted)");
+  cmd->add_flag("--yes", cli.options.yes, "run even when the estimated work is past the limits (docs/robustness.md)");
 }
 
 void finish_options(CLI::App* cmd, Cli& cli) {
@@ -95,6 +98,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success, 1 a claim failed, 2 bad command line, configuration or input, 3 other failure.\n"
       "Docs: README.md, docs/model.md (the model as implemented), docs/results.md (figures and claims).");
 
+  // A run stopped by Ctrl-C or kill leaves no staging folder behind.
+  soc::remove_staging_on_signals();
   Cli cli;
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
@@ -142,24 +147,8 @@ int main(int argc, char** argv) {
       return soc::replicate(cli.options);
     }
     if (plot->parsed()) {
-      const std::filesystem::path dir(cli.plot_dir);
-      std::ifstream in(dir / "manifest.json");
-      if (!in) throw soc::ConfigError(fmt::format("{}: no manifest.json; not a soc output folder", dir.string()));
-      if (!soc::is_soc_manifest(dir / "manifest.json")) {
-        throw soc::ConfigError(fmt::format("{}/manifest.json: not a soc manifest", dir.string()));
-      }
-      const auto manifest = nlohmann::json::parse(in, nullptr, false);
-      const std::string name = manifest["experiment"].get<std::string>();
-      if (name == "replicate") {
-        bool ok = true;
-        for (const auto& part : manifest.value("experiments", nlohmann::json::array())) {
-          ok = soc::find_experiment(part.at("experiment").get<std::string>()).plot(dir / part.at("folder").get<std::string>()) && ok;
-        }
-        if (!ok) return 3;
-      } else if (!soc::find_experiment(name).plot(dir)) {
-        return 3;
-      }
-      fmt::print("redrew the figures in {}\n", dir.string());
+      if (!soc::redraw_figures(cli.plot_dir)) return 3;
+      fmt::print("redrew the figures in {}\n", cli.plot_dir);
       return 0;
     }
   } catch (const soc::ConfigError& e) {

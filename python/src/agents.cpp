@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -7,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "bindings.hpp"
+#include "soc/io/names.hpp"
 #include "soc/agents/agent.hpp"
 #include "soc/core/error.hpp"
 #include "soc/envs/maze.hpp"
@@ -18,6 +20,15 @@ namespace py = pybind11;
 namespace soc::python {
 
 namespace {
+
+// A keyword name as a TOML key: a bare key only, so that a name can never add TOML of its own.
+std::string toml_key(const std::string& key) {
+  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+  if (!bare) throw ConfigError(fmt::format("make_agent: \"{}\" is not a parameter name", printable(key)));
+  return key;
+}
 
 // A Python value as TOML (numbers, booleans, strings, and dicts of them as inline tables).
 std::string toml_value(const py::handle& v, const std::string& key) {
@@ -37,7 +48,7 @@ std::string toml_value(const py::handle& v, const std::string& key) {
     bool first = true;
     for (auto item : v.cast<py::dict>()) {
       if (!first) out += ", ";
-      out += item.first.cast<std::string>();
+      out += toml_key(item.first.cast<std::string>());
       out += " = ";
       out += toml_value(item.second, key);
       first = false;
@@ -96,7 +107,7 @@ std::unique_ptr<Agent> build_agent(const std::string& name, int states, int acti
   if (name == "meta-simple" && !params.contains("perturb")) toml << "perturb = false\n";
   for (auto item : params) {
     const auto key = item.first.cast<std::string>();
-    toml << key << " = " << toml_value(item.second, key) << "\n";
+    toml << toml_key(key) << " = " << toml_value(item.second, key) << "\n";
   }
   Config config = Config::from_string(toml.str(), fmt::format("make_agent(\"{}\")", name));
   const AgentSpec spec = parse_agent(config.root().section("agent"), maze_events(), maze_outcomes());

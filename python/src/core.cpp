@@ -1,3 +1,4 @@
+#include <cmath>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -50,7 +51,13 @@ void init_core(py::module_& m) {
           "The stream soc gives run `run` of `agent` in `experiment` with root seed `seed`: the same numbers "
           "as the soc command.")
       .def("uniform", &Rng::uniform, "A uniform double in [0, 1) (53 random bits).")
-      .def("below", &Rng::below, py::arg("n"), "A uniform integer in [0, n).")
+      .def(
+          "below",
+          [](Rng& r, std::uint64_t n) {
+            if (n == 0) throw std::invalid_argument("below: n must be >= 1");
+            return r.below(n);
+          },
+          py::arg("n"), "A uniform integer in [0, n); n >= 1.")
       .def("normal", &Rng::normal, "A standard normal deviate (Box-Muller).");
 
   py::class_<FrustrationController>(
@@ -69,8 +76,14 @@ void init_core(py::module_& m) {
            py::arg("leak") = 1.0, py::arg("dt") = 1.0, py::arg("scheme") = "exact", py::arg("initial") = 0.0,
            py::arg("floor") = 0.001, py::arg("scale") = 1.0, py::arg("k") = 2.0, py::arg("regimes") = py::dict(),
            "leak >= 0, dt > 0, scheme 'exact' or 'euler', floor > 0; regimes: a dict of the classifier's thresholds.")
-      .def("update", &FrustrationController::observe, py::arg("outcome"),
-           "Integrates one outcome A_o; returns the new frustration.")
+      .def(
+          "update",
+          [](FrustrationController& c, double outcome) {
+            // The C++ step trusts its caller; from Python a NaN would be kept as "control".
+            if (!std::isfinite(outcome)) throw std::invalid_argument("update: the outcome must be a finite number");
+            return c.observe(outcome);
+          },
+          py::arg("outcome"), "Integrates one outcome A_o (finite); returns the new frustration.")
       .def_property_readonly("value", &FrustrationController::frustration, "The frustration level f.")
       .def("set_value", &FrustrationController::set_frustration, py::arg("f"),
            "Sets f directly (e.g. the reset at walking onset) and classifies it.")

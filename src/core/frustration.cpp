@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "soc/core/validate.hpp"
 
 namespace soc {
@@ -23,6 +25,11 @@ Frustration::Frustration(const FrustrationParams& params) : params_(params) {
   require_finite_at_least("leak", params.leak, 0.0);
   require_finite_above("dt", params.dt, 0.0);
   require_finite("initial", params.initial);
+  if (params.scheme == IntegrationScheme::kEuler && params.leak * params.dt > 2.0) {
+    // f <- (1 - L dt) f + dt A_o: |1 - L dt| > 1 makes every step amplify f.
+    throw std::invalid_argument(fmt::format("the euler scheme needs leak * dt <= 2 or it diverges; got leak * dt = {}",
+                                            params.leak * params.dt));
+  }
   const double l = params.leak;
   const double dt = params.dt;
   if (params.scheme == IntegrationScheme::kExact) {

@@ -171,12 +171,17 @@ double Body::max_reach() const {
   // Beyond torso + arm + step nothing is reachable; search down from there.
   double far = params_.step + params_.torso + params_.upper_arm + params_.forearm + 1.0;
   double near = far;
+  // Half a centimetre: finer than any shell of reachable distances a body with
+  // joint limits leaves (a larger stride could step over a thin one).
   const double stride = 0.5;
   while (near > -far && !solve_distance(near).reached()) near -= stride;
   if (!solve_distance(near).reached()) return std::nan("");
   far = near + stride;
-  while (far - near > 1e-10) {
+  // Bisection to 1e-10 cm, or until near and far are neighbouring doubles (past
+  // ~10^6 cm their spacing is above 1e-10 and the interval cannot shrink further).
+  for (;;) {
     const double mid = 0.5 * (near + far);
+    if (far - near <= 1e-10 || mid <= near || mid >= far) break;
     (solve_distance(mid).reached() ? near : far) = mid;
   }
   return near;

@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
+#include "soc/core/validate.hpp"
+#include "soc/io/files.hpp"
 
 namespace soc {
 
@@ -60,6 +62,12 @@ MazeLayout MazeLayout::parse(std::string_view text, const std::string& source) {
   if (lines.empty()) throw ConfigError(fmt::format("{}: the maze is empty", source));
 
   std::optional<std::pair<Cell, int>> start, goal;  // cell and line number
+  // At most 256 x 256 cells (the paper's maze is 7x7): a run's Q table is 4 doubles a
+  // cell, so a larger maze would cost more memory per run than the runs are worth.
+  if (lines.size() > kMaxMazeSide || lines[0].size() > kMaxMazeSide) {
+    throw ConfigError(fmt::format("{}: the maze is {} rows x {} columns; at most {} x {}", source, lines.size(),
+                                  lines[0].size(), kMaxMazeSide, kMaxMazeSide));
+  }
   m.cols_ = static_cast<int>(lines[0].size());
   m.rows_ = static_cast<int>(lines.size());
   m.walls_.assign(static_cast<std::size_t>(m.rows_ * m.cols_), 0);
@@ -122,15 +130,8 @@ MazeLayout MazeLayout::parse(std::string_view text, const std::string& source) {
 }
 
 MazeLayout MazeLayout::load(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ConfigError(fmt::format("{}: is a folder, not a maze file", path.string()));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open the maze file", path.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path.string());
+  // A maze of the largest size parse() accepts is some 66 KiB of text.
+  return parse(read_input_file(path, "the maze file", std::size_t{1} << 20), path.string());
 }
 
 std::string MazeLayout::to_text() const {
@@ -180,6 +181,9 @@ MazeEnv::MazeEnv(MazeSchedule schedule, int cap, MazeRewards rewards)
     : schedule_(std::move(schedule)), cap_(cap), rewards_(rewards) {
   schedule_.validate();
   if (cap < 1) throw std::invalid_argument(fmt::format("cap must be >= 1, got {}", cap));
+  require_finite("rewards.move", rewards.move);
+  require_finite("rewards.bump", rewards.bump);
+  require_finite("rewards.goal", rewards.goal);
   states_ = schedule_.layouts[0].cells();
   build_table();
 }

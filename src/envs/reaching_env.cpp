@@ -11,7 +11,12 @@ namespace soc {
 
 ReachingEnv::ReachingEnv(const ReachingEnvParams& params) : params_(params) {
   if (params.distances.empty()) throw std::invalid_argument("distances must not be empty");
+  // An episode's trial order is drawn up front: at most 10^8 trials.
   if (params.repeats < 1) throw std::invalid_argument("repeats must be >= 1");
+  if (static_cast<double>(params.repeats) * static_cast<double>(params.distances.size()) > 1e8) {
+    throw std::invalid_argument(fmt::format("repeats x distances = {} trials; at most 10^8",
+                                            static_cast<double>(params.repeats) * static_cast<double>(params.distances.size())));
+  }
   const Body body(params.body);
   for (double d : params.distances) {
     if (!(d > 0.0)) throw std::invalid_argument(fmt::format("distances must be > 0, got {}", d));

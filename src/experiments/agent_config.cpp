@@ -9,6 +9,8 @@
 namespace soc {
 
 namespace {
+constexpr double kMaxBodyCm = 1000.0;
+
 QParams parse_q(ConfigSection a, const QParams& d) {
   QParams q;
   q.gamma = a.number("gamma", d.gamma, Range::closed(0.0, 1.0));
@@ -29,9 +31,10 @@ auto checked(ConfigSection& a, F&& build) {
 
 BodyParams parse_body(ConfigSection b, const BodyParams& d) {
   BodyParams p;
-  p.torso = b.number("torso", d.torso, Range::above(0.0));
-  p.upper_arm = b.number("upper_arm", d.upper_arm, Range::above(0.0));
-  p.forearm = b.number("forearm", d.forearm, Range::above(0.0));
+  // Lengths in cm, at most 10 m: a reach search steps through the body's span.
+  p.torso = b.number("torso", d.torso, Range::half_open(0.0, kMaxBodyCm));
+  p.upper_arm = b.number("upper_arm", d.upper_arm, Range::half_open(0.0, kMaxBodyCm));
+  p.forearm = b.number("forearm", d.forearm, Range::half_open(0.0, kMaxBodyCm));
   // Each limit pair: both in range, then the lower one not above the upper one (the error names both).
   auto limits = [&](const char* lo_key, double lo_default, const char* hi_key, double hi_default, Range range,
                     double& lo, double& hi) {
@@ -47,8 +50,8 @@ BodyParams parse_body(ConfigSection b, const BodyParams& d) {
   limits("shoulder_min", d.shoulder_min, "shoulder_max", d.shoulder_max, Range::closed(-180.0, 180.0),
          p.shoulder_min, p.shoulder_max);
   limits("elbow_min", d.elbow_min, "elbow_max", d.elbow_max, Range::closed(0.0, 180.0), p.elbow_min, p.elbow_max);
-  p.object_height = b.number("object_height", d.object_height);
-  p.step = b.number("step", d.step, Range::at_least(0.0));
+  p.object_height = b.number("object_height", d.object_height, Range::closed(-kMaxBodyCm, kMaxBodyCm));
+  p.step = b.number("step", d.step, Range::closed(0.0, kMaxBodyCm));
   return p;
 }
 RegimeParams parse_regimes(ConfigSection r, const RegimeParams& d) {
@@ -171,7 +174,7 @@ std::unique_ptr<Agent> make_agent(const AgentSpec& spec, int states, int actions
 std::vector<NamedAgent> parse_agents(ConfigSection agents, const std::vector<std::string>& event_names,
                                      const std::vector<double>& default_outcomes) {
   std::vector<NamedAgent> out;
-  for (const std::string& name : agents.table_keys()) {
+  for (const std::string& name : agents.named_tables("agent", {"temperature", "type"})) {
     out.push_back({name, parse_agent(agents.section(name), event_names, default_outcomes)});
   }
   if (out.empty()) throw ConfigError(agents.where("") + ": no agents: add at least one [agents.NAME] table");

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
+#include "soc/io/files.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/version.hpp"
 
@@ -55,6 +56,15 @@ Config load_config(const RunOptions& options, const fs::path& default_config) {
   return config;
 }
 
+void check_work(const RunOptions& options, const WorkEstimate& work) {
+  if (options.yes || (work.steps <= kMaxSteps && work.bytes <= kMaxBytes)) return;
+  throw ConfigError(fmt::format(
+      "this run would take up to {:.3g} {} and keep about {:.3g} GiB of results; the limits are {:.0e} {} and "
+      "{:.0f} GiB. Lower --runs (or the sizes in the configuration), or pass --yes to run it anyway",
+      work.steps, work.unit, work.bytes / (1024.0 * 1024 * 1024), kMaxSteps, work.unit,
+      kMaxBytes / (1024.0 * 1024 * 1024)));
+}
+
 RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs) {
   RunSettings s;
   s.runs = run.integer("runs", default_runs, 1, 10'000'000);
@@ -62,6 +72,30 @@ RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs) {
   s.bootstrap = static_cast<int>(run.integer("bootstrap", 1000, 1, 1'000'000));
   s.confidence = run.number("confidence", 0.95, {0.0, 1.0, true, true});
   return s;
+}
+
+OutputDir open_output(const RunOptions& options, std::string_view default_name) {
+  return OutputDir(options.out.empty() ? fs::path("results") / default_name : options.out, options.force);
+}
+
+void record_output(nlohmann::json& m, const fs::path& dir) {
+  m["output"] = {{"format", kOutputFormat}, {"id", output_id(dir)}};
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name != kOutputMarker) names.push_back(name);
+  }
+  names.push_back("manifest.json");  // there already when the figures are redrawn in place
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  m["files"] = names;
+}
+
+nlohmann::json read_plot_manifest(const fs::path& dir) {
+  const fs::path file = dir / "manifest.json";
+  nlohmann::json m = nlohmann::json::parse(read_input_file(file, "the manifest"), nullptr, false);
+  if (m.is_discarded() || !m.is_object()) throw ConfigError(fmt::format("{}: not a JSON object", file.string()));
+  return m;
 }
 
 void write_manifest(const fs::path& dir, const std::string& experiment, const Config& config,
@@ -91,13 +125,7 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
                   {"threshold", c.threshold}, {"pass", c.pass()}});
   }
   m["claims"] = cl;
-  nlohmann::json files = nlohmann::json::array();
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  names.push_back("manifest.json");  // there already when the figures are redrawn in place
-  std::sort(names.begin(), names.end());
-  names.erase(std::unique(names.begin(), names.end()), names.end());
-  m["files"] = names;
+  record_output(m, dir);
   std::ofstream out(dir / "manifest.json", std::ios::binary | std::ios::trunc);
   out << m.dump(2) << '\n';
   if (!out) throw std::runtime_error("cannot write manifest.json");

@@ -102,7 +102,7 @@ CompareConfig parse_compare_config(Config& config) {
   c.rewards.bump = rw.number("bump", -0.5);
   c.rewards.goal = rw.number("goal", 10.0);
   ConfigSection mazes = root.section("mazes");
-  for (const std::string& name : mazes.table_keys()) {
+  for (const std::string& name : mazes.named_tables("maze", {"layouts"})) {
     ConfigSection m = mazes.section(name);
     CompareMaze cm;
     cm.name = name;
@@ -249,10 +249,7 @@ void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Gri
 }  // namespace
 
 bool plot_compare(const fs::path& dir) {
-  std::ifstream in(dir / "manifest.json");
-  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc compare output?)", dir.string()));
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (m.is_discarded()) throw ConfigError(fmt::format("{}/manifest.json: not valid JSON", dir.string()));
+  const nlohmann::json m = read_plot_manifest(dir);
   static const std::array<const char*, 10> colours = {"#c0392b", "#2471a3", "#229954", "#8e44ad", "#d68910",
                                                       "#17a589", "#5d6d7e", "#a04000", "#1b2631", "#f1948a"};
   bool ok = true;
@@ -260,10 +257,7 @@ bool plot_compare(const fs::path& dir) {
     const CsvTable t = read_csv(dir / "sweep.csv");
     const std::size_t ca = t.column("agent"), cv = t.column("relative_value"), cm = t.column("post_mean_steps"),
                       lo = t.column("ci_low"), hi = t.column("ci_high");
-    std::vector<std::string> agents;
-    for (const auto& r : t.rows) {
-      if (std::find(agents.begin(), agents.end(), r[ca]) == agents.end()) agents.push_back(r[ca]);
-    }
+    const std::vector<std::string> agents = distinct_values(t, "agent", TextKind::kName);
     std::ofstream dat(dir / "sweep.dat", std::ios::binary | std::ios::trunc);
     for (const auto& a : agents) {
       dat << "# " << a << ": value/default post_mean_steps lo hi\n";
@@ -288,11 +282,8 @@ bool plot_compare(const fs::path& dir) {
   const CsvTable curves = read_csv(dir / "curves.csv");
   const std::size_t cm = curves.column("maze"), ca = curves.column("agent"), ce = curves.column("epoch"),
                     cmean = curves.column("mean"), clo = curves.column("ci_low"), chi = curves.column("ci_high");
-  std::vector<std::string> mazes, agents;
-  for (const auto& r : curves.rows) {
-    if (std::find(mazes.begin(), mazes.end(), r[cm]) == mazes.end()) mazes.push_back(r[cm]);
-    if (std::find(agents.begin(), agents.end(), r[ca]) == agents.end()) agents.push_back(r[ca]);
-  }
+  const std::vector<std::string> mazes = distinct_values(curves, "maze", TextKind::kName);
+  const std::vector<std::string> agents = distinct_values(curves, "agent", TextKind::kName);
   for (const auto& maze : mazes) {
     const std::string name = "compare_" + maze;
     std::ofstream dat(dir / (name + ".dat"), std::ios::binary | std::ios::trunc);
@@ -315,9 +306,9 @@ bool plot_compare(const fs::path& dir) {
     std::string plots;
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const char* col = colours[i % colours.size()];
-      plots += fmt::format("'{0}.dat' index {1} using 1:3:4 with filledcurves lc rgb '{2}' notitle, "
-                           "'{0}.dat' index {1} using 1:2 with lines lw 2 lc rgb '{2}' title {3}, ",
-                           name, i, col, gnuplot_quote(agents[i]));
+      plots += fmt::format("{0} index {1} using 1:3:4 with filledcurves lc rgb '{2}' notitle, "
+                           "{0} index {1} using 1:2 with lines lw 2 lc rgb '{2}' title {3}, ",
+                           gnuplot_quote(name + ".dat"), i, col, gnuplot_quote(agents[i]));
     }
     plots.resize(plots.size() - 2);
     body += "plot " + plots + "\n";
@@ -370,9 +361,30 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     config.set(fmt::format("sweep.runs={}", *options.runs));
   }
   const CompareConfig c = parse_compare_config(config);
+  {
+    // Every epoch capped is the most a run can take; Dyna-Q+ adds its planning backups.
+    // One CSV row (~64 bytes) per epoch.
+    WorkEstimate work;
+    auto add = [&](const CompareMaze& m, const NamedAgent& a, double runs) {
+      const double planning = std::holds_alternative<DynaSpec>(a.spec) ? std::get<DynaSpec>(a.spec).planning : 0.0;
+      work.steps += runs * m.epochs * (m.cap + 1.0) * (1.0 + planning);
+      work.bytes += runs * m.epochs * 64.0;
+    };
+    if (options.sweep) {
+      const auto maze = std::find_if(c.mazes.begin(), c.mazes.end(), [&](const CompareMaze& m) { return m.name == c.sweep_maze; });
+      for (const SweepSpec& sw : c.sweeps) {
+        const auto agent = std::find_if(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == sw.agent; });
+        if (agent != c.agents.end()) add(*maze, *agent, static_cast<double>(c.sweep_runs) * static_cast<double>(sw.values.size()));
+      }
+    } else {
+      for (const CompareMaze& m : c.mazes) {
+        for (const NamedAgent& a : c.agents) add(m, a, static_cast<double>(c.run.runs));
+      }
+    }
+    check_work(options, work);
+  }
   const int threads = resolve_threads(options.threads);
-  OutputDir out(options.out.empty() ? fs::path(options.sweep ? "results/compare-sweep" : "results/compare")
-                                    : options.out);
+  OutputDir out = open_output(options, options.sweep ? "compare-sweep" : "compare");
   if (!options.sweep) {
     std::vector<std::size_t> all(c.mazes.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;

@@ -40,6 +40,13 @@ HelplessnessConfig parse_helplessness_config(Config& config) {
   if (!std::is_sorted(c.goals.begin(), c.goals.end())) t.fail("goals", "must be ordered easiest (nearest) first");
   c.epochs = static_cast<int>(t.integer("epochs", 60, 1, 100000));
   c.attempts = static_cast<int>(t.integer("attempts", 10, 1, 100000));
+  // A run keeps its attempts in memory, and attempt counts are ints.
+  if (const std::int64_t attempts = std::int64_t{c.epochs} * c.attempts; attempts > kMaxTrialsPerRun) {
+    t.fail(t.has("attempts") ? "attempts" : "epochs",
+           fmt::format("task.epochs x task.attempts = {} attempts per run; at most {} (a run's attempts are kept in "
+                       "memory)",
+                       attempts, kMaxTrialsPerRun));
+  }
   c.walking_after = static_cast<int>(t.integer("walking_after", 30, 0, c.epochs - 1));
   c.walking_step = t.number("walking_step", 15.0, Range::at_least(0.0));
 
@@ -88,7 +95,7 @@ HelplessnessConfig parse_helplessness_config(Config& config) {
 
   ConfigSection agents = root.section("agents");
   const auto hardest = static_cast<std::int64_t>(c.goals.size()) - 1;
-  for (const std::string& name : agents.table_keys()) {
+  for (const std::string& name : agents.named_tables("agent", {"policy"})) {
     ConfigSection a = agents.section(name);
     HelplessAgent h;
     h.name = name;
@@ -406,18 +413,12 @@ void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
 }
 
 bool plot_helplessness(const fs::path& dir) {
-  std::ifstream in(dir / "manifest.json");
-  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc helplessness output?)", dir.string()));
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (m.is_discarded()) throw ConfigError(fmt::format("{}/manifest.json: not valid JSON", dir.string()));
+  const nlohmann::json m = read_plot_manifest(dir);
   const int walking_after = m.at("config").at("task").at("walking_after").get<int>();
   const int epochs = m.at("config").at("task").at("epochs").get<int>();
   const CsvTable summary = read_csv(dir / "summary.csv");
   const std::size_t ca = summary.column("agent");
-  std::vector<std::string> agents;
-  for (const auto& row : summary.rows) {
-    if (std::find(agents.begin(), agents.end(), row[ca]) == agents.end()) agents.push_back(row[ca]);
-  }
+  const std::vector<std::string> agents = distinct_values(summary, "agent", TextKind::kName);
   // Data: one block per agent with epoch, successes (mean, lo, hi), regime shares.
   {
     std::ofstream dat(dir / "helplessness.dat", std::ios::binary | std::ios::trunc);
@@ -519,8 +520,11 @@ ExperimentResult helplessness_experiment(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Config config = load_config(options, "configs/helplessness.toml");
   const HelplessnessConfig c = parse_helplessness_config(config);
+  const double attempts =
+      static_cast<double>(c.agents.size()) * static_cast<double>(c.run.runs) * c.epochs * c.attempts;
+  check_work(options, {attempts, attempts * (c.write_attempts ? 64.0 : 8.0), "attempts"});
   const int threads = resolve_threads(options.threads);
-  OutputDir out(options.out.empty() ? fs::path("results/helplessness") : options.out);
+  OutputDir out = open_output(options, "helplessness");
   Progress progress("helplessness runs", c.agents.size() * static_cast<std::size_t>(c.run.runs), !options.quiet);
   const auto runs = run_helplessness(c, threads, &progress);
   progress.finish();

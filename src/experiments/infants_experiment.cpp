@@ -103,15 +103,16 @@ InfantsConfig parse_infants_config(Config& config) {
   c.learner.outcome_success = o.number("success", 0.0);
   c.learner.outcome_no_reach = o.number("no_reach", 0.0);
   ConfigSection v = m.section("variability");
-  c.frustration_log_sd = v.number("frustration_log_sd", 0.3, Range::at_least(0.0));
+  // At most 5: a factor e^5 (~150) per standard deviation is already no longer one group.
+  c.frustration_log_sd = v.number("frustration_log_sd", 0.3, Range::closed(0.0, 5.0));
   c.interest_sd = v.number("interest_sd", 0.05, Range::at_least(0.0));
 
   ConfigSection groups = root.section("groups");
-  for (const std::string& name : groups.table_keys()) {
+  for (const std::string& name : groups.named_tables("group", {"walking", "age_months"})) {
     ConfigSection g = groups.section(name);
     InfantGroup grp;
     grp.name = name;
-    grp.label = g.string("label", name);
+    grp.label = g.label("label", name);
     grp.age_months = static_cast<int>(g.integer("age_months", 12, 1, 120));
     const std::string w = g.string("walking", "no", {"no", "with_help", "yes"});
     grp.walking = w == "yes" ? Walking::kYes : w == "with_help" ? Walking::kWithHelp : Walking::kNo;
@@ -123,7 +124,7 @@ InfantsConfig parse_infants_config(Config& config) {
                            : grp.walking == Walking::kWithHelp ? "#5dade2"
                            : grp.age_months < 12               ? "#c0392b"
                                                                : "#1f3a93";
-    grp.colour = g.string("colour", fallback);
+    grp.colour = g.colour("colour", fallback);
     c.groups.push_back(grp);
   }
   std::stable_sort(c.groups.begin(), c.groups.end(),
@@ -330,24 +331,26 @@ void write_infants_tables(const fs::path& dir, const InfantsConfig& c, const Coh
 }
 
 bool plot_infants(const fs::path& dir) {
-  std::ifstream in(dir / "manifest.json");
-  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc infants output?)", dir.string()));
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (m.is_discarded()) throw ConfigError(fmt::format("{}/manifest.json: not valid JSON", dir.string()));
+  const nlohmann::json m = read_plot_manifest(dir);
   const int probe = m.at("config").at("protocol").at("probe").get<int>();
   const int times = m.at("config").at("protocol").at("sequences").get<int>();
   const CsvTable summary = read_csv(dir / "summary.csv");
   const std::size_t cg = summary.column("group"), cl = summary.column("label"), cd = summary.column("distance_cm"),
                     ct = summary.column("time"), cp = summary.column("percent_reach"),
                     clo = summary.column("cohort_low"), chi = summary.column("cohort_high");
-  std::vector<std::string> groups, labels, colours;
-  for (const auto& row : summary.rows) {
-    if (std::find(groups.begin(), groups.end(), row[cg]) == groups.end()) {
-      groups.push_back(row[cg]);
+  const std::vector<std::string> groups = distinct_values(summary, "group", TextKind::kName);
+  std::vector<std::string> labels, colours;
+  const auto& configured = m.at("config").at("groups");
+  for (const std::string& group : groups) {
+    for (const auto& row : summary.rows) {
+      if (row[cg] != group) continue;
+      require_text(summary.source, "column label:", row[cl], TextKind::kLabel);
       labels.push_back(row[cl]);
-      const auto& g = m.at("config").at("groups");
-      colours.push_back(g.contains(row[cg]) ? g.at(row[cg]).value("colour", "#777777") : "#777777");
+      break;
     }
+    colours.push_back(configured.contains(group) ? configured.at(group).value("colour", "#777777") : "#777777");
+    require_text(fmt::format("{}/manifest.json", dir.string()), fmt::format("config.groups.{}.colour", group),
+                 colours.back(), TextKind::kColour);
   }
   // Rows: time; columns: per group mean, low, high.
   std::ofstream dat(dir / "fig2.dat", std::ios::binary | std::ios::trunc);
@@ -399,8 +402,12 @@ ExperimentResult infants_experiment(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Config config = load_config(options, "configs/infants.toml");
   const InfantsConfig c = parse_infants_config(config);
+  // A sequence has two close trials, the distances, and two close trials again.
+  const double trials = static_cast<double>(c.run.runs) * static_cast<double>(c.groups.size()) * c.infants *
+                        c.protocol.sequences * (static_cast<double>(c.protocol.distances.size()) + 4.0);
+  check_work(options, {trials, trials * 64.0, "trials"});
   const int threads = resolve_threads(options.threads);
-  OutputDir out(options.out.empty() ? fs::path("results/infants") : options.out);
+  OutputDir out = open_output(options, "infants");
   Progress progress("infant cohorts", static_cast<std::size_t>(c.run.runs), !options.quiet);
   const Cohorts cohorts = run_infants(c, threads, &progress);
   progress.finish();

@@ -225,6 +225,16 @@ std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults&
 }
 
 void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const MazeResults& r) {
+  // The schedule as the figure draws it: each layout's epochs and shortest path.
+  CsvWriter layouts(dir / "layouts.csv", {"layout", "first_epoch", "last_epoch", "shortest_path", "rows", "cols"});
+  for (std::size_t l = 0, first = 1; l < c.schedule.layouts.size(); ++l) {
+    const std::size_t last = l < c.schedule.switch_after.size() ? static_cast<std::size_t>(c.schedule.switch_after[l])
+                                                                 : static_cast<std::size_t>(c.epochs);
+    const MazeLayout& m = c.schedule.layouts[l];
+    layouts.row(l + 1, first, last, m.shortest_path(), m.rows(), m.cols());
+    first = last + 1;
+  }
+  layouts.close();
   CsvWriter steps(dir / "steps.csv", {"agent", "run", "epoch", "steps", "reached", "frustration_mean", "regime"});
   for (std::size_t a = 0; a < c.agents.size(); ++a) {
     for (std::size_t run = 0; run < r.runs[a].size(); ++run) {
@@ -267,7 +277,7 @@ namespace {
 struct PlotInputs {
   std::vector<std::string> agents;
   std::vector<int> switch_after;
-  std::vector<int> shortest;  // per layout; empty when the layouts cannot be read
+  std::vector<std::array<int, 3>> shortest;  // per layout: first epoch, last epoch, shortest path
   int epochs = 0;
 };
 
@@ -288,14 +298,7 @@ bool draw_fig5(const fs::path& dir, const CsvTable& summary, const PlotInputs& i
   }
   // The shortest path of each layout, as a step line.
   dat << "# shortest path\n";
-  if (!in.shortest.empty()) {
-    int from = 1;
-    for (std::size_t l = 0; l < in.shortest.size(); ++l) {
-      const int to = l < in.switch_after.size() ? in.switch_after[l] : in.epochs;
-      dat << from << ' ' << in.shortest[l] << "\n" << to << ' ' << in.shortest[l] << '\n';
-      from = to + 1;
-    }
-  }
+  for (const auto& [from, to, shortest] : in.shortest) dat << from << ' ' << shortest << "\n" << to << ' ' << shortest << '\n';
   dat.close();
 
   static const std::array<const char*, 8> colours = {"#c0392b", "#2471a3", "#229954", "#8e44ad",
@@ -336,35 +339,36 @@ bool draw_fig5(const fs::path& dir, const CsvTable& summary, const PlotInputs& i
 }  // namespace
 
 bool plot_maze(const fs::path& dir) {
-  std::ifstream in(dir / "manifest.json");
-  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc maze output?)", dir.string()));
-  nlohmann::json m;
-  try {
-    m = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(fmt::format("{}: {}", (dir / "manifest.json").string(), e.what()));
-  }
+  const nlohmann::json m = read_plot_manifest(dir);
   PlotInputs p;
   const nlohmann::json& cfg = m.at("config");
   p.epochs = cfg.at("maze").at("epochs").get<int>();
   p.switch_after = cfg.at("maze").at("switch_after").get<std::vector<int>>();
-  for (const auto& [name, _] : cfg.at("agents").items()) p.agents.push_back(name);
-  try {
-    for (const auto& file : cfg.at("maze").at("layouts")) {
-      p.shortest.push_back(MazeLayout::load(file.get<std::string>()).shortest_path());
+  const CsvTable summary = read_csv(dir / "summary.csv");
+  p.agents = distinct_values(summary, "agent", TextKind::kName);
+  // Outputs of soc before layouts.csv existed are drawn without the shortest-path line.
+  if (fs::exists(dir / "layouts.csv")) {
+    const CsvTable layouts = read_csv(dir / "layouts.csv");
+    const std::size_t first = layouts.column("first_epoch"), last = layouts.column("last_epoch"),
+                      shortest = layouts.column("shortest_path");
+    for (const auto& row : layouts.rows) {
+      p.shortest.push_back({std::stoi(row[first]), std::stoi(row[last]), std::stoi(row[shortest])});
     }
-  } catch (const ConfigError&) {
-    p.shortest.clear();  // the layouts moved; draw without the shortest-path line
   }
-  return draw_fig5(dir, read_csv(dir / "summary.csv"), p);
+  return draw_fig5(dir, summary, p);
 }
 
 ExperimentResult maze_experiment(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Config config = load_config(options, "configs/maze.toml");
   MazeExperimentConfig c = parse_maze_config(config);
+  {
+    const double runs = static_cast<double>(c.agents.size()) * static_cast<double>(c.run.runs);
+    // Every epoch capped is the most a run can take; one CSV row (~64 bytes) per epoch.
+    check_work(options, {runs * c.epochs * (c.cap + 1.0), runs * c.epochs * 64.0});
+  }
   const int threads = resolve_threads(options.threads);
-  OutputDir out(options.out.empty() ? fs::path("results/maze") : options.out);
+  OutputDir out = open_output(options, "maze");
 
   Progress progress("maze runs", c.agents.size() * static_cast<std::size_t>(c.run.runs), !options.quiet);
   const MazeResults results = run_maze(c, threads, &progress);

@@ -40,6 +40,14 @@ ReachingConfig parse_reaching_config(Config& config) {
   if (distances.empty()) s.fail("distances", "needs at least one distance");
   c.distances = distances;
   c.repeats = static_cast<int>(s.integer("repeats", c.repeats, 1, 100000));
+  // A run keeps its trials in memory (some 40 bytes each), and trial counts are ints.
+  if (const std::int64_t trials = std::int64_t{c.sessions} * c.repeats * static_cast<std::int64_t>(c.distances.size());
+      trials > kMaxTrialsPerRun) {
+    s.fail(s.has("repeats") ? "repeats" : "count",
+           fmt::format("sessions.count x sessions.repeats x distances = {} trials per run; at most {} (a run's trials "
+                       "are kept in memory)",
+                       trials, kMaxTrialsPerRun));
+  }
   c.order = s.string("order", "shuffled", {"shuffled", "fixed"}) == "fixed" ? TrialOrder::kFixed : TrialOrder::kShuffled;
   c.probe = static_cast<double>(s.integer("probe", 60, 1, 10000));
   if (std::find(c.distances.begin(), c.distances.end(), c.probe) == c.distances.end()) {
@@ -322,10 +330,7 @@ void write_reaching_tables(const fs::path& dir, const ReachingConfig& c, const s
 }
 
 bool plot_reaching(const fs::path& dir) {
-  std::ifstream in(dir / "manifest.json");
-  if (!in) throw ConfigError(fmt::format("{}: no manifest.json (is this a soc reaching output?)", dir.string()));
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (m.is_discarded()) throw ConfigError(fmt::format("{}/manifest.json: not valid JSON", dir.string()));
+  const nlohmann::json m = read_plot_manifest(dir);
   const auto& s = m.at("config").at("sessions");
   const int sessions = s.at("count").get<int>();
   const int onset = s.at("onset").get<int>();
@@ -410,8 +415,10 @@ ExperimentResult reaching_experiment(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Config config = load_config(options, "configs/reaching.toml");
   const ReachingConfig c = parse_reaching_config(config);
+  const double trials = static_cast<double>(c.run.runs) * c.sessions * c.trials_per_session();
+  check_work(options, {trials, trials * 64.0, "trials"});
   const int threads = resolve_threads(options.threads);
-  OutputDir out(options.out.empty() ? fs::path("results/reaching") : options.out);
+  OutputDir out = open_output(options, "reaching");
   Progress progress("reaching runs", static_cast<std::size_t>(c.run.runs), !options.quiet);
   const std::vector<ReachingRun> runs = run_reaching(c, threads, &progress);
   progress.finish();

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 int replicate(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  OutputDir out(options.out.empty() ? fs::path("results/replicate") : options.out);
+  OutputDir out = open_output(options, "replicate");
   std::vector<ExperimentResult> results;
   std::vector<bool> from_paper;
   for (const ExperimentDef& e : experiments()) {
@@ -96,6 +96,7 @@ int replicate(const RunOptions& options) {
                        {"claims", claims}});
     }
     m["experiments"] = parts;
+    record_output(m, out.staging());
     std::ofstream mf(out / "manifest.json", std::ios::binary | std::ios::trunc);
     mf << m.dump(2) << '\n';
   }

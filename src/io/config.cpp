@@ -1,5 +1,6 @@
 #include "soc/io/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -10,11 +11,14 @@
 #include <toml++/toml.h>
 
 #include "soc/core/error.hpp"
+#include "soc/io/files.hpp"
+#include "soc/io/names.hpp"
 
 namespace soc {
 
 struct Config::Impl {
   toml::table doc;
+  toml::table file_doc;  // the file alone, before any --set
   std::set<std::vector<std::string>> opened;  // sections asked for
 };
 
@@ -42,7 +46,7 @@ std::string type_name(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::table: return "table";
     case toml::node_type::array: return "array";
-    case toml::node_type::string: return fmt::format("string \"{}\"", n.as_string()->get());
+    case toml::node_type::string: return fmt::format("string \"{}\"", printable(n.as_string()->get()));
     case toml::node_type::integer: return fmt::format("integer {}", n.as_integer()->get());
     case toml::node_type::floating_point: return fmt::format("number {}", n.as_floating_point()->get());
     case toml::node_type::boolean: return fmt::format("boolean {}", n.as_boolean()->get());
@@ -92,7 +96,7 @@ std::string dotted_key(const std::vector<std::string>& parts) {
 }
 
 bool Range::contains(double v) const {
-  if (!std::isfinite(v)) return false;
+  if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude) return false;
   const bool lo_ok = low_open ? v > low : v >= low;
   const bool hi_ok = high_open ? v < high : v <= high;
   return lo_ok && hi_ok;
@@ -101,9 +105,9 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   const bool lo_inf = std::isinf(low);
   const bool hi_inf = std::isinf(high);
-  if (lo_inf && hi_inf) return "a finite number";
-  if (hi_inf) return fmt::format("{} {}", low_open ? ">" : ">=", low);
-  if (lo_inf) return fmt::format("{} {}", high_open ? "<" : "<=", high);
+  if (lo_inf && hi_inf) return fmt::format("a number of magnitude at most {:g}", kMaxMagnitude);
+  if (hi_inf) return fmt::format("{} {} (and at most {:g})", low_open ? ">" : ">=", low, kMaxMagnitude);
+  if (lo_inf) return fmt::format("{} {} (and at least {:g})", high_open ? "<" : "<=", high, -kMaxMagnitude);
   return fmt::format("in {}{}, {}{}", low_open ? "(" : "[", low, high, high_open ? ")" : "]");
 }
 
@@ -118,6 +122,7 @@ Config Config::from_string(std::string_view text, const std::string& source) {
   Config c;
   try {
     c.impl_->doc = toml::parse(text, source);
+    c.impl_->file_doc = c.impl_->doc;
   } catch (const toml::parse_error& e) {
     throw ConfigError(fmt::format("{}: {}", location(e.source()), e.description()));
   }
@@ -126,11 +131,7 @@ Config Config::from_string(std::string_view text, const std::string& source) {
 }
 
 Config Config::from_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open the configuration file", file.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return from_string(text.str(), file.string());
+  return from_string(read_input_file(file, "the configuration file"), file.string());
 }
 
 void Config::set(std::string_view assignment) {
@@ -414,10 +415,87 @@ std::vector<std::string> ConfigSection::table_keys() const {
   std::vector<std::string> keys;
   if (const toml::table* t = find_table(config_->impl_->doc, path_)) {
     for (auto&& [k, v] : *t) {
-      if (v.is_table()) keys.emplace_back(k.str());
+      if (!v.is_table()) continue;
+      const std::string key(k.str());
+      require_text(where(key), fmt::format("[{}]: the name", name(key)), key, TextKind::kName);
+      keys.push_back(key);
     }
   }
   return keys;
+}
+
+namespace {
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::vector<std::string> ConfigSection::named_tables(std::string_view what,
+                                                     const std::vector<std::string>& defining_keys) const {
+  const std::vector<std::string> keys = table_keys();
+  const toml::table* in_file = find_table(config_->impl_->file_doc, path_);
+  std::vector<std::string> known;
+  if (in_file != nullptr) {
+    for (auto&& [k, v] : *in_file) {
+      if (v.is_table()) known.emplace_back(k.str());
+    }
+  }
+  for (const std::string& key : keys) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    const toml::table* t = find_table(config_->impl_->doc, child_parts(path_, key));
+    if (std::any_of(defining_keys.begin(), defining_keys.end(), [&](const std::string& d) { return t->contains(d); })) {
+      continue;  // a new entry that says what it is
+    }
+    // The nearest known name; an unquoted dotted name ("annealed-0" with a sub-table
+    // "05") is matched exactly first.
+    std::string suggestion;
+    for (auto&& [sub, v] : *t) {
+      const std::string joined = key + "." + std::string(sub.str());
+      if (v.is_table() && std::find(known.begin(), known.end(), joined) != known.end()) suggestion = joined;
+    }
+    if (suggestion.empty()) {
+      std::size_t best = std::numeric_limits<std::size_t>::max();
+      for (const std::string& k : known) {
+        const std::size_t d = edit_distance(key, k);
+        if (d < best && d <= std::max<std::size_t>(2, k.size() / 3)) {
+          best = d;
+          suggestion = k;
+        }
+      }
+    }
+    std::string message = fmt::format("{}: no {} named \"{}\"; {}s are: {}", where(key), what, key, what,
+                                      known.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(known, ", ")));
+    if (!suggestion.empty()) message += fmt::format("; did you mean \"{}\"?", suggestion);
+    message += fmt::format(" A new {} must give its {}.", what, fmt::join(defining_keys, " or "));
+    if (!suggestion.empty() && suggestion.find('.') != std::string::npos) {
+      message += fmt::format(" A name with a dot is quoted: --set '{}.KEY=VALUE'", dotted_key(child_parts(path_, suggestion)));
+    }
+    throw ConfigError(message);
+  }
+  return keys;
+}
+
+std::string ConfigSection::label(std::string_view key, std::string_view fallback) {
+  std::string v = string(key, fallback);
+  require_text(where(key), name(key), v, TextKind::kLabel);
+  return v;
+}
+
+std::string ConfigSection::colour(std::string_view key, std::string_view fallback) {
+  std::string v = string(key, fallback);
+  require_text(where(key), name(key), v, TextKind::kColour);
+  return v;
 }
 
 }  // namespace soc

@@ -1,9 +1,11 @@
 #include "soc/io/plot.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -20,6 +22,11 @@ int spawn_gnuplot(const std::filesystem::path& dir, const std::string& script, c
   const pid_t pid = ::fork();
   if (pid < 0) return -1;
   if (pid == 0) {
+    // The command line blocks its termination signals for its signal thread
+    // (io/output_dir.hpp); gnuplot gets the default ones back.
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
     if (::chdir(dir.c_str()) != 0) ::_exit(126);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
@@ -55,10 +62,26 @@ bool gnuplot_available() {
 std::string gnuplot_quote(std::string_view text) {
   std::string out = "'";
   for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      out += ' ';
+      continue;
+    }
     if (c == '\'') out += '\'';  // a quote inside single quotes is doubled
     out += c;
   }
   return out + "'";
+}
+
+std::vector<std::string> distinct_values(const CsvTable& table, std::string_view column, TextKind kind) {
+  const std::size_t c = table.column(column);
+  std::vector<std::string> out;
+  for (const auto& row : table.rows) {
+    if (std::find(out.begin(), out.end(), row[c]) != out.end()) continue;
+    require_text(table.source, fmt::format("column {}:", column), row[c], kind);
+    out.push_back(row[c]);
+  }
+  return out;
 }
 
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, const std::string& script) {
@@ -87,15 +110,15 @@ std::string svg_and_png(const std::string& name, const std::string& body, int wi
   return fmt::format(
       "# Drawn by soc; edit and run `gnuplot {0}.gp` in this folder to restyle.\n"
       "set terminal svg size {2},{3} dynamic enhanced font 'DejaVu Sans,12' background rgb 'white'\n"
-      "set output '{0}.svg'\n"
+      "set output {4}\n"
       "{1}\n"
       "unset output\n"
       "reset\n"
       "set terminal pngcairo size {2},{3} enhanced font 'DejaVu Sans,10' background rgb 'white'\n"
-      "set output '{0}.png'\n"
+      "set output {5}\n"
       "{1}\n"
       "unset output\n",
-      name, body, width, height);
+      name, body, width, height, gnuplot_quote(name + ".svg"), gnuplot_quote(name + ".png"));
 }
 
 }  // namespace soc

@@ -2,32 +2,7 @@
 # End-to-end tests of the soc command line: exit codes, error messages, output
 # folders that appear whole or not at all, and byte-identical results whatever
 # the thread count. Run by ctest with SOC_BIN (the executable) and SOC_SOURCE set.
-set -u
-soc=${SOC_BIN:?SOC_BIN must name the soc executable}
-src=${SOC_SOURCE:?SOC_SOURCE must name the source tree}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; if [ -n "${2:-}" ]; then sed 's/^/     | /' <<<"$2"; fi; return 0; }
-
-# expect NAME CODE PATTERN -- ARGS...: soc exits with CODE and its output matches PATTERN.
-expect() {
-  local name=$1 code=$2 pattern=$3
-  shift 4
-  local out rc
-  out=$("$soc" "$@" 2>&1)
-  rc=$?
-  if [ "$rc" -ne "$code" ]; then
-    bad "$name: exit $rc, expected $code" "$out"
-  elif ! grep -qE -- "$pattern" <<<"$out"; then
-    bad "$name: output lacks /$pattern/" "$out"
-  else
-    ok "$name"
-  fi
-}
+source "$(dirname "$0")/lib.sh"
 
 # --- help, version, usage errors
 expect "help" 0 "maze" -- --help
@@ -67,12 +42,12 @@ expect "seed not a number" 2 "--seed x1" -- maze --seed x1
 expect "empty --out" 2 "output folder name is empty" -- maze --runs 2 --out ''
 expect "--out the working folder" 2 "not the working folder" -- maze --runs 2 --out .
 mkdir amaze
-expect "a folder as a maze file" 2 "amaze: is a folder, not a maze file" \
+expect "a folder as a maze file" 2 "amaze: the maze file is not a regular file" \
   -- maze --runs 2 --out out1 --set 'maze.layouts=["amaze"]' --set maze.switch_after=[]
 printf 'S.G\n' > small.txt
 expect "layouts of different sizes name maze.layouts" 2 "maze.layouts: .*small.txt is 1x3" \
   -- maze --runs 2 --out out1 --set "maze.layouts=[\"$src/data/mazes/m1.txt\", \"small.txt\"]"
-expect "bad body is a configuration error" 2 "body.torso = -1 is out of range: must be > 0" -- reaching --runs 2 --out out1 --set body.torso=-1
+expect "bad body is a configuration error" 2 "body.torso = -1 is out of range: must be in \\(0, 1000\\]" -- reaching --runs 2 --out out1 --set body.torso=-1
 expect "body limits in order" 2 "--set: body.lean_min: the lower limit body.lean_min = 50 is above the upper limit body.lean_max = 45" -- reaching --runs 2 --out out1 --set body.lean_min=50
 expect "a reachable probe is refused" 2 "sessions.probe: the 47 cm object is within the seated body's reach" \
   -- reaching --runs 2 --out out1 --set sessions.probe=47
@@ -82,10 +57,16 @@ expect "close distances must be reachable" 2 "protocol.close: 60 cm is out of th
   -- infants --runs 2 --out out1 --set protocol.close=[30,60] --set protocol.probe=70
 expect "duplicate distances" 2 "sessions.distances: lists a distance twice" \
   -- reaching --runs 2 --out out1 --set sessions.distances=[30,30,60]
-mkdir -p .out9.tmp-999999999 && touch .out9.tmp-999999999/half.csv
+# A dead soc run's staging folder (its marker says so) is removed; a user's folder that
+# only has such a name is not, nor does a name with a huge number break the run.
+mkdir -p .out9.tmp-999999999 .out9.tmp-999999998 .out9.tmp-99999999999999999999
+touch .out9.tmp-999999999/half.csv && echo precious > .out9.tmp-999999998/mine.csv
+echo "soc-output-1 0123456789abcdef0123456789abcdef" > .out9.tmp-999999999/.soc-output
 expect "a run beside a dead run's staging folder" 0 "wrote" -- maze --runs 2 --quiet --out out9
 [ -e .out9.tmp-999999999 ] && bad "stale staging folder removed" || ok "stale staging folder removed"
-rm -rf out9
+[ "$(cat .out9.tmp-999999998/mine.csv)" = precious ] && ok "a look-alike user folder is kept" \
+  || bad "a look-alike user folder is kept"
+rm -rf out9 .out9.tmp-*
 if [ -e out1 ] || ls -a | grep -q 'tmp-'; then bad "no output left after errors" "$(ls -a)"; else ok "no output left after errors"; fi
 mkdir foreign && echo precious > foreign/notes.txt
 expect "refuses to replace a foreign folder" 2 "not a soc output" -- maze --runs 2 --out foreign
@@ -94,25 +75,35 @@ mkdir webapp && echo '{"name": "my-web-app"}' > webapp/manifest.json && echo pre
 expect "refuses a folder whose manifest.json is not soc's" 2 "not a soc output" -- maze --runs 2 --out webapp
 [ "$(cat webapp/notes.txt)" = precious ] && ok "that folder untouched" || bad "that folder untouched"
 
-# A run killed in the middle leaves no output folder, only its staging folder, which
-# the next run with the same --out removes.
-mkdir killtest && (
-  cd killtest || exit 1
-  # timeout: never left running, even if this script is interrupted before the kill.
-  timeout 300 "$soc" maze --runs 100000 --threads 1 --quiet --out k >/dev/null 2>&1 &
-  pid=$!
-  trap 'kill "$pid" 2>/dev/null' EXIT
-  for _ in $(seq 600); do ls -a | grep -q '^\.k\.tmp-' && break; sleep 0.1; done
-  kill -TERM "$pid"; wait "$pid" 2>/dev/null
-  [ -e k ] && echo "killed: output folder exists" >&2
-  ls -a | grep -q '^\.k\.tmp-' || echo "killed: no staging folder seen" >&2
-  "$soc" maze --runs 2 --quiet --out k >/dev/null 2>&1 || echo "killed: the next run failed" >&2
-  ls -a | grep -q '^\.k\.tmp-' && echo "killed: staging folder not swept" >&2
-  [ -s k/steps.csv ] || echo "killed: the next run wrote nothing" >&2
-) 2>killtest.err
-[ ! -s killtest.err ] && ok "a killed run leaves no output; the next run sweeps its staging folder" \
-  || bad "a killed run leaves no output" "$(cat killtest.err)"
-rm -rf killtest killtest.err
+# A run stopped by SIGTERM or SIGINT removes its staging folder and leaves no output. One
+# killed outright (SIGKILL) leaves its staging folder, which the next run with the same
+# --out removes. (set -m: a background job of a script would otherwise ignore SIGINT.)
+for sig in TERM INT KILL; do
+  mkdir killtest && (
+    set -m
+    cd killtest || exit 1
+    "$soc" maze --runs 20000 --threads 1 --quiet --out k >/dev/null 2>&1 &
+    pid=$!
+    trap 'kill -KILL "$pid" 2>/dev/null' EXIT  # never left running
+    for _ in $(seq 600); do ls -a | grep -q '^\.k\.tmp-' && break; sleep 0.1; done
+    ls -a | grep -q '^\.k\.tmp-' || echo "$sig: no staging folder seen" >&2
+    kill -"$sig" "$pid"; wait "$pid" 2>/dev/null
+    rc=$?
+    [ -e k ] && echo "$sig: output folder exists" >&2
+    if [ "$sig" = KILL ]; then
+      ls -a | grep -q '^\.k\.tmp-' || echo "KILL: no staging folder left to sweep" >&2
+      "$soc" maze --runs 2 --quiet --out k >/dev/null 2>&1 || echo "KILL: the next run failed" >&2
+      [ -s k/steps.csv ] || echo "KILL: the next run wrote nothing" >&2
+    else
+      [ "$rc" -eq $((128 + $(kill -l "$sig"))) ] || echo "$sig: exit $rc" >&2
+    fi
+    ls -a | grep -q '^\.k\.tmp-' && echo "$sig: a staging folder is left" >&2
+    true
+  ) 2>killtest.err
+  [ ! -s killtest.err ] && ok "SIG$sig in the middle of a run leaves no output and no staging folder" \
+    || bad "SIG$sig in the middle of a run" "$(cat killtest.err)"
+  rm -rf killtest killtest.err
+done
 
 # --- a small run: the outputs, the claims, determinism across thread counts
 expect "small run" 0 "M4" -- maze --runs 12 --threads 1 --quiet --out t1
@@ -216,14 +207,20 @@ done
 # The metrics: one row per maze, agent and metric; intervals around their means; counts in range;
 # and the ordering no reading of the results can do without (at 4 runs, far from any margin).
 if python3 - cmp/metrics.csv <<'PY'
-import csv, math, sys
+import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1], newline="")))
 problems = []
 if len(rows) != 4 * 7 * 5:
     problems.append(f"{len(rows)} rows, expected {4 * 7 * 5}")
 for r in rows:
+    if "nan" in (r["mean"], r["ci_low"], r["ci_high"]):
+        problems.append(f"nan written (a value with none is an empty field): {r}")
+    if r["mean"] == "":  # no run recovered: no value, and no interval either
+        if r["ci_low"] != "" or r["ci_high"] != "":
+            problems.append(f"an interval without a mean: {r}")
+        continue
     m, lo, hi = (float(r[k]) for k in ("mean", "ci_low", "ci_high"))
-    if not math.isnan(m) and not lo <= m <= hi:
+    if not lo <= m <= hi:
         problems.append(f"interval [{lo}, {hi}] misses mean {m}: {r}")
     if not 0 <= int(r["never"]) <= 4 or not 0 <= int(r["runs"]) <= 4:
         problems.append(f"counts out of range: {r}")
@@ -248,5 +245,4 @@ expect "compare --sweep --runs, --set sweep.runs wins" 0 "wrote" -- compare --sw
   || bad "--set sweep.runs wins over --runs" "$(sweep_runs_of cmps2/manifest.json)"
 expect "--sweep is a compare option only" 2 "sweep" -- maze --sweep
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

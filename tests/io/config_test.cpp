@@ -59,7 +59,7 @@ TEST(Config, WrongTypesAndRangesNameKeyAndLine) {
             "t.toml:2: maze.cap = 5000 is out of range: must be in [1, 100]");
   ConfigSection agent = c.root().section("agents").section("annealed-0.05");
   EXPECT_EQ(message([&] { agent.number("floor", 1.0, Range::above(0.1)); }),
-            "t.toml:6: agents.\"annealed-0.05\".floor = 0.05 is out of range: must be > 0.1");
+            "t.toml:6: agents.\"annealed-0.05\".floor = 0.05 is out of range: must be > 0.1 (and at most 1e+06)");
   EXPECT_EQ(message([&] { maze.string("name", "x", {"a", "b"}); }), "t.toml:4: maze.name: \"m\" is not one of: a, b");
 }
 

@@ -50,6 +50,9 @@ struct Cell {
   bool operator==(const Cell&) const = default;
 };
 
+/// The largest maze side soc reads (rows and columns).
+inline constexpr std::size_t kMaxMazeSide = 256;
+
 class MazeLayout {
  public:
   /// Parses maze text; `source` names it in errors (soc::ConfigError "source:line: ...").

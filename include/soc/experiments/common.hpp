@@ -7,10 +7,12 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "soc/experiments/claims.hpp"
 #include "soc/io/config.hpp"
+#include "soc/io/output_dir.hpp"
 
 namespace soc {
 
@@ -22,6 +24,8 @@ struct RunOptions {
   int threads = 0;                              ///< --threads, 0 = every core
   std::filesystem::path out;                    ///< --out
   bool quiet = false;                           ///< no progress line
+  bool force = false;                           ///< --force: replace --out even if it is not soc's alone
+  bool yes = false;                             ///< --yes: run past the work limits (check_work)
   bool sweep = false;                           ///< soc compare --sweep: the parameter sweep instead
   bool figures = true;                          ///< draw the figures (soc.run from Python turns them off)
   std::string command_line;                     ///< recorded in the manifest
@@ -49,8 +53,29 @@ struct RunSettings {
   int bootstrap = 1000;     ///< bootstrap resamples for confidence intervals
   double confidence = 0.95; ///< level of the intervals
 };
+/// What a run will cost, estimated from its configuration before it starts.
+struct WorkEstimate {
+  double steps = 0.0;  ///< agent steps (maze steps, trials, attempts): an upper bound
+  double bytes = 0.0;  ///< results held in memory and written to the CSV files
+  const char* unit = "agent steps";
+};
+/// Past these a run needs --yes: 10^11 agent steps (about 40 minutes at the maze's
+/// 20 M steps/s per core on 2 cores) or 8 GiB of results.
+inline constexpr double kMaxSteps = 1e11;
+inline constexpr double kMaxBytes = 8.0 * 1024 * 1024 * 1024;
+/// The most trials (or attempts) one run of the reaching or helplessness experiment
+/// may have: they are kept in memory, 10^8 x ~40 bytes = 4 GB, and counted in ints.
+inline constexpr std::int64_t kMaxTrialsPerRun = 100'000'000;
+/// Throws soc::ConfigError stating the estimate and the limits when `work` is past
+/// them and --yes was not given.
+void check_work(const RunOptions& options, const WorkEstimate& work);
+
 /// Reads [run] runs, seed, bootstrap, confidence.
 RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs);
+
+/// dir/manifest.json for drawing figures (read with the input limits, io/files.hpp);
+/// soc::ConfigError when it is missing or not a JSON object.
+nlohmann::json read_plot_manifest(const std::filesystem::path& dir);
 
 /// Writes manifest.json: experiment, version, command line, seed, runs, threads,
 /// wall time, start time (UTC), the resolved configuration, the files and the claims.
@@ -58,7 +83,12 @@ void write_manifest(const std::filesystem::path& dir, const std::string& experim
                     const RunSettings& settings, int threads, double wall_seconds, const std::vector<Claim>& claims,
                     const std::string& command_line);
 
-class OutputDir;
+/// The output folder of a run: --out, or results/<default_name>.
+OutputDir open_output(const RunOptions& options, std::string_view default_name);
+
+/// The "output" record and the "files" list of a manifest for the staging folder
+/// `dir`: its marker's id (io/output_dir.hpp) and every entry of `dir` but the marker.
+void record_output(nlohmann::json& manifest, const std::filesystem::path& dir);
 
 /// The common end of every experiment: writes claims.csv and manifest.json into
 /// the staging folder, draws the figures with `plot` (which reads that folder),

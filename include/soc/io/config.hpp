@@ -27,7 +27,13 @@
 
 namespace soc {
 
-/// An interval for a numeric key; open ends exclude the bound.
+/// Every number of a configuration is at most 10^6 in magnitude, whatever its
+/// range: outcomes, rewards and initial values are summed over up to 10^11 steps,
+/// and 10^17 is still far from overflowing a double.
+inline constexpr double kMaxMagnitude = 1e6;
+
+/// An interval for a numeric key; open ends exclude the bound. An infinite end
+/// stands for the magnitude limit, kMaxMagnitude.
 struct Range {
   double low = -std::numeric_limits<double>::infinity();
   double high = std::numeric_limits<double>::infinity();
@@ -68,9 +74,21 @@ class ConfigSection {
   std::vector<std::filesystem::path> paths(std::string_view key, const std::vector<std::string>& fallback);
   /// A sub-table (the section is empty when the table is absent).
   ConfigSection section(std::string_view key);
-  /// The keys of this table that hold tables (e.g. the agent names under [agents]),
-  /// in key order.
+  /// A display label (io/names.hpp: no control characters, at most 80).
+  std::string label(std::string_view key, std::string_view fallback);
+  /// A colour for a figure (io/names.hpp: "#rrggbb" or a colour name).
+  std::string colour(std::string_view key, std::string_view fallback);
+  /// The keys of this table that hold tables (the agent names under [agents], the
+  /// mazes, groups, responses), in key order. They become file names and figure
+  /// titles, so each must be a name (io/names.hpp); ConfigError otherwise.
   [[nodiscard]] std::vector<std::string> table_keys() const;
+  /// table_keys() for a table of named entries (agents, groups, mazes): an entry that
+  /// the file does not have, created by --set alone, must give one of `defining_keys`
+  /// (an agent its temperature or type). Otherwise it is a typo of an existing name,
+  /// or an unquoted dotted name, and the ConfigError says so:
+  ///   --set: no agent named "frustraton"; agents are: ..., frustration; did you mean "frustration"? ...
+  [[nodiscard]] std::vector<std::string> named_tables(std::string_view what,
+                                                      const std::vector<std::string>& defining_keys) const;
   [[nodiscard]] bool has(std::string_view key) const;
 
   /// "file:line" of the key (or of this table when the key is absent).

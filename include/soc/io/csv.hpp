@@ -1,16 +1,22 @@
 #pragma once
 // Tidy CSV: a header row, then one row per observation. Numbers are written in
 // their shortest round-trip form, so the same values always give the same bytes.
+#include <fmt/format.h>
+
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <fmt/format.h>
-
 namespace soc {
+
+/// One cell as CsvWriter writes it: quoted (inner quotes doubled) when it holds a comma, a quote
+/// or a newline, as is otherwise.
+std::string csv_escape(std::string_view cell);
 
 class CsvWriter {
  public:
@@ -31,12 +37,17 @@ class CsvWriter {
   template <class T>
   static std::string cell(const T& v) {
     if constexpr (std::is_convertible_v<T, std::string_view>) {
-      return escape(std::string_view(v));
+      return csv_escape(std::string_view(v));
+    } else if constexpr (std::is_floating_point_v<T>) {
+      // NaN is a result with no value (no run recovered): an empty field. Inputs are
+      // bounded so that no result overflows; an infinity here is a bug, not data.
+      if (std::isnan(v)) return {};
+      if (std::isinf(v)) throw std::logic_error("an infinite value reached a CSV file");
+      return fmt::format("{}", v);
     } else {
       return fmt::format("{}", v);
     }
   }
-  static std::string escape(std::string_view s);
   std::filesystem::path file_;
   std::ofstream out_;
 };
@@ -49,6 +60,10 @@ struct CsvTable {
   [[nodiscard]] std::size_t column(std::string_view name) const;
   std::string source;
 };
+/// Reads CSV text; `source` names it in errors (soc::ConfigError "source:line: ..."). A quoted cell
+/// may hold commas, doubled quotes and newlines; blank lines between rows are skipped.
+CsvTable parse_csv(std::string_view text, std::string source);
+/// Reads and parses a CSV file.
 CsvTable read_csv(const std::filesystem::path& file);
 
 }  // namespace soc

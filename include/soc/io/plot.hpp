@@ -5,16 +5,27 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "soc/io/csv.hpp"
+#include "soc/io/names.hpp"
 
 namespace soc {
 
-/// A gnuplot string literal for `text` (single-quoted, quotes doubled).
+/// A gnuplot string literal for `text` that no text can escape: single-quoted (gnuplot
+/// expands neither backquotes nor macros nor backslashes there), a quote doubled, and
+/// every control character (a newline would end the command) replaced by a space.
 std::string gnuplot_quote(std::string_view text);
+
+/// The distinct values of `column` in `table`, in order of appearance, each checked
+/// against the rule of `kind` (io/names.hpp); soc::ConfigError naming the file otherwise.
+std::vector<std::string> distinct_values(const CsvTable& table, std::string_view column, TextKind kind);
 
 /// True when a gnuplot executable is on the PATH.
 bool gnuplot_available();
 
-/// Writes `script` to dir/<name>.gp and runs gnuplot in `dir`. The script must
+/// Writes `script` to dir/<name>.gp and runs gnuplot in `dir` (a folder soc made:
+/// a run's staging folder, or the private folder `soc plot` draws in). The script must
 /// set its own terminals and outputs. Returns false (and prints a warning on
 /// stderr) when gnuplot is missing or fails; figures are then absent.
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, const std::string& script);

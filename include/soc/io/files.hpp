@@ -1,0 +1,21 @@
+#pragma once
+// Reading what a user hands soc (configurations, maze files, and the CSV files and
+// manifest that `soc plot` reads) with limits: only regular files (a FIFO would
+// block, /dev/zero would never end), and at most kMaxInputBytes. soc's own inputs
+// are a few kilobytes and its largest CSV at 10^4 runs is a few megabytes.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+namespace soc {
+
+/// The largest input file soc reads: 16 MiB.
+inline constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;
+
+/// The whole content of a regular file. Throws soc::ConfigError naming `file` (and
+/// `what`, e.g. "the configuration file") when it cannot be opened, is not a regular
+/// file, or holds more than `limit` bytes.
+std::string read_input_file(const std::filesystem::path& file, const char* what = "the file",
+                            std::size_t limit = kMaxInputBytes);
+
+}  // namespace soc

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The sanitizer stage of CI: soc built with AddressSanitizer and UndefinedBehaviorSanitizer (GCC)
+# in build-asan/, then, through CTest, the GoogleTest suite, the command-line tests (cli), the
+# golden outputs, the example, and the replay of every fuzz input (fuzz_replay_*: the seed
+# corpora and fuzz/regressions). Any sanitizer report fails the test it happens in.
+#
+# Left out, and why:
+#   the Python module   it is loaded into /usr/bin/python3, which is not built with ASan; the
+#                       runtime would have to be preloaded into the interpreter, and its own
+#                       reports would drown soc's. The module's C++ is soc_core, tested here.
+#   the benchmarks      timing programs, not tests: under ASan they would measure ASan.
+#   the install test    it checks packaging (find_package, installed data) by building a
+#                       separate project with the plain compiler; nothing it runs is not run
+#                       here already.
+#
+# Usage: scripts/sanitize.sh [CTEST ARGS]   (e.g. -R cli). SANITIZE_BUILD_DIR changes the folder.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+build=${SANITIZE_BUILD_DIR:-build-asan}
+
+# -O2 with debug information, but without -DNDEBUG: assertions stay on. Undefined behaviour is
+# fatal (no recovery), so a report cannot scroll by in a test that passes. GCC leaves
+# float-cast-overflow out of -fsanitize=undefined; a double out of an int's range turned into an
+# int is exactly what a configuration value can cause, so it is asked for by name.
+sanitizers="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow"
+flags="-O2 -g -fno-omit-frame-pointer $sanitizers"
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" "-DCMAKE_EXE_LINKER_FLAGS=$sanitizers" \
+  -DSOC_BUILD_BENCH=OFF -DSOC_BUILD_PYTHON=OFF -DSOC_FUZZ=OFF >/dev/null
+cmake --build "$build" --parallel
+
+# A report aborts (exit status 134), whichever sanitizer makes it: the default exit status, 1,
+# is also soc's "a claim failed", which some tests accept. Leaks are reported too (LeakSanitizer,
+# on by default with ASan on x86-64); the stack-use-after-return check costs a little time and
+# catches references to dead locals.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-abort_on_error=1:halt_on_error=1:print_stacktrace=1}
+ctest --test-dir "$build" --output-on-failure --parallel 2 -E '^install$' "$@"

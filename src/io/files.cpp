@@ -1,0 +1,54 @@
+#include "soc/io/files.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+
+namespace soc {
+
+std::string read_input_file(const std::filesystem::path& file, const char* what, std::size_t limit) {
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer; it is
+  // rejected below as not a regular file.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    throw ConfigError(fmt::format("{}: cannot open {}: {}", file.string(), what, std::strerror(errno)));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw ConfigError(fmt::format("{}: {} is not a regular file", file.string(), what));
+  }
+  if (static_cast<std::size_t>(st.st_size) > limit) {
+    throw ConfigError(fmt::format("{}: {} has {} bytes; soc reads at most {} MiB", file.string(), what, st.st_size,
+                                  limit >> 20));
+  }
+  // Read to the end rather than trusting st_size (a file can grow while it is read),
+  // but never past the limit.
+  std::string text;
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw ConfigError(fmt::format("{}: cannot read {}: {}", file.string(), what, std::strerror(errno)));
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > limit) {
+      throw ConfigError(fmt::format("{}: {} is larger than {} MiB", file.string(), what, limit >> 20));
+    }
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  return text;
+}
+
+}  // namespace soc
