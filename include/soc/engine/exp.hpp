@@ -18,7 +18,7 @@
 // GCC contracts `a * b + c` into an FMA wherever the target has one, and Highway's AVX2 and
 // AVX-512 targets do, whatever the baseline flags.
 //
-// The algorithm (docs of each constant below):
+// The algorithm (each constant is explained where it is defined, below):
 //   1. x = k ln2 + r with k = round(x / ln2), |r| <= ln2/2 (k from the 1.5 * 2^52 trick);
 //   2. r computed in two parts, Cody-Waite: ln2 = kLn2Hi + kLn2Lo where kLn2Hi has 21 trailing
 //      zero bits, so k * kLn2Hi is exact for |k| < 2^21 and x - k * kLn2Hi is exact (Sterbenz);
@@ -31,15 +31,15 @@
 //      halves and the scale applied in two exact-or-once-rounded multiplies, which gives
 //      correctly rounded subnormal results and overflow to +inf without a branch.
 //
-// Accuracy, measured by tests/engine/exp_test.cpp (dense sweeps plus random points, about 70
-// million arguments; the bounds are asserted there):
+// Accuracy, measured by tests/engine/exp_test.cpp (dense sweeps plus random points: about 70
+// million arguments against std::exp, 25 million against expl; the bounds are asserted there):
 //   against std::exp (glibc 2.36): at most 1 ULP apart over [-745.2, 0], over [-40, 0] (the
 //     softmax's range) and over [0, 709.78]; the two agree exactly on 98.8% of arguments;
 //   against expl (x87 long double, 64-bit significand, as the reference): maximum error
 //     0.65 ULP over [-708.39, 0] and [0, 709.78] (normal results; asserted <= 0.66), 0.76 ULP on
 //     the subnormal results of [-745.13, -708.39] (asserted <= 0.80), where rounding p * 2^k to
-//     the subnormal grid is a second rounding. A correctly rounded exp would be 0.5 ULP; glibc's
-//     is within about 0.502.
+//     the subnormal grid is a second rounding. (A correctly rounded exp would be 0.5 ULP.)
+//
 // Special values: exp(NaN) = NaN (x + x, quiet); exp(x) = +inf for x > 709.782712893384
 // (ln DBL_MAX), including +inf; exp(x) is subnormal for x in [-745.13, -708.40] and exactly 0
 // below -745.1332191019412 (= -1075 ln2, where even 2^-1074 rounds to 0), including -inf.

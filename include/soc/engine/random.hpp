@@ -13,9 +13,10 @@
 // `philox_word`, which the tests use as the definition.)
 //
 // Philox4x32-10 maps a 128-bit counter and a 64-bit key through 10 rounds of two 32x32->64
-// multiplies and xors. It passes TestU01's BigCrush for any key and counter pattern (Salmon et
-// al.), it vectorises with the 32-bit even-lane multiply every SIMD target has, and its
-// known-answer vectors from Random123 are checked in tests/engine/random_test.cpp.
+// multiplies and xors. Salmon et al. found it passing TestU01's BigCrush with every key and
+// counter pattern they tried (10 rounds are their recommended margin over the 7 that passed);
+// it vectorises with the 32-bit even-lane multiply every SIMD target has; and its known-answer
+// vectors from Random123 are checked in tests/engine/random_test.cpp and random_vector_test.cpp.
 //
 // The layout used here (scalar and vector alike):
 //   key      = the run's 64-bit stream key, soc::stream_key(seed, experiment, agent, run)
