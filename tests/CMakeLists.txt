@@ -28,6 +28,7 @@ set(SOC_TEST_SOURCES
 add_executable(soc_tests ${SOC_TEST_SOURCES})
 target_link_libraries(soc_tests PRIVATE soc::core GTest::gtest_main)
 target_compile_definitions(soc_tests PRIVATE SOC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(soc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support.hpp
 gtest_discover_tests(soc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The command line, end to end: exit codes, messages, outputs, determinism across thread counts.

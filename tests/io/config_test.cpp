@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "soc/core/error.hpp"
+#include "support.hpp"
 
 namespace soc {
 namespace {
@@ -17,14 +18,7 @@ const char* kDoc =
     "[agents.\"annealed-0.05\"]\n"
     "floor = 0.05\n";     // line 6
 
-std::string message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+const auto message = testing::config_error;
 
 TEST(Config, ReadsValuesAndRecordsDefaults) {
   Config c = Config::from_string(kDoc, "t.toml");

@@ -21,27 +21,15 @@
 #include "soc/io/files.hpp"
 #include "soc/io/names.hpp"
 #include "soc/io/plot.hpp"
+#include "support.hpp"
 
 namespace soc {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("soc_hardening_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+const auto scratch = testing::scratch_dir;
+const auto message = testing::config_error;
 
 // Every injection the hardening work found, and a few more: none may leave the literal.
 const std::vector<std::string>& hostile_strings() {

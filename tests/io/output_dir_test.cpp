@@ -9,18 +9,14 @@
 
 #include "soc/core/error.hpp"
 #include "soc/experiments/common.hpp"
+#include "support.hpp"
 
 namespace soc {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path parent = fs::temp_directory_path() / ("soc_test_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(parent);
-  fs::create_directories(parent);
-  return parent / "out";
-}
+fs::path scratch(const std::string& name) { return testing::scratch_dir(name) / "out"; }
 
 std::size_t entries(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}));
