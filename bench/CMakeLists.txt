@@ -8,3 +8,7 @@ target_link_libraries(soc_engine_bench PRIVATE soc::engine benchmark::benchmark)
 # The project root for HWY_TARGET_INCLUDE ("bench/engine_bench.cpp"); pcg-cpp for the PCG64 baseline.
 target_include_directories(soc_engine_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(soc_engine_bench SYSTEM PRIVATE ${PCG_INCLUDE_DIR})
+
+# The lockstep maze engine (soc_engine's maze_engine.hpp) against the scalar soc::run_maze_once.
+add_executable(soc_maze_engine_bench maze_engine_bench.cpp)
+target_link_libraries(soc_maze_engine_bench PRIVATE soc::engine benchmark::benchmark)

@@ -1,0 +1,90 @@
+// Speed of the lockstep maze engine (soc/engine/maze_engine.hpp) against the scalar engine
+// (soc::run_maze_once), in one benchmark run, one thread. Items are agent steps, as in
+// maze_bench.cpp: an action chosen, the maze stepped, the Q backup and, for the frustration
+// agent, the integrator and the regime classifier updated.
+//
+//   ./build/bench/soc_maze_engine_bench --benchmark_min_time=1
+//
+// BM_Engine/<agent>/<width>: 64 runs of the paper's maze (140 epochs, M1 then M2) per
+// iteration, in batches of `width` lanes (lanes refill as runs end). BM_Scalar/<agent>: one run
+// of soc::run_maze_once per iteration. Agents 0-3 are configs/maze.toml's (annealed-0.001,
+// annealed-0.05, constant-0.1, frustration), 4 is epsilon-greedy (epsilon 0.1).
+// Results and the machine: bench/README.md.
+#include <benchmark/benchmark.h>
+
+#include <numeric>
+
+#include "soc/engine/dispatch.hpp"
+#include "soc/engine/maze_engine.hpp"
+#include "soc/experiments/maze.hpp"
+#include "soc/io/config.hpp"
+
+namespace {
+
+struct Setup {
+  soc::MazeExperimentConfig config;
+  std::vector<soc::NamedAgent> agents;
+  Setup() {
+    soc::Config c = soc::Config::from_file(soc::find_data_file("configs/maze.toml"));
+    config = soc::parse_maze_config(c);
+    agents = config.agents;
+    agents.push_back({"epsilon-greedy", soc::EpsilonGreedySpec{.q = {}, .epsilon = 0.1}});
+  }
+};
+const Setup& setup() {
+  static const Setup s;
+  return s;
+}
+
+std::int64_t steps_taken(const soc::MazeRun& run, int cap) {
+  std::int64_t n = 0;
+  for (int s : run.steps) n += std::min(s, cap);
+  return n;
+}
+
+void BM_Engine(benchmark::State& state) {
+  const Setup& s = setup();
+  const soc::NamedAgent& agent = s.agents[static_cast<std::size_t>(state.range(0))];
+  const auto width = static_cast<std::size_t>(state.range(1));
+  const soc::engine::MazeTables maze(s.config.schedule, s.config.cap, s.config.rewards,
+                                     s.config.epochs);
+  const soc::engine::MazeAgent spec = *soc::engine::maze_agent(agent.spec);
+  constexpr std::size_t kRuns = 64;
+  std::vector<std::uint64_t> runs(kRuns);
+  std::uint64_t first = 0;
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    std::iota(runs.begin(), runs.end(), first);
+    first += kRuns;
+    const auto out = soc::engine::run_maze_engine(maze, spec, {.agent = agent.name}, runs,
+                                                  {.width = width, .threads = 1});
+    for (const auto& r : out) steps += steps_taken(r, s.config.cap);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(steps);
+  state.SetLabel(agent.name + " " + soc::engine::dispatch_target_name());
+}
+BENCHMARK(BM_Engine)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 4, 8, 16, 32, 64}})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_Scalar(benchmark::State& state) {
+  const Setup& s = setup();
+  const soc::NamedAgent& agent = s.agents[static_cast<std::size_t>(state.range(0))];
+  std::uint64_t run = 0;
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    const soc::MazeRun r =
+        soc::run_maze_once(s.config.schedule, s.config.cap, s.config.rewards, s.config.epochs,
+                           agent, soc::make_stream(0, "maze", agent.name, run++));
+    steps += steps_taken(r, s.config.cap);
+    benchmark::DoNotOptimize(r.steps.data());
+  }
+  state.SetItemsProcessed(steps);
+  state.SetLabel(agent.name);
+}
+BENCHMARK(BM_Scalar)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,182 @@
+#pragma once
+// The lockstep maze engine: a batch of independent runs of one agent on the changing maze,
+// stepped together, one run per lane, with the lanes' state in arrays (structure of arrays).
+//
+//   const soc::engine::MazeTables maze(config.schedule, config.cap, config.rewards, config.epochs);
+//   const soc::engine::MazeAgent agent = soc::engine::maze_agent(named.spec).value();
+//   std::vector<std::uint64_t> runs(100);
+//   std::iota(runs.begin(), runs.end(), 0);
+//   std::vector<soc::MazeRun> out = soc::engine::run_maze_engine(
+//       maze, agent, {.seed = 0, .experiment = "maze", .agent = named.name}, runs,
+//       {.width = 16, .threads = 2});
+//
+// What a run computes is what soc::run_maze_once computes (src/experiments/maze_experiment.cpp),
+// with the engine's random streams (Philox4x32-10, random.hpp) and exponential (exp_scalar,
+// exp.hpp) in place of PCG64 and glibc's exp: a new sequence of runs with the same distribution,
+// not the same numbers. A run's output depends only on its stream key, soc::stream_key(seed,
+// experiment, agent, run), and the configuration: never on the batch width, the Highway target,
+// the thread count, the lane it ran in or which runs shared its batch
+// (tests/engine/maze_engine_test.cpp checks all five, bit for bit).
+//
+// Lanes. A batch has W lanes (any W >= 1). Lane l holds one run: its Q table (states x 4 doubles,
+// contiguous, lane after lane), position, step in the epoch, epoch, temperature or frustration
+// state, regime classifier, per-epoch accumulators and its Philox stream (entry l of a
+// PhiloxBatch: key, words drawn, spare word; the counter starts at 0 for each run). A lane whose
+// run ends takes the next run of the batch's queue at once, so lanes idle only when the queue is
+// empty. Lanes never read each other's state; the lockstep only shares the dispatched vector
+// calls of a step.
+//
+// One step of the Q-softmax agents, per lane, is this sequence of IEEE operations (the
+// definition; width 1 and width W execute exactly it):
+//   tau      = the lane's temperature (below);        inv = 1 / tau
+//   m        = q0; m = q1 > m ? q1 : m; ... (q_i the row of the lane's state, in action order)
+//   x_i      = (q_i - m) * inv                         for i = 0..3
+//   w_i      = 1 if q_i == m, else 0 if x_i < -38, else exp_scalar(x_i)
+//   total    = ((w0 + w1) + w2) + w3
+//   u        = the lane's next uniform (53 bits, one Philox word) * total
+//   a        = the number of c_k = w0 + ... + w_k, k = 0..2, with c_k <= u; then while a > 0 and
+//              w_a == 0, a = a - 1
+// Times 1/tau rather than a division per action, and the two shortcuts of docs/model.md 2.1
+// (the maximum weighs exactly 1 even when 1/tau overflows; a weight below e^-38 of the maximum
+// is 0), as soc::softmax_sample. Then the maze moves, the backup is
+//   target = r if the move reached the goal, else r + gamma * max_b Q(s', b) (max as above)
+//   Q(s, a) = Q(s, a) + alpha * (target - Q(s, a))
+// and the temperature advances:
+//   constant     tau = value
+//   annealed     tau = max(floor, T), T = tau0 at the start of a run, T = T * decay after each
+//                step while T > floor (the clock runs over all epochs)
+//   frustration  f = keep * f + gain * A_o (keep, gain: soc::Frustration's constants, taken from
+//                it bit for bit), the lane's regime classifier fed f
+//                (soc::RegimeClassifier::update), and tau = min(max(floor, scale * f), DBL_MAX);
+//                with learning_rate = "frustration", alpha = alpha0 * clamp(1 - exp_scalar(-f / k),
+//                0, 1). (soc_core computes E_f with std::expm1, whose glibc implementation is
+//                chosen by CPU; the engine's own exponential keeps the bits the same everywhere.
+//                The two differ by about 1e-16 in absolute terms.)
+//
+// What is vectorised. For the Q-softmax agents, the whole step: one dispatched call per batch
+// step (softmax_step_target in maze_engine.cpp) runs, on vectors of lanes, the softmax draw
+// above (each lane's Q row gathered from its table, maximum, 1/tau, the exponentials (skipped
+// for a vector in which no lane needs one: every weight 1 or 0), weights, Philox uniform,
+// inverse CDF), the move (gathered from the layout's table), the backup (the
+// next row gathered, the new Q(s, a) scattered), the temperature or the integrator, the learning
+// rate and the regime classifier (soc::RegimeClassifier::update, statement by statement), each
+// scalar operation of the definitions one vector operation, each conditional a select. Only the
+// ends of epochs and runs (results, refills) are scalar, for the lanes the step flags.
+// exp_vector gives exp_scalar's bits on every lane of every target, the uniforms are
+// PhiloxStream's, and the rest is IEEE arithmetic, comparisons and integer counts, so which
+// target ran and which lanes shared a vector changes nothing. Epsilon-greedy is all scalar
+// (below). bench/README.md ("The lockstep maze engine") has the measurements and what bounds
+// them.
+//
+// Epsilon-greedy (soc::EpsilonGreedySpec) runs in the same lanes, per-lane scalar code through
+// a "lane kernel" (maze_engine.cpp: start, prepare, draw, choose, learn, end_epoch, called by
+// run_batch, which does the maze, the refills and the results): one uniform; if it is below
+// epsilon an action from below(4), else the greedy action, ties broken by below(ties). Its draws
+// per step vary, so its lanes draw from their Philox entries one word at a time.
+//
+// Adding VDBE-Softmax or the meta-learners. Either way works: a lane kernel through run_batch
+// (scalar per lane, with a dispatched draw() for the softmax of all lanes, as the Q-softmax
+// agents first did: bench/README.md has its speed), or a vector step of their own next to
+// softmax_step_target, with their per-lane state added to detail::SoftmaxLanes
+// (maze_engine_lanes.hpp). VDBE-Softmax: epsilon(s) per lane (W x states doubles, gathered and
+// scattered like Q); the explore uniform, then for the exploring lanes the softmax draw with a
+// second uniform (masked, as below_vector masks lanes, so that a greedy step draws one word and
+// an exploring one two, as in the scalar agent); ties of the greedy branch by below(ties); the
+// epsilon update with exp_vector. The meta-learners: r_mid, r_long, b, s, held per lane; beta =
+// exp(b + s) with exp_vector, tau = 1 / beta; the Box-Muller normal every `hold` steps with a
+// logarithm and cosine of the engine's own (glibc's are chosen by CPU, as for E_f above). Add
+// the spec to the MazeAgent variant and to maze_agent(), and a branch in run_maze_lanes.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "soc/agents/agent.hpp"
+#include "soc/agents/comparison.hpp"
+#include "soc/envs/maze.hpp"
+#include "soc/experiments/agent_config.hpp"
+#include "soc/experiments/maze.hpp"
+
+namespace soc::engine {
+
+/// The maze schedule as the engine steps it: one transition table per layout, built once and
+/// shared read-only by every lane and thread.
+class MazeTables {
+ public:
+  struct Move {
+    std::int32_t next;   ///< the cell the action leads to (the same cell for a bump)
+    std::uint8_t event;  ///< soc::MazeEvent
+  };
+  /// Validates as soc::MazeEnv does (soc::ConfigError, std::invalid_argument).
+  MazeTables(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs);
+
+  [[nodiscard]] int states() const noexcept { return states_; }
+  [[nodiscard]] int cap() const noexcept { return cap_; }
+  [[nodiscard]] int epochs() const noexcept { return epochs_; }
+  [[nodiscard]] double reward(int event) const noexcept {
+    return rewards_[static_cast<std::size_t>(event)];
+  }
+  /// The table of the layout in force at epoch `e` (0-based): [state * 4 + action].
+  [[nodiscard]] const Move* table(int e) const noexcept {
+    return tables_[layout_of_epoch_[static_cast<std::size_t>(e)]].data();
+  }
+  /// Every layout's table as codes next * 4 + event, layout after layout (the vector step
+  /// gathers from it), and where the layout of epoch `e` (0-based) starts in it.
+  [[nodiscard]] const std::int64_t* codes() const noexcept { return codes_.data(); }
+  [[nodiscard]] std::int64_t code_offset(int e) const noexcept {
+    return static_cast<std::int64_t>(layout_of_epoch_[static_cast<std::size_t>(e)] *
+                                     static_cast<std::size_t>(states_) * kMazeActions);
+  }
+  /// The start cell of the layout in force at epoch `e` (0-based).
+  [[nodiscard]] std::int32_t start(int e) const noexcept {
+    return starts_[layout_of_epoch_[static_cast<std::size_t>(e)]];
+  }
+
+ private:
+  int states_ = 0;
+  int cap_ = 0;
+  int epochs_ = 0;
+  std::array<double, kMazeEvents> rewards_{};
+  std::vector<std::vector<Move>> tables_;     // per layout
+  std::vector<std::int64_t> codes_;           // tables_ as next * 4 + event, concatenated
+  std::vector<std::int32_t> starts_;          // per layout
+  std::vector<std::size_t> layout_of_epoch_;  // per epoch, 0-based
+};
+
+/// The agents the engine runs.
+using MazeAgent = std::variant<QSoftmaxSpec, EpsilonGreedySpec>;
+/// The engine's form of an agent of the configuration, or nullopt for the agents it does not
+/// run yet (VDBE, meta, Dyna-Q+).
+std::optional<MazeAgent> maze_agent(const AgentSpec& spec);
+
+/// What a run's stream key is made of, with the run index: soc::stream_key(seed, experiment,
+/// agent, run).
+struct RunStreams {
+  std::uint64_t seed = 0;
+  std::string_view experiment = "maze";
+  std::string_view agent;
+};
+
+struct EngineOptions {
+  std::size_t width = 16;         ///< lanes per batch, >= 1
+  int threads = 1;                ///< as soc::parallel_for (0 = every core)
+  std::size_t runs_per_task = 0;  ///< runs per thread-pool task; 0 = 4 * width
+};
+
+/// The runs with these stream keys in one batch of `width` lanes, on the calling thread:
+/// out[i] is the run of keys[i] (out.size() == keys.size()). Throws std::invalid_argument for
+/// an invalid agent or width 0.
+void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
+                    std::span<const std::uint64_t> keys, std::size_t width, std::span<MazeRun> out);
+
+/// Runs `runs` (run indices) of one agent on a thread pool, each task a batch of
+/// options.runs_per_task consecutive runs written to their own slots: result[i] is run
+/// runs[i], whatever the thread count.
+std::vector<MazeRun> run_maze_engine(const MazeTables& maze, const MazeAgent& agent,
+                                     const RunStreams& streams, std::span<const std::uint64_t> runs,
+                                     const EngineOptions& options = {});
+
+}  // namespace soc::engine

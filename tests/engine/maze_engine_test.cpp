@@ -1,0 +1,457 @@
+// The lockstep maze engine (soc/engine/maze_engine.hpp):
+//   - against an independent per-run loop written here from the equations (docs/model.md and
+//     the op sequence of maze_engine.hpp), bit for bit, for every temperature kind, the
+//     frustration learning rate, every branch of the regime classifier and epsilon-greedy;
+//   - the same bytes at widths 1, 4, 8 and 16, on 1 and 2 threads, and on every Highway target
+//     compiled in and supported by this CPU, for 37 runs (odd, so lanes refill unevenly);
+//   - the paper's claims on the changing maze (M1-M3 of include/soc/experiments/maze.hpp);
+//   - the same distribution as the scalar engine, soc::run_maze_once, at 200 runs per agent.
+#include "soc/engine/maze_engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "soc/core/random.hpp"
+#include "soc/engine/dispatch.hpp"
+#include "soc/engine/exp.hpp"
+#include "soc/engine/random.hpp"
+#include "soc/experiments/maze.hpp"
+#include "soc/experiments/runner.hpp"
+#include "soc/io/config.hpp"
+#include "tests/engine/hwy_targets.hpp"
+
+namespace soc::engine::test {
+namespace {
+
+MazeExperimentConfig paper(std::int64_t runs = 1) {
+  Config c = Config::from_file(find_data_file("configs/maze.toml"));
+  c.set("run.runs=" + std::to_string(runs));
+  return parse_maze_config(c);
+}
+
+const NamedAgent& agent_named(const MazeExperimentConfig& c, std::string_view name) {
+  for (const NamedAgent& a : c.agents) {
+    if (a.name == name) return a;
+  }
+  throw std::runtime_error("no agent " + std::string(name));
+}
+
+// The paper's four agents and two more: frustration with learning_rate = "frustration", and
+// epsilon-greedy.
+std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
+  std::vector<NamedAgent> agents = c.agents;
+  NamedAgent lr = agent_named(c, "frustration");
+  lr.name = "frustration-lr";
+  auto& spec = std::get<QSoftmaxSpec>(lr.spec);
+  spec.controller->learning_rate.kind = LearningRateKind::kFrustration;
+  spec.controller->learning_rate.alpha = 0.8;
+  spec.controller->learning_rate.k = 2.0;
+  agents.push_back(lr);
+  // Thresholds around the integrator's working level (0.1 on moves), so that every regime is
+  // the regime of some epochs (the one with the most steps, all the output shows of the
+  // classifier) and the bitwise comparisons cover every branch of the vectorised classifier:
+  // the paper's thresholds keep the maze agent in control. "a": elation from the fall at the
+  // end of each goal spike, for the rest of a short epoch; control in long ones. "b": frustrated
+  // while bumps keep f below 0.0999, helpless once it stays above.
+  NamedAgent ra = agent_named(c, "frustration");
+  ra.name = "frustration-regimes-a";
+  std::get<QSoftmaxSpec>(ra.spec).controller->regimes = {.optimal_low = 0.12,
+                                                         .frustrated_above = 0.12,
+                                                         .helpless_above = 0.3,
+                                                         .helpless_after = 2,
+                                                         .elation_drop = 0.02,
+                                                         .elation_after = 3,
+                                                         .elation_max = 50};
+  agents.push_back(ra);
+  NamedAgent rb = agent_named(c, "frustration");
+  rb.name = "frustration-regimes-b";
+  std::get<QSoftmaxSpec>(rb.spec).controller->regimes = {.optimal_low = 0.01,
+                                                         .frustrated_above = 0.05,
+                                                         .helpless_above = 0.0999,
+                                                         .helpless_after = 5,
+                                                         .elation_drop = 1.0,
+                                                         .elation_after = 10,
+                                                         .elation_max = 1000};
+  agents.push_back(rb);
+  agents.push_back({"epsilon-greedy", EpsilonGreedySpec{.q = {}, .epsilon = 0.1}});
+  return agents;
+}
+
+// --- The reference: one run, straight from the equations ----------------------------------------
+
+double max4(const double* q) {
+  double m = q[0];
+  for (int i = 1; i < 4; ++i) m = q[i] > m ? q[i] : m;
+  return m;
+}
+
+MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std::uint64_t key) {
+  PhiloxStream rng(key);
+  const QSoftmaxSpec* qs = std::get_if<QSoftmaxSpec>(&spec);
+  const EpsilonGreedySpec* eg = std::get_if<EpsilonGreedySpec>(&spec);
+  const QParams qp = qs ? qs->q : eg->q;
+  const int states = c.schedule.layouts.front().cells();
+  std::vector<double> Q(static_cast<std::size_t>(states) * 4, qp.initial);
+  const bool ctl = qs && qs->controller;
+  double f = ctl ? qs->controller->frustration.initial : 0.0;
+  double keep = 1.0, gain = 1.0;
+  RegimeClassifier regimes(ctl ? qs->controller->regimes : RegimeParams{});
+  if (ctl) {
+    const FrustrationParams& fp = qs->controller->frustration;
+    const double l = fp.leak, dt = fp.dt;
+    if (fp.scheme == IntegrationScheme::kExact) {
+      keep = std::exp(-l * dt);
+      gain = l == 0.0 ? dt : -std::expm1(-l * dt) / l;
+    } else {
+      keep = 1.0 - l * dt;
+      gain = dt;
+    }
+  }
+  const bool scaled = ctl && qs->controller->learning_rate.kind == LearningRateKind::kFrustration;
+  auto rate = [&](double level) {
+    const LearningRateParams& lp = qs->controller->learning_rate;
+    return lp.alpha * std::clamp(1.0 - exp_scalar(-level / lp.k), 0.0, 1.0);
+  };
+  double alpha = scaled ? rate(f) : qp.alpha;
+  double annealed = qs ? qs->temperature.tau0 : 0.0;
+
+  MazeRun out;
+  out.steps.resize(static_cast<std::size_t>(c.epochs));
+  if (ctl) {
+    out.frustration_mean.resize(out.steps.size());
+    out.regime.resize(out.steps.size());
+  }
+  for (int e = 1; e <= c.epochs; ++e) {
+    const MazeLayout& m = c.schedule.layouts[c.schedule.layout_at(e)];
+    Cell at = m.start();
+    int steps = 0;
+    double f_sum = 0.0;
+    std::array<int, 4> in_regime{};
+    bool reached = false;
+    while (true) {
+      const double* q = &Q[static_cast<std::size_t>(m.index(at)) * 4];
+      int a = 0;
+      if (qs) {
+        double tau;
+        if (ctl) {
+          tau = std::min(
+              std::max(qs->controller->temperature.floor, qs->controller->temperature.scale * f),
+              std::numeric_limits<double>::max());
+        } else if (qs->temperature.kind == TemperatureKind::kAnnealed) {
+          tau = std::max(qs->temperature.floor, annealed);
+        } else {
+          tau = qs->temperature.value;
+        }
+        const double mx = max4(q);
+        const double inv = 1.0 / tau;
+        double w[4];
+        for (int i = 0; i < 4; ++i) {
+          const double x = (q[i] - mx) * inv;
+          w[i] = q[i] == mx ? 1.0 : x < -38.0 ? 0.0 : exp_scalar(x);
+        }
+        const double total = ((w[0] + w[1]) + w[2]) + w[3];
+        const double u = rng.uniform() * total;
+        double cum = 0.0;
+        for (int i = 0; i < 3; ++i) {
+          cum += w[i];
+          if (cum <= u) ++a;
+        }
+        while (a > 0 && w[a] == 0.0) --a;
+      } else if (rng.uniform() < eg->epsilon) {
+        a = static_cast<int>(rng.below(4));
+      } else {
+        const double best = max4(q);
+        std::vector<int> ties;
+        for (int i = 0; i < 4; ++i) {
+          if (q[i] == best) ties.push_back(i);
+        }
+        a = ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
+      }
+      const Cell to = m.target(at, static_cast<MazeAction>(a));
+      const bool goal = to == m.goal();
+      const bool bump = to == at;
+      const double r = goal ? c.rewards.goal : bump ? c.rewards.bump : c.rewards.move;
+      ++steps;
+      const double target =
+          goal ? r : r + qp.gamma * max4(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
+      double& qa = Q[static_cast<std::size_t>(m.index(at)) * 4 + static_cast<std::size_t>(a)];
+      qa += alpha * (target - qa);
+      if (ctl) {
+        const MazeEvent ev = goal ? MazeEvent::kGoal : bump ? MazeEvent::kBump : MazeEvent::kMove;
+        f = keep * f + gain * qs->outcomes[static_cast<std::size_t>(ev)];
+        ++in_regime[static_cast<std::size_t>(regimes.update(f))];
+        if (scaled) alpha = rate(f);
+        f_sum += f;
+      } else if (qs && qs->temperature.kind == TemperatureKind::kAnnealed) {
+        if (annealed > qs->temperature.floor) annealed *= qs->temperature.decay;
+      }
+      at = to;
+      if (goal) {
+        reached = true;
+        break;
+      }
+      if (steps >= c.cap) break;
+    }
+    const auto ei = static_cast<std::size_t>(e - 1);
+    out.steps[ei] = reached ? steps : c.cap + 1;
+    if (ctl) {
+      out.frustration_mean[ei] = f_sum / steps;
+      out.regime[ei] = static_cast<Regime>(std::max_element(in_regime.begin(), in_regime.end()) -
+                                           in_regime.begin());
+    }
+  }
+  return out;
+}
+
+// --- Helpers ------------------------------------------------------------------------------------
+
+// A run's bytes: steps, the bit patterns of the frustration means, the regimes.
+std::string bytes(const MazeRun& r) {
+  std::string b;
+  auto put = [&](const void* p, std::size_t n) { b.append(static_cast<const char*>(p), n); };
+  const std::size_t sizes[3] = {r.steps.size(), r.frustration_mean.size(), r.regime.size()};
+  put(sizes, sizeof sizes);
+  put(r.steps.data(), r.steps.size() * sizeof(int));
+  put(r.frustration_mean.data(), r.frustration_mean.size() * sizeof(double));
+  put(r.regime.data(), r.regime.size() * sizeof(Regime));
+  return b;
+}
+std::vector<std::string> bytes(const std::vector<MazeRun>& runs) {
+  std::vector<std::string> out;
+  for (const MazeRun& r : runs) out.push_back(bytes(r));
+  return out;
+}
+
+std::vector<std::uint64_t> run_indices(std::size_t n, std::uint64_t first = 0) {
+  std::vector<std::uint64_t> v(n);
+  std::iota(v.begin(), v.end(), first);
+  return v;
+}
+
+struct Fixture {
+  MazeExperimentConfig config = paper();
+  MazeTables maze{config.schedule, config.cap, config.rewards, config.epochs};
+  std::vector<NamedAgent> agents = test_agents(config);
+};
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+constexpr std::size_t kRuns = 37;
+
+// The 37 runs of every test agent at width 1, one thread, on the default target: the reference
+// bytes the other widths, threads and targets must reproduce.
+const std::map<std::string, std::vector<std::string>>& width1() {
+  static const auto results = [] {
+    const Fixture& fx = fixture();
+    std::map<std::string, std::vector<std::string>> r;
+    const auto runs = run_indices(kRuns);
+    for (const NamedAgent& a : fx.agents) {
+      r[a.name] = bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs,
+                                        {.width = 1, .threads = 1}));
+    }
+    return r;
+  }();
+  return results;
+}
+
+// --- Tests --------------------------------------------------------------------------------------
+
+TEST(MazeEngine, MatchesThePerRunReferenceBitForBit) {
+  const Fixture& fx = fixture();
+  for (const NamedAgent& a : fx.agents) {
+    for (std::uint64_t run : {0u, 1u, 29u}) {
+      const std::uint64_t key = stream_key(0, "maze", a.name, run);
+      const std::vector<std::uint64_t> one{run};
+      const auto engine =
+          run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, one, {.width = 1});
+      EXPECT_EQ(bytes(engine.at(0)), bytes(reference_run(fx.config, a.spec, key)))
+          << a.name << " run " << run;
+    }
+  }
+}
+
+TEST(MazeEngine, OutputsHaveTheShapeOfMazeRun) {
+  const Fixture& fx = fixture();
+  const std::vector<std::uint64_t> one{0};
+  for (const NamedAgent& a : fx.agents) {
+    const MazeRun r = run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, one).at(0);
+    ASSERT_EQ(r.steps.size(), 140u);
+    const bool frustration = a.name.starts_with("frustration");
+    EXPECT_EQ(r.frustration_mean.size(), frustration ? 140u : 0u) << a.name;
+    EXPECT_EQ(r.regime.size(), frustration ? 140u : 0u) << a.name;
+    for (int s : r.steps) {
+      EXPECT_GE(s, 12);
+      EXPECT_LE(s, 5001);
+    }
+  }
+}
+
+// The two regime agents of test_agents between them have epochs in every regime.
+TEST(MazeEngine, TheRegimeTestAgentsSeeEveryRegime) {
+  const Fixture& fx = fixture();
+  std::array<int, 4> seen{};
+  for (const NamedAgent& a : fx.agents) {
+    if (!a.name.starts_with("frustration-regimes")) continue;
+    const auto out =
+        run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, run_indices(kRuns));
+    for (const MazeRun& r : out) {
+      for (Regime g : r.regime) ++seen[static_cast<std::size_t>(g)];
+    }
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_GT(seen[k], 0) << to_string(static_cast<Regime>(k));
+    std::printf("  %-10s %d epochs\n", std::string(to_string(static_cast<Regime>(k))).c_str(),
+                seen[k]);
+  }
+}
+
+TEST(MazeEngine, WidthsAndThreadsGiveTheSameBytes) {
+  const Fixture& fx = fixture();
+  const auto runs = run_indices(kRuns);
+  for (const NamedAgent& a : fx.agents) {
+    const auto& expected = width1().at(a.name);
+    for (std::size_t width : {4u, 8u, 16u, 5u}) {
+      for (int threads : {1, 2}) {
+        const auto got = bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name},
+                                               runs, {.width = width, .threads = threads}));
+        EXPECT_EQ(got, expected) << a.name << " width " << width << " threads " << threads;
+      }
+    }
+    // Tasks of 3 runs on 2 threads: other batch compositions, other lanes.
+    const auto small = bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs,
+                                             {.width = 8, .threads = 2, .runs_per_task = 3}));
+    EXPECT_EQ(small, expected) << a.name << " tasks of 3";
+  }
+}
+
+TEST(MazeEngine, ARunDoesNotDependOnTheOtherRunsOfItsBatch) {
+  const Fixture& fx = fixture();
+  const NamedAgent& a = agent_named(fx.config, "frustration");
+  // Runs 20..36 alone, in reverse order, against their place among the 37.
+  std::vector<std::uint64_t> runs = run_indices(17, 20);
+  std::reverse(runs.begin(), runs.end());
+  const auto got =
+      bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs, {.width = 4}));
+  const auto& all = width1().at(a.name);
+  for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(got[i], all[runs[i]]) << runs[i];
+}
+
+TEST(MazeEngine, RejectsWhatItCannotRun) {
+  const Fixture& fx = fixture();
+  EXPECT_FALSE(maze_agent(VdbeSpec{}).has_value());
+  EXPECT_FALSE(maze_agent(MetaSpec{}).has_value());
+  EXPECT_FALSE(maze_agent(DynaSpec{}).has_value());
+  const std::vector<std::uint64_t> one{0};
+  const MazeAgent frustration = *maze_agent(agent_named(fx.config, "frustration").spec);
+  EXPECT_THROW(run_maze_engine(fx.maze, frustration, {}, one, {.width = 0}), std::invalid_argument);
+  EXPECT_THROW(
+      run_maze_engine(fx.maze, MazeAgent{EpsilonGreedySpec{.q = {}, .epsilon = 2.0}}, {}, one),
+      std::invalid_argument);
+  EXPECT_TRUE(run_maze_engine(fx.maze, frustration, {}, {}).empty());
+}
+
+// "dispatched" records the target soc_engine's dispatch actually picked: a parameter that
+// soc_engine does not compile (AVX3_DL, which only this test executable asks for) runs the
+// best target soc_engine has within the mock, HWY_SCALAR.
+class MazeEngineTargets : public TargetTest {};
+
+TEST_P(MazeEngineTargets, EveryTargetGivesTheSameBytes) {
+  const Fixture& fx = fixture();
+  const auto runs = run_indices(kRuns);
+  RecordProperty("dispatched", dispatch_target_name());
+  for (const NamedAgent& a : fx.agents) {
+    if (a.name == "annealed-0.001") continue;  // capped epochs: slow, and no different here
+    for (std::size_t width : {1u, 8u, 16u}) {
+      const auto got = bytes(
+          run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs, {.width = width}));
+      EXPECT_EQ(got, width1().at(a.name))
+          << a.name << " width " << width << " on " << dispatch_target_name();
+    }
+  }
+}
+
+SOC_INSTANTIATE_FOR_TARGETS(MazeEngineTargets);
+
+double mean_over(const std::vector<MazeRun>& runs, int first, int last) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const MazeRun& r : runs) {
+    for (int e = first; e <= last; ++e, ++n) sum += r.steps[static_cast<std::size_t>(e - 1)];
+  }
+  return sum / static_cast<double>(n);
+}
+
+// The claims M1-M3 of include/soc/experiments/maze.hpp on 50 runs of the batched engine.
+TEST(MazeEngine, ReproducesThePapersChangingMaze) {
+  const Fixture& fx = fixture();
+  const auto runs = run_indices(50);
+  const EngineOptions options{.width = 16, .threads = 2};
+  const auto fru = run_maze_engine(fx.maze, *maze_agent(agent_named(fx.config, "frustration").spec),
+                                   {.agent = "frustration"}, runs, options);
+  EXPECT_LE(mean_over(fru, 61, 80), 1.5 * 12);    // M1: the path of M1 learned
+  EXPECT_LE(mean_over(fru, 121, 140), 2.0 * 12);  // M3: the path of M2 learned
+  const auto low =
+      run_maze_engine(fx.maze, *maze_agent(agent_named(fx.config, "annealed-0.001").spec),
+                      {.agent = "annealed-0.001"}, runs, options);
+  EXPECT_LE(mean_over(low, 61, 80), 1.5 * 12);
+  std::size_t capped = 0;
+  for (const MazeRun& r : low) {
+    for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
+  }
+  EXPECT_GE(static_cast<double>(capped) / (50.0 * 60.0), 0.9);  // M2
+}
+
+// The batched engine and the scalar one (soc::run_maze_once, PCG64 and glibc's exp) draw from
+// the same distribution: per run, the mean steps over the 60 epochs after the switch; per agent,
+// Welch's t of the two samples of 200 runs. The threshold, |t| <= 3.5 (two-sided p ~ 5e-4 for
+// one agent under the null, ~3e-3 for any of the six), was fixed before the first comparison.
+// An agent whose runs all have the same value in both engines (every epoch capped) passes when
+// the two means are equal.
+TEST(MazeEngine, SameDistributionAsTheScalarEngine) {
+  const Fixture& fx = fixture();
+  constexpr std::size_t kN = 200;
+  const auto runs = run_indices(kN);
+  for (const NamedAgent& a : fx.agents) {
+    const auto batched = run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs,
+                                         {.width = 16, .threads = 2});
+    std::vector<MazeRun> scalar(kN);
+    parallel_for(kN, 2, [&](std::size_t i) {
+      scalar[i] = run_maze_once(fx.config.schedule, fx.config.cap, fx.config.rewards,
+                                fx.config.epochs, a, make_stream(0, "maze", a.name, i));
+    });
+    auto post = [](const std::vector<MazeRun>& rs) {
+      std::vector<double> v;
+      for (const MazeRun& r : rs) v.push_back(mean_over({r}, 81, 140));
+      return v;
+    };
+    const std::vector<double> x = post(batched), y = post(scalar);
+    auto mean_var = [](const std::vector<double>& v) {
+      const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+      double ss = 0.0;
+      for (double e : v) ss += (e - m) * (e - m);
+      return std::pair{m, ss / static_cast<double>(v.size() - 1)};
+    };
+    const auto [mx, vx] = mean_var(x);
+    const auto [my, vy] = mean_var(y);
+    const double se = std::sqrt(vx / kN + vy / kN);
+    const double t = se == 0.0 ? (mx == my ? 0.0 : INFINITY) : (mx - my) / se;
+    std::printf(
+        "  %-16s post-switch mean steps: batched %.2f (sd %.2f), scalar %.2f (sd %.2f), Welch t = "
+        "%.2f\n",
+        a.name.c_str(), mx, std::sqrt(vx), my, std::sqrt(vy), t);
+    EXPECT_LE(std::fabs(t), 3.5) << a.name;
+  }
+}
+
+}  // namespace
+}  // namespace soc::engine::test
