@@ -24,7 +24,8 @@ std::vector<fs::path> inputs_of(const fs::path& arg) {
   std::vector<fs::path> files;
   if (fs::is_directory(arg)) {
     for (const fs::directory_entry& e : fs::directory_iterator(arg)) {
-      if (e.is_regular_file() && e.path().filename().string().front() != '.') files.push_back(e.path());
+      const std::string name = e.path().filename().string();
+      if (e.is_regular_file() && name.front() != '.') files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
   } else if (fs::is_regular_file(arg)) {
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     for (const fs::path& file : inputs_of(argv[a])) {
       std::ifstream in(file, std::ios::binary);
-      // An exact-size heap copy, as libFuzzer hands it, so a read past the end is a sanitizer report.
+      // An exact-size heap copy, as libFuzzer hands it: a read past its end is a sanitizer report.
       const std::vector<std::uint8_t> data{std::istreambuf_iterator<char>(in), {}};
       if (!in.good() && !in.eof()) {
         std::fprintf(stderr, "replay: cannot read %s\n", file.c_str());
@@ -59,7 +60,8 @@ int main(int argc, char** argv) {
       std::fflush(stderr);
       const auto start = std::chrono::steady_clock::now();
       LLVMFuzzerTestOneInput(data.data(), data.size());
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (seconds > slowest) {
         slowest = seconds;
         slowest_name = file.string();
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "replay: no inputs found\n");
     return 2;
   }
-  std::printf("replay: %zu inputs, no finding; slowest %.3f s (%s)\n", count, slowest, slowest_name.c_str());
+  std::printf("replay: %zu inputs, no finding; slowest %.3f s (%s)\n", count, slowest,
+              slowest_name.c_str());
   return 0;
 }

@@ -58,7 +58,12 @@ for exp in maze compare reaching infants helplessness; do
   "$soc" "$exp" --runs 2 --threads 1 --quiet --out "$work/$exp" >/dev/null
   for f in "$work/$exp"/*.csv; do
     # The header and the first rows: all the structure, within the fuzzers' -max_len of 4096.
-    head -c 3000 "$f" | sed '$d' >"$dir/${exp}_$(basename "$f")"
+    # A cut file loses its last, partial, line.
+    if [ "$(stat -c %s "$f")" -gt 3000 ]; then
+      head -c 3000 "$f" | sed '$d' >"$dir/${exp}_$(basename "$f")"
+    else
+      cp "$f" "$dir/${exp}_$(basename "$f")"
+    fi
   done
 done
 printf 'agent,run,note\n"a,b",1,"say ""hi"""\n"line\none",2,\n\nc,3,x\n' >"$dir/quoted.csv"
