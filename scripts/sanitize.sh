@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The sanitizer stage of CI: soc built with AddressSanitizer and UndefinedBehaviorSanitizer (GCC)
-# in build-asan/, then, through CTest, the GoogleTest suite, the command-line tests (cli), the
-# golden outputs, the example, and the replay of every fuzz input (fuzz_replay_*: the seed
-# corpora and fuzz/regressions). Any sanitizer report fails the test it happens in.
+# in build-asan/, then, through CTest, the GoogleTest suites (soc_tests, soc_engine_tests), the
+# command-line tests (cli, cli_hostile), the golden outputs, the example, and the replay of every
+# fuzz input (fuzz_replay_*: the seed corpora and fuzz/regressions). Any sanitizer report fails
+# the test it happens in.
 #
 # Left out, and why:
 #   the Python module   it is loaded into /usr/bin/python3, which is not built with ASan; the
@@ -13,7 +14,8 @@
 #                       separate project with the plain compiler; nothing it runs is not run
 #                       here already.
 #
-# Usage: scripts/sanitize.sh [CTEST ARGS]   (e.g. -R cli). SANITIZE_BUILD_DIR changes the folder.
+# Usage: scripts/sanitize.sh [CTEST ARGS]   CTEST ARGS (e.g. -R cli) replace the selection below
+# and run in one pass with every check. SANITIZE_BUILD_DIR changes the folder.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build=${SANITIZE_BUILD_DIR:-build-asan}
@@ -31,8 +33,24 @@ cmake --build "$build" --parallel
 
 # A report aborts (exit status 134), whichever sanitizer makes it: the default exit status, 1,
 # is also soc's "a claim failed", which some tests accept. Leaks are reported too (LeakSanitizer,
-# on by default with ASan on x86-64); the stack-use-after-return check costs a little time and
-# catches references to dead locals.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}
+# on by default with ASan on x86-64).
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-abort_on_error=1:halt_on_error=1:print_stacktrace=1}
-ctest --test-dir "$build" --output-on-failure --parallel 2 -E '^install$' "$@"
+asan=abort_on_error=1:check_initialization_order=1:strict_init_order=1
+if [ $# -gt 0 ]; then
+  ASAN_OPTIONS=${ASAN_OPTIONS:-$asan:detect_stack_use_after_return=1} \
+    ctest --test-dir "$build" --output-on-failure --parallel 2 "$@"
+  exit
+fi
+# Two passes over every test but the install test, which together run each test once. The
+# stack-use-after-return check (references to the locals of a function that has returned, such as
+# a string_view of a temporary) is on for all but the engine's tests: they take most of the
+# stage's test time (1,116 of 1,282 test-seconds, measured), and the check made one of them 45%
+# slower. The engine's tests still run under ASan and UBSan; a test whose name the pattern does
+# not match runs in the first pass, with every check.
+engine='^(Hwy/|MazeEngine[.]|EnginePhilox[.]|EngineExp[.])'
+status=0
+ASAN_OPTIONS=${ASAN_OPTIONS:-$asan:detect_stack_use_after_return=1} \
+  ctest --test-dir "$build" --output-on-failure --parallel 2 -E "^install\$|$engine" || status=$?
+ASAN_OPTIONS=${ASAN_OPTIONS:-$asan:detect_stack_use_after_return=0} \
+  ctest --test-dir "$build" --output-on-failure --parallel 2 -R "$engine" || status=$?
+exit $status

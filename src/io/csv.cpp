@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "soc/core/error.hpp"
+#include "soc/io/files.hpp"
 
 namespace soc {
 
@@ -117,11 +118,7 @@ CsvTable parse_csv(std::string_view text, std::string source) {
 }
 
 CsvTable read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open", file.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_csv(text.str(), file.string());
+  return parse_csv(read_input_file(file, "the CSV file"), file.string());
 }
 
 }  // namespace soc
