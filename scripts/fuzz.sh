@@ -31,19 +31,8 @@ case $target in
 esac
 
 # clang and its runtimes (libFuzzer, the sanitizers); ./test.sh needs none of them.
-packages=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "fuzz: installing ${missing[*]}" >&2
-  sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-  export DEBIAN_FRONTEND=noninteractive
-  "${sudo[@]}" apt-get update -qq
-  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source scripts/packages.sh  # the working folder is the source tree (above)
+install_missing fuzz clang-14 libclang-rt-14-dev libfuzzer-14-dev
 
 # The rest of soc (tests, benchmarks, the Python module) is left out: only the fuzz programs and
 # the library they instrument are built here.

@@ -12,18 +12,8 @@ packages=(
   gnuplot-nox fonts-dejavu-core             # figures
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python module
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}" >&2
-  sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-  export DEBIAN_FRONTEND=noninteractive
-  "${sudo[@]}" apt-get update -qq
-  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source scripts/packages.sh
+install_missing setup "${packages[@]}"
 
 # Debian's Python, whatever else is first on the PATH: the module is built for it.
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython_EXECUTABLE=/usr/bin/python3 ${SOC_CMAKE_ARGS:-} >/dev/null
