@@ -1,7 +1,5 @@
 #include "soc/experiments/registry.hpp"
 
-#include <stdlib.h>
-
 #include <fstream>
 #include <set>
 #include <stdexcept>
@@ -66,18 +64,8 @@ bool redraw_one(const fs::path& dir, const ExperimentDef& def) {
   }
   // A private folder inside DIR: the inputs are copied in (regular files only, with
   // the input limits), the figures drawn there, then renamed into DIR.
-  std::string pattern = (dir / ".soc-plot-XXXXXX").string();
-  if (::mkdtemp(pattern.data()) == nullptr) {
-    throw std::runtime_error(fmt::format("{}: cannot create a folder to draw in", dir.string()));
-  }
-  const fs::path work(pattern);
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } cleanup{work};
+  const TemporaryFolder folder(dir, ".soc-plot-");
+  const fs::path& work = folder.path();
   std::set<std::string> inputs;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir)) {

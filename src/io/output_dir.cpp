@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <stdlib.h>
 #include <sys/random.h>
 #include <unistd.h>
 
@@ -177,6 +178,23 @@ void remove_staging_on_signals() {
       ::_exit(128 + sig);
     }).detach();
   });
+}
+
+TemporaryFolder::TemporaryFolder(const fs::path& parent, const std::string& prefix) {
+  std::string pattern = (parent / (prefix + "XXXXXX")).string();
+  std::lock_guard<std::mutex> lock(live_mutex);
+  if (::mkdtemp(pattern.data()) == nullptr) {
+    throw std::runtime_error(fmt::format("{}: cannot create a temporary folder", parent.string()));
+  }
+  path_ = pattern;
+  live_staging().insert(path_);
+}
+
+TemporaryFolder::~TemporaryFolder() {
+  std::lock_guard<std::mutex> lock(live_mutex);
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+  live_staging().erase(path_);
 }
 
 OutputDir::OutputDir(fs::path dir, bool force) : final_(std::move(dir)) {

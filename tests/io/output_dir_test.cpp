@@ -170,3 +170,25 @@ TEST(OutputDir, RemovesOnlyStagingFoldersSocLeftBehind) {
 
 }  // namespace
 }  // namespace soc
+
+namespace soc {
+namespace {
+
+TEST(TemporaryFolder, IsFreshAndGoesWithItsGuard) {
+  const std::filesystem::path parent = testing::scratch_dir("tmpfolder");
+  std::filesystem::path first;
+  {
+    const TemporaryFolder a(parent, ".soc-plot-");
+    const TemporaryFolder b(parent, ".soc-plot-");
+    first = a.path();
+    EXPECT_TRUE(std::filesystem::is_directory(a.path()));
+    EXPECT_NE(a.path(), b.path());
+    EXPECT_EQ(a.path().parent_path(), parent);
+    std::ofstream(a.path() / "fig.svg") << "x";
+  }
+  EXPECT_FALSE(std::filesystem::exists(first));
+  EXPECT_TRUE(std::filesystem::is_empty(parent));
+}
+
+}  // namespace
+}  // namespace soc

@@ -46,6 +46,21 @@ inline constexpr const char* kOutputFormat = "soc-output-1";
 /// starts. (Not for library users: it takes the signals from the host program.)
 void remove_staging_on_signals();
 
+/// A temporary folder of this process (soc plot draws in one): removed when the guard
+/// goes, and on SIGINT, SIGTERM or SIGHUP like a staging folder.
+class TemporaryFolder {
+ public:
+  /// Creates a fresh folder `parent`/<prefix>XXXXXX (mkdtemp); std::runtime_error otherwise.
+  TemporaryFolder(const std::filesystem::path& parent, const std::string& prefix);
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  ~TemporaryFolder();
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 class OutputDir {
  public:
   /// Checks that `dir` can be (re)placed and creates the staging folder with its
