@@ -1,19 +1,19 @@
-#include <algorithm>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "bindings.hpp"
-#include "soc/io/names.hpp"
 #include "soc/agents/agent.hpp"
 #include "soc/core/error.hpp"
 #include "soc/envs/maze.hpp"
 #include "soc/experiments/agent_config.hpp"
 #include "soc/io/config.hpp"
+#include "soc/io/names.hpp"
 
 namespace py = pybind11;
 

@@ -10,7 +10,9 @@
 #include <cerrno>
 #include <charconv>
 #include <fstream>
+#include <limits>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <system_error>
