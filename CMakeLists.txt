@@ -75,7 +75,7 @@ target_compile_options(soc_core PRIVATE -fno-math-errno -Wall -Wextra -Wpedantic
 # target has them (aarch64, or x86-64 built for a newer level). Everything built here inherits it;
 # an installed soc::core does not impose it on its users.
 target_compile_options(soc_core PUBLIC $<BUILD_INTERFACE:-ffp-contract=off>)
-include(cmake/engine.cmake)  # soc_engine: the lockstep engine's SIMD foundations (Highway)
+include(cmake/engine.cmake)  # the lockstep run engine (Highway), part of soc_core
 
 configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/version.hpp @ONLY)
 # The data the command line finds when it is run from the build tree or the source tree.

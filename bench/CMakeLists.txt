@@ -2,13 +2,13 @@ find_package(benchmark REQUIRED)
 add_executable(soc_bench maze_bench.cpp)
 target_link_libraries(soc_bench PRIVATE soc::core benchmark::benchmark)
 
-# The engine foundations (soc_engine): exponential and random streams, scalar and per Highway target.
+# The engine foundations: exponential and random streams, scalar and per Highway target.
 add_executable(soc_engine_bench engine_bench.cpp)
-target_link_libraries(soc_engine_bench PRIVATE soc::engine benchmark::benchmark)
+target_link_libraries(soc_engine_bench PRIVATE soc::core benchmark::benchmark)
 # The project root for HWY_TARGET_INCLUDE ("bench/engine_bench.cpp"); pcg-cpp for the PCG64 baseline.
 target_include_directories(soc_engine_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(soc_engine_bench SYSTEM PRIVATE ${PCG_INCLUDE_DIR})
 
-# The lockstep maze engine (soc_engine's maze_engine.hpp) against the scalar soc::run_maze_once.
+# The lockstep maze engine (maze_engine.hpp) against the scalar soc::run_maze_once.
 add_executable(soc_maze_engine_bench maze_engine_bench.cpp)
-target_link_libraries(soc_maze_engine_bench PRIVATE soc::engine benchmark::benchmark)
+target_link_libraries(soc_maze_engine_bench PRIVATE soc::core benchmark::benchmark)

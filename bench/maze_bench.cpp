@@ -39,7 +39,8 @@ void BM_MazeRun(benchmark::State& state) {
   std::int64_t steps = 0;
   std::uint64_t run = 0;
   for (auto _ : state) {
-    const soc::MazeRun r = soc::run_maze_once(config, agent, run++);
+    const soc::MazeRun r = soc::run_maze_once(config.schedule, config.cap, config.rewards, config.epochs, agent,
+                                              soc::make_stream(config.run.seed, "maze", agent.name, run++));
     steps += steps_taken(r, config.cap);
     benchmark::DoNotOptimize(r.steps.data());
   }

@@ -52,5 +52,5 @@ add_test(NAME golden COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh)
 set_tests_properties(golden PROPERTIES TIMEOUT 600)
 
-# The engine foundations (soc_engine): exponential, random streams, every Highway target.
+# The lockstep engine and its foundations: exponential, random streams, every Highway target.
 add_subdirectory(engine)

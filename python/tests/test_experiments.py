@@ -14,18 +14,20 @@ ROOT = os.environ.get("SOC_SOURCE", os.path.join(os.path.dirname(__file__), ".."
 SOC_BIN = os.environ.get("SOC_BIN", os.path.join(ROOT, "build", "soc"))
 
 
-def cli_steps(runs, seed=0):
+def cli_steps(runs, seed=0, engine="lanes"):
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "m")
-        subprocess.run([SOC_BIN, "maze", "--runs", str(runs), "--seed", str(seed), "--quiet", "--out", out],
+        subprocess.run([SOC_BIN, "maze", "--runs", str(runs), "--seed", str(seed), "--quiet", "--out", out,
+                        "--set", f'run.engine="{engine}"'],
                        check=True, stdout=subprocess.DEVNULL)
         with open(os.path.join(out, "steps.csv")) as f:
             return {(r["agent"], int(r["run"]), int(r["epoch"])): int(r["steps"]) for r in csv.DictReader(f)}
 
 
 def test_python_loop_reproduces_soc_maze_step_for_step():
-    """The same seed gives the same steps per epoch from Python as from `soc maze`."""
-    want = cli_steps(runs=2, seed=5)
+    """The same seed gives the same steps per epoch from Python's one-step API as from `soc maze` with
+    the reference engine (which runs MazeEnv and the agents; the lanes are other runs, same distribution)."""
+    want = cli_steps(runs=2, seed=5, engine="reference")
     env_layouts = [os.path.join(ROOT, "data", "mazes", f) for f in ("m1.txt", "m2.txt")]
     agents = {"frustration": soc.make_agent("frustration", 49),
               "annealed-0.05": soc.make_agent("annealed", 49, floor=0.05)}

@@ -240,14 +240,19 @@ HWY_AFTER_NAMESPACE();
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "soc/core/frustration.hpp"
 #include "soc/core/random.hpp"
 #include "soc/core/regime.hpp"
+#include "soc/engine/dispatch.hpp"
 #include "soc/engine/exp.hpp"
+#include "soc/engine/log.hpp"
 #include "soc/experiments/runner.hpp"
+#include "soc/io/progress.hpp"
 
 namespace soc::engine {
 
@@ -284,6 +289,8 @@ MazeTables::MazeTables(const MazeSchedule& schedule, int cap, const MazeRewards&
 std::optional<MazeAgent> maze_agent(const AgentSpec& spec) {
   if (const auto* q = std::get_if<QSoftmaxSpec>(&spec)) return MazeAgent{*q};
   if (const auto* g = std::get_if<EpsilonGreedySpec>(&spec)) return MazeAgent{*g};
+  if (const auto* v = std::get_if<VdbeSpec>(&spec)) return MazeAgent{*v};
+  if (const auto* m = std::get_if<MetaSpec>(&spec)) return MazeAgent{*m};
   return std::nullopt;
 }
 
@@ -677,6 +684,159 @@ class EpsilonGreedyKernel {
   const EpsilonGreedySpec& spec_;
 };
 
+// The softmax draw of the engine's definition (maze_engine.hpp), one lane, scalar: the same
+// operations as the vector step, for the lane kernels below.
+inline int softmax_draw(const double* q, double tau, PhiloxBatch& streams, std::size_t l) noexcept {
+  const double inv = 1.0 / tau;
+  const double m = row_max(q);
+  std::array<double, kMazeActions> w{};
+  for (std::size_t i = 0; i < kMazeActions; ++i) {
+    const double x = (q[i] - m) * inv;
+    w[i] = q[i] == m ? 1.0 : x < kNegligibleExponent ? 0.0 : exp_scalar(x);
+  }
+  const double total = ((w[0] + w[1]) + w[2]) + w[3];
+  const double u = next_uniform(streams, l) * total;
+  double cum = w[0];
+  int a = cum <= u ? 1 : 0;
+  cum = cum + w[1];
+  a += cum <= u ? 1 : 0;
+  cum = cum + w[2];
+  a += cum <= u ? 1 : 0;
+  while (a > 0 && w[static_cast<std::size_t>(a)] == 0.0) --a;
+  return a;
+}
+
+// soc::greedy_action on the lane's stream: the highest value, ties broken with one below(ties).
+inline int greedy_draw(const double* q, PhiloxBatch& streams, std::size_t l) noexcept {
+  double best = q[0];
+  int ties = 1;
+  for (int i = 1; i < kMazeActions; ++i) {
+    if (q[i] > best) {
+      best = q[i];
+      ties = 1;
+    } else if (q[i] == best) {
+      ++ties;
+    }
+  }
+  int pick = ties == 1 ? 0 : static_cast<int>(next_below(streams, l, static_cast<std::uint32_t>(ties)));
+  for (int i = 0; i < kMazeActions; ++i) {
+    if (q[i] == best && pick-- == 0) return i;
+  }
+  return 0;
+}
+
+// A standard normal deviate from the lane's stream: Marsaglia's polar method (two uniforms per
+// try, 1.27 tries on average, the second deviate of the pair discarded), with the engine's own
+// logarithm. soc::Rng::normal's Box-Muller needs a cosine, which would be one more function of
+// the engine's own.
+inline double normal_draw(PhiloxBatch& streams, std::size_t l) noexcept {
+  while (true) {
+    const double u = 2.0 * next_uniform(streams, l) - 1.0;
+    const double v = 2.0 * next_uniform(streams, l) - 1.0;
+    const double r2 = u * u + v * v;
+    if (r2 < 1.0 && r2 > 0.0) return u * std::sqrt(-2.0 * log_scalar(r2) / r2);
+  }
+}
+
+// The one-step Q backup of soc::QTable on a lane's table; returns the new Q(s, a).
+inline double q_backup(double* q_sa, const double* next_row, double alpha, double gamma, double reward,
+                       bool terminal) noexcept {
+  const double target = terminal ? reward : reward + gamma * row_max(next_row);
+  *q_sa += alpha * (target - *q_sa);
+  return *q_sa;
+}
+
+// VDBE-Softmax (soc::VdbeAgent), scalar per lane: epsilon(s) per lane and state.
+class VdbeKernel {
+ public:
+  VdbeKernel(MazeLanes& lanes, const VdbeSpec& spec)
+      : lanes_(lanes), spec_(spec), states_(static_cast<std::size_t>(lanes.maze.states())),
+        epsilon_(lanes.lanes * states_, spec.epsilon0) {}
+  double q_initial() const noexcept { return spec_.q.initial; }
+  void start(std::size_t l) noexcept {
+    std::fill_n(epsilon_.begin() + static_cast<std::ptrdiff_t>(l * states_), states_, spec_.epsilon0);
+  }
+  void prepare(std::size_t) noexcept {}
+  void draw() noexcept {}
+  int choose(std::size_t l) noexcept {
+    const int s = lanes_.pos[l];
+    const double* q = row(l, s);
+    if (next_uniform(lanes_.streams, l) < epsilon_[l * states_ + static_cast<std::size_t>(s)]) {
+      return softmax_draw(q, spec_.tau, lanes_.streams, l);
+    }
+    return greedy_draw(q, lanes_.streams, l);
+  }
+  void learn(std::size_t l, int s, int a, MazeTables::Move move, double reward, bool terminal) noexcept {
+    double* q_sa = row(l, s) + a;
+    const double before = *q_sa;
+    const double after = q_backup(q_sa, row(l, move.next), spec_.q.alpha, spec_.q.gamma, reward, terminal);
+    const double x = exp_scalar(-std::fabs(after - before) / spec_.sigma);
+    const double f = (1.0 - x) / (1.0 + x);
+    constexpr double delta = 1.0 / kMazeActions;
+    double& eps = epsilon_[l * states_ + static_cast<std::size_t>(s)];
+    eps = delta * f + (1.0 - delta) * eps;
+  }
+  void end_epoch(std::size_t, std::size_t, int, int) noexcept {}
+
+ private:
+  double* row(std::size_t l, int s) noexcept {
+    return lanes_.q.data() + l * lanes_.row_stride + static_cast<std::size_t>(s) * kMazeActions;
+  }
+  MazeLanes& lanes_;
+  const VdbeSpec& spec_;
+  std::size_t states_;
+  std::vector<double> epsilon_;
+};
+
+// Schweighofer & Doya's meta-learner (soc::MetaAgent), both variants, scalar per lane.
+class MetaKernel {
+ public:
+  MetaKernel(MazeLanes& lanes, const MetaSpec& spec)
+      : lanes_(lanes), spec_(spec), log_beta0_(log_scalar(spec.beta0)), log_min_(log_scalar(spec.beta_min)),
+        log_max_(log_scalar(spec.beta_max)), state_(lanes.lanes) {}
+  double q_initial() const noexcept { return spec_.q.initial; }
+  void start(std::size_t l) noexcept { state_[l] = {.b = log_beta0_}; }
+  void prepare(std::size_t) noexcept {}
+  void draw() noexcept {}
+  int choose(std::size_t l) noexcept {
+    Lane& x = state_[l];
+    if (spec_.perturb && x.draw) {
+      x.s = spec_.noise * normal_draw(lanes_.streams, l);
+      x.held = 0;
+      x.draw = false;
+    }
+    const double raw = spec_.perturb ? exp_scalar(x.b + x.s) : spec_.beta_scale * exp_scalar(x.r_mid - x.r_long);
+    const double beta = std::clamp(raw, spec_.beta_min, spec_.beta_max);
+    return softmax_draw(row(l, lanes_.pos[l]), 1.0 / beta, lanes_.streams, l);
+  }
+  void learn(std::size_t l, int s, int a, MazeTables::Move move, double reward, bool terminal) noexcept {
+    q_backup(row(l, s) + a, row(l, move.next), spec_.q.alpha, spec_.q.gamma, reward, terminal);
+    Lane& x = state_[l];
+    x.r_mid += (reward - x.r_mid) / spec_.tau_mid;
+    x.r_long += (reward - x.r_long) / spec_.tau_long;
+    if (spec_.perturb) {
+      x.b += spec_.mu * (x.r_mid - x.r_long) * x.s;
+      x.b = std::clamp(x.b, log_min_, log_max_);
+      if (++x.held >= spec_.hold) x.draw = true;
+    }
+  }
+  void end_epoch(std::size_t, std::size_t, int, int) noexcept {}
+
+ private:
+  struct Lane {
+    double r_mid = 0.0, r_long = 0.0, b = 0.0, s = 0.0;
+    int held = 0;
+    bool draw = true;
+  };
+  double* row(std::size_t l, int s) noexcept {
+    return lanes_.q.data() + l * lanes_.row_stride + static_cast<std::size_t>(s) * kMazeActions;
+  }
+  MazeLanes& lanes_;
+  const MetaSpec& spec_;
+  double log_beta0_, log_min_, log_max_;
+  std::vector<Lane> state_;
+};
+
 }  // namespace
 
 void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
@@ -692,11 +852,21 @@ void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
   if (const auto* q = std::get_if<QSoftmaxSpec>(&agent)) {
     { const QSoftmaxAgent check(*q, maze.states(), kMazeActions); }  // the spec's validation
     SoftmaxBatch(maze, lanes, keys, out, *q).run();
-  } else {
-    const auto& g = std::get<EpsilonGreedySpec>(agent);
-    { const EpsilonGreedyAgent check(g, maze.states(), kMazeActions); }
+  } else if (const auto* g = std::get_if<EpsilonGreedySpec>(&agent)) {
+    { const EpsilonGreedyAgent check(*g, maze.states(), kMazeActions); }
     MazeLanes core(maze, lanes, keys, out, false);
-    EpsilonGreedyKernel k(core, g);
+    EpsilonGreedyKernel k(core, *g);
+    run_batch(core, k);
+  } else if (const auto* v = std::get_if<VdbeSpec>(&agent)) {
+    { const VdbeAgent check(*v, maze.states(), kMazeActions); }
+    MazeLanes core(maze, lanes, keys, out, false);
+    VdbeKernel k(core, *v);
+    run_batch(core, k);
+  } else {
+    const auto& meta = std::get<MetaSpec>(agent);
+    { const MetaAgent check(meta, maze.states(), kMazeActions); }
+    MazeLanes core(maze, lanes, keys, out, false);
+    MetaKernel k(core, meta);
     run_batch(core, k);
   }
 }
@@ -721,6 +891,62 @@ std::vector<MazeRun> run_maze_engine(const MazeTables& maze, const MazeAgent& ag
                    std::span(out).subspan(first, n));
   });
   return out;
+}
+
+Stepper stepper_of(const AgentSpec& spec, const EngineOptions& options) {
+  return options.reference || !maze_agent(spec) ? Stepper::kReference : Stepper::kLanes;
+}
+
+const char* stepper_name(Stepper s) noexcept { return s == Stepper::kLanes ? "lanes" : "reference"; }
+
+nlohmann::json engine_record(std::span<const NamedAgent> agents, const EngineOptions& options) {
+  nlohmann::json steppers = nlohmann::json::object();
+  for (const NamedAgent& a : agents) steppers[a.name] = stepper_name(stepper_of(a.spec, options));
+  return {{"stepper", steppers}, {"target", dispatch_target_name()}, {"width", options.width}};
+}
+
+void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, Progress* progress) {
+  if (options.width == 0) throw std::invalid_argument("the engine's batch width must be >= 1");
+  // Everything that can be refused is refused here, before the first run: the maze (as
+  // soc::MazeEnv does) and each agent's specification (as its constructor does).
+  std::vector<std::optional<MazeTables>> tables(jobs.size());
+  std::vector<std::optional<MazeAgent>> agents(jobs.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const MazeJob& job = jobs[j];
+    if (job.schedule == nullptr || job.rewards == nullptr || job.agent == nullptr) {
+      throw std::invalid_argument("run_maze_jobs: a job without its maze, rewards or agent");
+    }
+    if (job.out.size() != job.keys.size()) {
+      throw std::invalid_argument("run_maze_jobs: one output slot per stream key is needed");
+    }
+    tables[j].emplace(*job.schedule, job.cap, *job.rewards, job.epochs);
+    { const std::unique_ptr<Agent> check = make_agent(job.agent->spec, tables[j]->states(), kMazeActions); }
+    if (stepper_of(job.agent->spec, options) == Stepper::kLanes) agents[j] = maze_agent(job.agent->spec);
+  }
+  const std::size_t chunk = options.runs_per_task != 0 ? options.runs_per_task : 4 * options.width;
+  struct Task {
+    std::size_t job, first, count;
+  };
+  std::vector<Task> tasks;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    for (std::size_t first = 0; first < jobs[j].keys.size(); first += chunk) {
+      tasks.push_back({j, first, std::min(chunk, jobs[j].keys.size() - first)});
+    }
+  }
+  parallel_for(tasks.size(), options.threads, [&](std::size_t t) {
+    const Task& task = tasks[t];
+    const MazeJob& job = jobs[task.job];
+    const auto keys = job.keys.subspan(task.first, task.count);
+    const auto out = job.out.subspan(task.first, task.count);
+    if (agents[task.job]) {
+      run_maze_lanes(*tables[task.job], *agents[task.job], keys, options.width, out);
+    } else {
+      for (std::size_t i = 0; i < keys.size(); ++i) {
+        out[i] = run_maze_once(*job.schedule, job.cap, *job.rewards, job.epochs, *job.agent, Rng(keys[i]));
+      }
+    }
+    if (progress != nullptr) progress->advance(task.count);
+  });
 }
 
 }  // namespace soc::engine

@@ -108,6 +108,7 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
   m["seed"] = settings.seed;
   m["runs"] = settings.runs;
   m["threads"] = threads;
+  if (!settings.engine.is_null()) m["engine"] = settings.engine;
   m["wall_time_s"] = wall_seconds;
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char stamp[32];

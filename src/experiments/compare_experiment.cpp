@@ -8,6 +8,7 @@
 
 #include "soc/core/error.hpp"
 #include "soc/core/stats.hpp"
+#include "soc/engine/maze_engine.hpp"
 #include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/runner.hpp"
@@ -97,6 +98,7 @@ CompareConfig parse_compare_config(Config& config) {
   CompareConfig c;
   ConfigSection root = config.root();
   c.run = read_run_settings(root.section("run"), 100);
+  c.reference = read_reference_engine(root.section("run"));
   ConfigSection rw = root.section("rewards");
   c.rewards.move = rw.number("move", 0.0);
   c.rewards.bump = rw.number("bump", -0.5);
@@ -186,17 +188,20 @@ Grid run_grid(const CompareConfig& c, const std::vector<NamedAgent>& agents, con
               std::int64_t runs, int threads, Progress* progress, const std::string& stream_prefix) {
   const auto n_runs = static_cast<std::size_t>(runs);
   Grid g(mazes.size(), std::vector<std::vector<MazeRun>>(agents.size(), std::vector<MazeRun>(n_runs)));
-  parallel_for(
-      mazes.size() * agents.size() * n_runs, threads,
-      [&](std::size_t task) {
-        const std::size_t r = task % n_runs;
-        const std::size_t a = (task / n_runs) % agents.size();
-        const std::size_t m = task / n_runs / agents.size();
-        const CompareMaze& maze = c.mazes[mazes[m]];
-        g[m][a][r] = run_maze_once(maze.schedule, maze.cap, c.rewards, maze.epochs, agents[a],
-                                   make_stream(c.run.seed, stream_prefix + maze.name, agents[a].name, r));
-      },
-      progress);
+  // One engine job per (maze, agent): stream keys (seed, prefix + maze, agent, run).
+  std::vector<std::vector<std::uint64_t>> keys;
+  std::vector<engine::MazeJob> jobs;
+  keys.reserve(mazes.size() * agents.size());
+  for (std::size_t m = 0; m < mazes.size(); ++m) {
+    const CompareMaze& maze = c.mazes[mazes[m]];
+    for (std::size_t a = 0; a < agents.size(); ++a) {
+      std::vector<std::uint64_t>& k = keys.emplace_back(n_runs);
+      for (std::size_t r = 0; r < n_runs; ++r) k[r] = stream_key(c.run.seed, stream_prefix + maze.name, agents[a].name, r);
+      jobs.push_back({.schedule = &maze.schedule, .cap = maze.cap, .rewards = &c.rewards, .epochs = maze.epochs,
+                      .agent = &agents[a], .keys = k, .out = g[m][a]});
+    }
+  }
+  engine::run_maze_jobs(jobs, {.threads = threads, .reference = c.reference}, progress);
   return g;
 }
 
@@ -360,7 +365,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   if (options.sweep && options.runs && config.root().section("sweep").where("runs") != "--set") {
     config.set(fmt::format("sweep.runs={}", *options.runs));
   }
-  const CompareConfig c = parse_compare_config(config);
+  CompareConfig c = parse_compare_config(config);
   {
     // Every epoch capped is the most a run can take; Dyna-Q+ adds its planning backups.
     // One CSV row (~64 bytes) per epoch.
@@ -393,6 +398,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     const Grid g = run_grid(c, c.agents, all, c.run.runs, threads, &progress, "compare/");
     progress.finish();
     write_compare_tables(out.staging(), c, g);
+    c.run.engine = engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
     std::vector<std::string> figures;
     for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
     figures.push_back("compare_recovery.svg");
@@ -448,6 +454,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   t.close();
   RunSettings s = c.run;
   s.runs = c.sweep_runs;
+  s.engine = engine::engine_record(variants, {.threads = threads, .reference = c.reference});
   return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options,
                            plot_compare, {"compare_sweep.svg"});
 }

@@ -8,6 +8,7 @@
 
 #include "soc/core/error.hpp"
 #include "soc/core/stats.hpp"
+#include "soc/engine/maze_engine.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/runner.hpp"
 #include "soc/io/csv.hpp"
@@ -61,8 +62,13 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   c.rewards.bump = rewards.number("bump", -0.5);
   c.rewards.goal = rewards.number("goal", 10.0);
   c.agents = parse_agents(root.section("agents"), event_names(), paper_outcomes());
+  c.reference = read_reference_engine(root.section("run"));
   config.check_unknown();
   return c;
+}
+
+bool read_reference_engine(ConfigSection run) {
+  return run.string("engine", "lanes", {"lanes", "reference"}) == "reference";
 }
 
 namespace {
@@ -105,11 +111,6 @@ void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, i
 
 }  // namespace
 
-MazeRun run_maze_once(const MazeExperimentConfig& config, const NamedAgent& agent, std::uint64_t run_index) {
-  return run_maze_once(config.schedule, config.cap, config.rewards, config.epochs, agent,
-                       make_stream(config.run.seed, kExperiment, agent.name, run_index));
-}
-
 MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
                       const NamedAgent& agent, Rng rng) {
   MazeEnv env(schedule, cap, rewards);
@@ -129,14 +130,15 @@ MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* 
   const auto runs = static_cast<std::size_t>(config.run.runs);
   MazeResults r;
   r.runs.assign(config.agents.size(), std::vector<MazeRun>(runs));
-  parallel_for(
-      config.agents.size() * runs, threads,
-      [&](std::size_t task) {
-        const std::size_t agent = task / runs;
-        const std::size_t run = task % runs;
-        r.runs[agent][run] = run_maze_once(config, config.agents[agent], run);
-      },
-      progress);
+  // One job per agent, its runs' stream keys (seed, "maze", agent, run), through the engine.
+  std::vector<std::vector<std::uint64_t>> keys(config.agents.size(), std::vector<std::uint64_t>(runs));
+  std::vector<engine::MazeJob> jobs;
+  for (std::size_t a = 0; a < config.agents.size(); ++a) {
+    for (std::size_t i = 0; i < runs; ++i) keys[a][i] = stream_key(config.run.seed, kExperiment, config.agents[a].name, i);
+    jobs.push_back({.schedule = &config.schedule, .cap = config.cap, .rewards = &config.rewards, .epochs = config.epochs,
+                    .agent = &config.agents[a], .keys = keys[a], .out = r.runs[a]});
+  }
+  engine::run_maze_jobs(jobs, {.threads = threads, .reference = config.reference}, progress);
   return r;
 }
 
@@ -375,6 +377,7 @@ ExperimentResult maze_experiment(const RunOptions& options) {
   progress.finish();
 
   write_maze_tables(out.staging(), c, results);
+  c.run.engine = engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, maze_claims(c, results),
                            options, plot_maze, {"fig5.svg"});
 }

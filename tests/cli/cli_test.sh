@@ -119,7 +119,11 @@ cmp -s t1/steps.csv t2/steps.csv && cmp -s t1/summary.csv t2/summary.csv && cmp 
   && ok "same seed, 1 and 2 threads: identical bytes" || bad "same seed, 1 and 2 threads: identical bytes"
 "$soc" maze --runs 12 --seed 7 --quiet --out t3 >/dev/null 2>&1 || bad "maze with seed 7"
 if [ -s t3/steps.csv ] && ! cmp -s t1/steps.csv t3/steps.csv; then ok "another seed differs"; else bad "another seed differs"; fi
-expect "--set reaches the agents" 0 "wrote" -- maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5
+# At 2 runs and another leak a claim may fail (exit 1, the run complete); either way the run is written.
+"$soc" maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5 >t4.log 2>&1
+code=$?
+{ [ "$code" -eq 0 ] || [ "$code" -eq 1 ]; } && grep -q "wrote t4" t4.log && ok "--set reaches the agents" \
+  || bad "--set reaches the agents" "exit $code: $(cat t4.log)"
 grep -q '"leak": 0.5' t4/manifest.json && ok "--set value in the manifest" || bad "--set value in the manifest"
 expect "rerun replaces its own output" 0 "wrote" -- maze --runs 2 --quiet --out t4
 rm t1/fig5.svg t1/fig5.png

@@ -1,6 +1,5 @@
 # soc_engine_tests: the engine foundations and the lockstep maze engine, apart from soc_tests
-# (soc_core comes in through soc_engine, for the maze engine's types and the scalar engine it is
-# compared with).
+# (in soc_core, with the scalar engine it is compared with).
 #
 # The vector tests are compiled for every Highway target (hwy/foreach_target.h) and run, one
 # gtest parameter per target, on every target this CPU supports. HWY_WANT_AVX3_DL adds Highway's
@@ -9,11 +8,12 @@
 add_executable(soc_engine_tests
   exp_test.cpp
   exp_vector_test.cpp
+  log_test.cpp
   random_test.cpp
   random_vector_test.cpp
   maze_engine_test.cpp
 )
-target_link_libraries(soc_engine_tests PRIVATE soc::engine GTest::gtest_main)
+target_link_libraries(soc_engine_tests PRIVATE soc::core GTest::gtest_main)
 target_include_directories(soc_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})  # for HWY_TARGET_INCLUDE
 target_compile_definitions(soc_engine_tests PRIVATE HWY_WANT_AVX3_DL)
 target_compile_options(soc_engine_tests PRIVATE -Wall -Wextra -Wpedantic)

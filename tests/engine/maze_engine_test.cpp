@@ -1,7 +1,8 @@
 // The lockstep maze engine (soc/engine/maze_engine.hpp):
 //   - against an independent per-run loop written here from the equations (docs/model.md and
 //     the op sequence of maze_engine.hpp), bit for bit, for every temperature kind, the
-//     frustration learning rate, every branch of the regime classifier and epsilon-greedy;
+//     frustration learning rate, every branch of the regime classifier, epsilon-greedy,
+//     VDBE-Softmax and both meta-learners;
 //   - the same bytes at widths 1, 4, 8 and 16, on 1 and 2 threads, and on every Highway target
 //     compiled in and supported by this CPU, for 37 runs (odd, so lanes refill unevenly);
 //   - the paper's claims on the changing maze (M1-M3 of include/soc/experiments/maze.hpp);
@@ -22,6 +23,7 @@
 #include "soc/core/random.hpp"
 #include "soc/engine/dispatch.hpp"
 #include "soc/engine/exp.hpp"
+#include "soc/engine/log.hpp"
 #include "soc/engine/random.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/runner.hpp"
@@ -82,6 +84,11 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
                                                          .elation_max = 1000};
   agents.push_back(rb);
   agents.push_back({"epsilon-greedy", EpsilonGreedySpec{.q = {}, .epsilon = 0.1}});
+  agents.push_back({"vdbe", VdbeSpec{}});
+  // hold 7 and noise 1: a perturbation every few steps, and both clamps of b reached.
+  agents.push_back({"meta", MetaSpec{.q = {}, .perturb = true, .beta0 = 10.0, .mu = 0.5, .noise = 1.0, .hold = 7,
+                                     .beta_min = 0.5, .beta_max = 50.0}});
+  agents.push_back({"meta-simple", MetaSpec{.q = {}, .perturb = false, .beta_scale = 20.0}});
   return agents;
 }
 
@@ -97,7 +104,9 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
   PhiloxStream rng(key);
   const QSoftmaxSpec* qs = std::get_if<QSoftmaxSpec>(&spec);
   const EpsilonGreedySpec* eg = std::get_if<EpsilonGreedySpec>(&spec);
-  const QParams qp = qs ? qs->q : eg->q;
+  const VdbeSpec* vd = std::get_if<VdbeSpec>(&spec);
+  const MetaSpec* me = std::get_if<MetaSpec>(&spec);
+  const QParams qp = qs ? qs->q : eg ? eg->q : vd ? vd->q : me->q;
   const int states = c.schedule.layouts.front().cells();
   std::vector<double> Q(static_cast<std::size_t>(states) * 4, qp.initial);
   const bool ctl = qs && qs->controller;
@@ -122,6 +131,47 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
   };
   double alpha = scaled ? rate(f) : qp.alpha;
   double annealed = qs ? qs->temperature.tau0 : 0.0;
+  std::vector<double> epsilon(static_cast<std::size_t>(states), vd ? vd->epsilon0 : 0.0);  // VDBE
+  // The meta-learners: running averages, b = log(beta), the perturbation and its clock.
+  double r_mid = 0.0, r_long = 0.0, b = me ? log_scalar(me->beta0) : 0.0, pert = 0.0;
+  int held = 0;
+  bool due = true;
+  // Softmax at tau and the greedy action with ties by below(ties), as defined in maze_engine.hpp.
+  auto softmax = [&](const double* q, double tau) {
+    const double mx = max4(q);
+    const double inv = 1.0 / tau;
+    double w[4];
+    for (int i = 0; i < 4; ++i) {
+      const double x = (q[i] - mx) * inv;
+      w[i] = q[i] == mx ? 1.0 : x < -38.0 ? 0.0 : exp_scalar(x);
+    }
+    const double total = ((w[0] + w[1]) + w[2]) + w[3];
+    const double u = rng.uniform() * total;
+    double cum = 0.0;
+    int a = 0;
+    for (int i = 0; i < 3; ++i) {
+      cum += w[i];
+      if (cum <= u) ++a;
+    }
+    while (a > 0 && w[a] == 0.0) --a;
+    return a;
+  };
+  auto greedy = [&](const double* q) {
+    const double best = max4(q);
+    std::vector<int> ties;
+    for (int i = 0; i < 4; ++i) {
+      if (q[i] == best) ties.push_back(i);
+    }
+    return ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
+  };
+  // Marsaglia's polar method, the first deviate of each accepted pair.
+  auto normal = [&] {
+    while (true) {
+      const double u = 2.0 * rng.uniform() - 1.0, v = 2.0 * rng.uniform() - 1.0;
+      const double r2 = u * u + v * v;
+      if (r2 < 1.0 && r2 > 0.0) return u * std::sqrt(-2.0 * log_scalar(r2) / r2);
+    }
+  };
 
   MazeRun out;
   out.steps.resize(static_cast<std::size_t>(c.epochs));
@@ -150,30 +200,19 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
         } else {
           tau = qs->temperature.value;
         }
-        const double mx = max4(q);
-        const double inv = 1.0 / tau;
-        double w[4];
-        for (int i = 0; i < 4; ++i) {
-          const double x = (q[i] - mx) * inv;
-          w[i] = q[i] == mx ? 1.0 : x < -38.0 ? 0.0 : exp_scalar(x);
-        }
-        const double total = ((w[0] + w[1]) + w[2]) + w[3];
-        const double u = rng.uniform() * total;
-        double cum = 0.0;
-        for (int i = 0; i < 3; ++i) {
-          cum += w[i];
-          if (cum <= u) ++a;
-        }
-        while (a > 0 && w[a] == 0.0) --a;
-      } else if (rng.uniform() < eg->epsilon) {
-        a = static_cast<int>(rng.below(4));
+        a = softmax(q, tau);
+      } else if (eg) {
+        a = rng.uniform() < eg->epsilon ? static_cast<int>(rng.below(4)) : greedy(q);
+      } else if (vd) {
+        a = rng.uniform() < epsilon[static_cast<std::size_t>(m.index(at))] ? softmax(q, vd->tau) : greedy(q);
       } else {
-        const double best = max4(q);
-        std::vector<int> ties;
-        for (int i = 0; i < 4; ++i) {
-          if (q[i] == best) ties.push_back(i);
+        if (me->perturb && due) {
+          pert = me->noise * normal();
+          held = 0;
+          due = false;
         }
-        a = ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
+        const double raw = me->perturb ? exp_scalar(b + pert) : me->beta_scale * exp_scalar(r_mid - r_long);
+        a = softmax(q, 1.0 / std::clamp(raw, me->beta_min, me->beta_max));
       }
       const Cell to = m.target(at, static_cast<MazeAction>(a));
       const bool goal = to == m.goal();
@@ -183,7 +222,21 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
       const double target =
           goal ? r : r + qp.gamma * max4(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
       double& qa = Q[static_cast<std::size_t>(m.index(at)) * 4 + static_cast<std::size_t>(a)];
+      const double before = qa;
       qa += alpha * (target - qa);
+      if (vd) {  // Tokic & Palm: x = e^(-|dQ|/sigma), f = (1-x)/(1+x), eps = f/|A| + (1-1/|A|) eps
+        const double x = exp_scalar(-std::fabs(qa - before) / vd->sigma);
+        double& eps = epsilon[static_cast<std::size_t>(m.index(at))];
+        eps = 0.25 * ((1.0 - x) / (1.0 + x)) + 0.75 * eps;
+      }
+      if (me) {
+        r_mid += (r - r_mid) / me->tau_mid;
+        r_long += (r - r_long) / me->tau_long;
+        if (me->perturb) {
+          b = std::clamp(b + me->mu * (r_mid - r_long) * pert, log_scalar(me->beta_min), log_scalar(me->beta_max));
+          if (++held >= me->hold) due = true;
+        }
+      }
       if (ctl) {
         const MazeEvent ev = goal ? MazeEvent::kGoal : bump ? MazeEvent::kBump : MazeEvent::kMove;
         f = keep * f + gain * qs->outcomes[static_cast<std::size_t>(ev)];
@@ -348,8 +401,8 @@ TEST(MazeEngine, ARunDoesNotDependOnTheOtherRunsOfItsBatch) {
 
 TEST(MazeEngine, RejectsWhatItCannotRun) {
   const Fixture& fx = fixture();
-  EXPECT_FALSE(maze_agent(VdbeSpec{}).has_value());
-  EXPECT_FALSE(maze_agent(MetaSpec{}).has_value());
+  EXPECT_TRUE(maze_agent(VdbeSpec{}).has_value());
+  EXPECT_TRUE(maze_agent(MetaSpec{}).has_value());
   EXPECT_FALSE(maze_agent(DynaSpec{}).has_value());
   const std::vector<std::uint64_t> one{0};
   const MazeAgent frustration = *maze_agent(agent_named(fx.config, "frustration").spec);

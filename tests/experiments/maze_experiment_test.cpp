@@ -67,7 +67,28 @@ TEST(MazeExperiment, SameSeedSameResultsWhateverTheThreadCount) {
   const MazeResults other = run_maze(paper(6, 1), 2);
   EXPECT_NE(one.runs[f][0].steps, other.runs[f][0].steps);
   // A run does not depend on how many runs there are.
-  EXPECT_EQ(run_maze_once(c, c.agents[f], 4).steps, one.runs[f][4].steps);
+  const MazeResults four = run_maze(paper(5), 2);
+  EXPECT_EQ(four.runs[f][4].steps, one.runs[f][4].steps);
+  EXPECT_EQ(four.runs[f][4].frustration_mean, one.runs[f][4].frustration_mean);
+}
+
+TEST(MazeExperiment, TheReferenceEngineIsTheOneStepLoop) {
+  // [run] engine = "reference": every run is soc::run_maze_once with the PCG64 stream of its key.
+  MazeExperimentConfig c = paper(3);
+  c.reference = true;
+  const MazeResults r = run_maze(c, 2);
+  for (std::size_t a = 0; a < c.agents.size(); ++a) {
+    for (std::uint64_t i = 0; i < 3; ++i) {
+      const MazeRun once = run_maze_once(c.schedule, c.cap, c.rewards, c.epochs, c.agents[a],
+                                         Rng(stream_key(c.run.seed, "maze", c.agents[a].name, i)));
+      EXPECT_EQ(once.steps, r.runs[a][i].steps) << c.agents[a].name;
+      EXPECT_EQ(once.frustration_mean, r.runs[a][i].frustration_mean) << c.agents[a].name;
+    }
+  }
+  // The engine's runs are other runs of the same agents.
+  c.reference = false;
+  const MazeResults lanes = run_maze(c, 2);
+  EXPECT_NE(lanes.runs[0][0].steps, r.runs[0][0].steps);
 }
 
 TEST(MazeExperiment, EveryAgentLearnsTheFirstMaze) {

@@ -14,7 +14,7 @@
 // it (a software emulation elsewhere: tens of nanoseconds), and Highway 1.0.3's hn::MulAdd is
 // fused on AVX2/AVX-512 but a separate multiply and add on SSSE3, SSE4 and the scalar fallback,
 // so it gives different bits on different targets. For the same reason everything that includes
-// these headers must be compiled with -ffp-contract=off (soc_engine's CMake target passes it on):
+// these headers must be compiled with -ffp-contract=off (soc_core's CMake target passes it on):
 // GCC contracts `a * b + c` into an FMA wherever the target has one, and Highway's AVX2 and
 // AVX-512 targets do, whatever the baseline flags.
 //

@@ -74,18 +74,24 @@
 // epsilon an action from below(4), else the greedy action, ties broken by below(ties). Its draws
 // per step vary, so its lanes draw from their Philox entries one word at a time.
 //
-// Adding VDBE-Softmax or the meta-learners. Either way works: a lane kernel through run_batch
-// (scalar per lane, with a dispatched draw() for the softmax of all lanes, as the Q-softmax
-// agents first did: bench/README.md has its speed), or a vector step of their own next to
-// softmax_step_target, with their per-lane state added to detail::SoftmaxLanes
-// (maze_engine_lanes.hpp). VDBE-Softmax: epsilon(s) per lane (W x states doubles, gathered and
-// scattered like Q); the explore uniform, then for the exploring lanes the softmax draw with a
-// second uniform (masked, as below_vector masks lanes, so that a greedy step draws one word and
-// an exploring one two, as in the scalar agent); ties of the greedy branch by below(ties); the
-// epsilon update with exp_vector. The meta-learners: r_mid, r_long, b, s, held per lane; beta =
-// exp(b + s) with exp_vector, tau = 1 / beta; the Box-Muller normal every `hold` steps with a
-// logarithm and cosine of the engine's own (glibc's are chosen by CPU, as for E_f above). Add
-// the spec to the MazeAgent variant and to maze_agent(), and a branch in run_maze_lanes.
+// VDBE-Softmax (soc::VdbeSpec) and the meta-learners (soc::MetaSpec) run in lane kernels the
+// same way, scalar per lane: VDBE one uniform, then the softmax draw above at its tau (a second
+// uniform) or the greedy action (ties by below(ties)), and after the backup
+// epsilon(s) = f / 4 + (3/4) epsilon(s), f = (1 - x) / (1 + x), x = exp_scalar(-|dQ| / sigma);
+// meta a normal perturbation every `hold` steps (Marsaglia's polar method with the engine's
+// log_scalar, log.hpp), beta = clamp(exp_scalar(b + s), beta_min, beta_max) (the deterministic
+// variant: beta_scale * exp_scalar(r_mid - r_long)), the softmax draw above at tau = 1 / beta,
+// and b, r_mid, r_long as soc::MetaAgent. Their per-step work is as sequential as the agents'
+// (a draw, an exponential, a backup), so they gain from lanes only what the scalar loop loses
+// to the Agent interface; a vector step like softmax_step_target's would be the next step.
+//
+// Dyna-Q+ (soc::DynaSpec) is not run in lanes: each real step makes `planning` (10) simulated
+// backups, each drawing a visited state and one of its tried actions from per-run lists of
+// varying length, so its step is about 20 random draws and scattered model reads, scalar in any
+// layout. In lanes it would be that same scalar code with a Philox word per draw (5 ns, against
+// PCG64's 1.9 ns: bench/README.md), slower than the one-step loop. run_maze_jobs steps it with
+// soc::run_maze_once (Stepper::kReference); its runs depend on (seed, experiment, agent, run)
+// alone as well.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -94,11 +100,17 @@
 #include <variant>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "soc/agents/agent.hpp"
 #include "soc/agents/comparison.hpp"
 #include "soc/envs/maze.hpp"
 #include "soc/experiments/agent_config.hpp"
 #include "soc/experiments/maze.hpp"
+
+namespace soc {
+class Progress;
+}
 
 namespace soc::engine {
 
@@ -147,9 +159,9 @@ class MazeTables {
 };
 
 /// The agents the engine runs.
-using MazeAgent = std::variant<QSoftmaxSpec, EpsilonGreedySpec>;
-/// The engine's form of an agent of the configuration, or nullopt for the agents it does not
-/// run yet (VDBE, meta, Dyna-Q+).
+using MazeAgent = std::variant<QSoftmaxSpec, EpsilonGreedySpec, VdbeSpec, MetaSpec>;
+/// The engine's form of an agent of the configuration, or nullopt for the one it does not run
+/// (Dyna-Q+, below).
 std::optional<MazeAgent> maze_agent(const AgentSpec& spec);
 
 /// What a run's stream key is made of, with the run index: soc::stream_key(seed, experiment,
@@ -161,10 +173,47 @@ struct RunStreams {
 };
 
 struct EngineOptions {
-  std::size_t width = 16;         ///< lanes per batch, >= 1
+  std::size_t width = 8;          ///< lanes per batch, >= 1 (bench/README.md: 8 is the fastest)
   int threads = 1;                ///< as soc::parallel_for (0 = every core)
   std::size_t runs_per_task = 0;  ///< runs per thread-pool task; 0 = 4 * width
+  /// Step every run with the one-step API instead (soc::run_maze_once: soc::MazeEnv, the
+  /// agents, PCG64 streams, glibc's exp): the readable reference the engine is checked against.
+  /// Its runs are other runs (another generator), from the same distribution.
+  bool reference = false;
 };
+
+/// How a run of an agent is stepped: by the engine's lanes, or by the one-step loop
+/// (soc::run_maze_once), for the agents the engine does not run (Dyna-Q+) or on request.
+enum class Stepper { kLanes, kReference };
+[[nodiscard]] Stepper stepper_of(const AgentSpec& spec, const EngineOptions& options);
+[[nodiscard]] const char* stepper_name(Stepper s) noexcept;  ///< "lanes", "reference"
+
+/// One group of runs for run_maze_jobs: one agent on one changing maze, the runs with these
+/// stream keys (soc::stream_key), results into `out` (out.size() == keys.size()). Every pointer
+/// must outlive the call.
+struct MazeJob {
+  const MazeSchedule* schedule = nullptr;
+  int cap = 5000;
+  const MazeRewards* rewards = nullptr;
+  int epochs = 140;
+  const NamedAgent* agent = nullptr;
+  std::span<const std::uint64_t> keys;
+  std::span<MazeRun> out;
+};
+
+/// Every job's runs on one thread pool: tasks of options.runs_per_task consecutive runs of one
+/// job, job after job, each a batch of lanes (or, for Stepper::kReference, runs one at a time
+/// through soc::run_maze_once with the stream soc::Rng(key)). Every run is written to its own
+/// slot, so nothing depends on the thread count; `progress` advances by the runs finished.
+/// Configuration errors (soc::ConfigError, std::invalid_argument) are thrown before any run
+/// starts.
+void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options,
+                   Progress* progress = nullptr);
+
+/// The manifest's record of what stepped the runs: {"stepper": {agent: "lanes" | "reference"},
+/// "target": the Highway target (dispatch_target_name), "width": lanes per batch}. Results do
+/// not depend on the target or the width; they are recorded for the speed.
+nlohmann::json engine_record(std::span<const NamedAgent> agents, const EngineOptions& options);
 
 /// The runs with these stream keys in one batch of `width` lanes, on the calling thread:
 /// out[i] is the run of keys[i] (out.size() == keys.size()). Throws std::invalid_argument for

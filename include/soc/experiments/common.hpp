@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "soc/experiments/claims.hpp"
 #include "soc/io/config.hpp"
 #include "soc/io/output_dir.hpp"
@@ -52,6 +54,7 @@ struct RunSettings {
   std::uint64_t seed = 0;
   int bootstrap = 1000;     ///< bootstrap resamples for confidence intervals
   double confidence = 0.95; ///< level of the intervals
+  nlohmann::json engine;    ///< what stepped the runs (manifest "engine"); null: not recorded
 };
 /// What a run will cost, estimated from its configuration before it starts.
 struct WorkEstimate {

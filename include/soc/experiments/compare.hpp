@@ -48,6 +48,7 @@ struct CompareConfig {
   std::int64_t sweep_runs = 50;
   std::vector<SweepSpec> sweeps;
   RunSettings run{};
+  bool reference = false;  ///< [run] engine = "reference" (soc::read_reference_engine)
 };
 
 CompareConfig parse_compare_config(Config& config);

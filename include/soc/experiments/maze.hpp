@@ -33,7 +33,12 @@ struct MazeExperimentConfig {
   MazeRewards rewards{};
   std::vector<NamedAgent> agents;
   RunSettings run{};
+  bool reference = false;  ///< [run] engine = "reference": the one-step loop steps every run
 };
+
+/// [run] engine of the maze and compare configurations: "lanes" (the engine, the default) or
+/// "reference" (every run through the one-step API, soc::run_maze_once). True for "reference".
+bool read_reference_engine(ConfigSection run);
 
 /// Reads the whole configuration and rejects unknown keys (soc::ConfigError).
 MazeExperimentConfig parse_maze_config(Config& config);
@@ -47,8 +52,9 @@ struct MazeRun {
   std::vector<Regime> regime;            ///< empty for agents without frustration
 };
 
-MazeRun run_maze_once(const MazeExperimentConfig& config, const NamedAgent& agent, std::uint64_t run_index);
-/// One run of any agent on a schedule, with the given stream (used by soc compare).
+/// One run of any agent on a schedule with the given stream, stepped by the one-step API
+/// (soc::MazeEnv and the agent's act/observe): the engine's reference, and what it runs for the
+/// agents it has no lanes for (soc::engine::run_maze_jobs).
 MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
                       const NamedAgent& agent, Rng rng);
 
