@@ -8,7 +8,8 @@
 // BM_Engine/<agent>/<width>: 64 runs of the paper's maze (140 epochs, M1 then M2) per
 // iteration, in batches of `width` lanes (lanes refill as runs end). BM_Scalar/<agent>: one run
 // of soc::run_maze_once per iteration. Agents 0-3 are configs/maze.toml's (annealed-0.001,
-// annealed-0.05, constant-0.1, frustration), 4 is epsilon-greedy (epsilon 0.1).
+// annealed-0.05, constant-0.1, frustration), 4 is epsilon-greedy (epsilon 0.1), 5-7 are
+// configs/compare.toml's vdbe, meta and meta-simple.
 // Results and the machine: bench/README.md.
 #include <benchmark/benchmark.h>
 
@@ -16,6 +17,7 @@
 
 #include "soc/engine/dispatch.hpp"
 #include "soc/engine/maze_engine.hpp"
+#include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/io/config.hpp"
 
@@ -29,6 +31,14 @@ struct Setup {
     config = soc::parse_maze_config(c);
     agents = config.agents;
     agents.push_back({"epsilon-greedy", soc::EpsilonGreedySpec{.q = {}, .epsilon = 0.1}});
+    // configs/compare.toml's VDBE-Softmax and meta-learners.
+    soc::Config cc = soc::Config::from_file(soc::find_data_file("configs/compare.toml"));
+    const soc::CompareConfig compare = soc::parse_compare_config(cc);
+    for (const char* name : {"vdbe", "meta", "meta-simple"}) {
+      for (const soc::NamedAgent& a : compare.agents) {
+        if (a.name == name) agents.push_back(a);
+      }
+    }
   }
 };
 const Setup& setup() {
@@ -65,7 +75,7 @@ void BM_Engine(benchmark::State& state) {
   state.SetLabel(agent.name + " " + soc::engine::dispatch_target_name());
 }
 BENCHMARK(BM_Engine)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 4, 8, 16, 32, 64}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1, 4, 8, 16, 32, 64}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_Scalar(benchmark::State& state) {
@@ -83,7 +93,7 @@ void BM_Scalar(benchmark::State& state) {
   state.SetItemsProcessed(steps);
   state.SetLabel(agent.name);
 }
-BENCHMARK(BM_Scalar)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Scalar)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

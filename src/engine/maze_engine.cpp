@@ -1,7 +1,7 @@
-// The lockstep maze engine (maze_engine.hpp): the vector step of the Q-softmax agents
+// The lockstep maze engine (maze_engine.hpp): the vector step of every agent it runs
 // (softmax_step_target, compiled for every Highway target and dispatched once per batch step)
-// with the scalar bookkeeping of their epochs and runs (SoftmaxBatch), and the scalar lane
-// kernel of epsilon-greedy with its batch loop (run_batch).
+// with the scalar bookkeeping of their epochs and runs and the meta-learners' normal draws
+// (LaneBatch).
 //
 // Only softmax_step_target is compiled per target; everything in the HWY_ONCE part is compiled
 // once, for the baseline. Both do only exactly rounded IEEE operations and integer arithmetic
@@ -55,67 +55,118 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   const V q3 = hn::GatherIndex(d, s.q, hn::Add(row, hn::Set(di, 3)));
   V level = hn::LoadU(d, s.level + i);
   const V floor = hn::Set(d, c.floor);
-  V tau;
-  if (c.kind == 2) {
+  const hn::RebindToUnsigned<D> du;
+  hn::Vec<decltype(du)> key, position, spare;
+  load_streams(du, *s.streams, i, key, position, spare);
+  const auto all = hn::FirstN(d, hn::Lanes(d));
+  V tau = hn::Set(d, c.value);  // constant, VDBE
+  V b, perturbation, r_mid, r_long;
+  if (c.kind == detail::kFrustration) {
     // min(max(floor, scale * f), DBL_MAX)
     const V sf = hn::Mul(hn::Set(d, c.scale), level);
     const V t = hn::IfThenElse(hn::Lt(floor, sf), sf, floor);
     const V big = hn::Set(d, std::numeric_limits<double>::max());
     tau = hn::IfThenElse(hn::Lt(big, t), big, t);
-  } else if (c.kind == 1) {
+  } else if (c.kind == detail::kAnnealed) {
     tau = hn::IfThenElse(hn::Lt(floor, level), level, floor);  // max(floor, T)
-  } else {
-    tau = hn::Set(d, c.value);
+  } else if (c.kind == detail::kMeta) {
+    // tau = 1 / clamp(raw, beta_min, beta_max), raw = exp(b + s) or beta_scale exp(r_mid - r_long)
+    b = hn::LoadU(d, s.b + i);
+    perturbation = hn::LoadU(d, s.perturbation + i);
+    r_mid = hn::LoadU(d, s.r_mid + i);
+    r_long = hn::LoadU(d, s.r_long + i);
+    const V raw = c.perturb ? exp_vector(d, hn::Add(b, perturbation))
+                            : hn::Mul(hn::Set(d, c.beta_scale), exp_vector(d, hn::Sub(r_mid, r_long)));
+    const V lo = hn::Set(d, c.beta_min), hi = hn::Set(d, c.beta_max);
+    tau = hn::Div(one, hn::IfThenElse(hn::Lt(raw, lo), lo, hn::IfThenElse(hn::Lt(hi, raw), hi, raw)));
   }
 
-  // The softmax draw. m = q_i > m ? q_i : m in action order (not hn::Max, which may treat equal
-  // zeros and NaNs differently from the scalar comparison).
+  // m = q_i > m ? q_i : m in action order (not hn::Max, which may treat equal zeros and NaNs
+  // differently from the scalar comparison): the softmax's maximum and the greedy value.
   V m = q0;
   m = hn::IfThenElse(hn::Gt(q1, m), q1, m);
   m = hn::IfThenElse(hn::Gt(q2, m), q2, m);
   m = hn::IfThenElse(hn::Gt(q3, m), q3, m);
-  const V inv = hn::Div(one, tau);
-  const V negligible = hn::Set(d, kNegligibleExponent);  // docs/model.md 2.1: e^-38
-  // The exponential only where some lane needs it: when every lane's weight is 1 (the maximum)
-  // or 0 (below e^-38), as in most steps of a nearly greedy agent, its result would be selected
-  // away in every lane.
-  auto weight = [&](V qk) {
-    const V x = hn::Mul(hn::Sub(qk, m), inv);
-    const auto at_max = hn::Eq(qk, m);
-    const auto negligible_x = hn::Lt(x, negligible);
-    const V fixed = hn::IfThenElseZero(at_max, one);
-    if (hn::AllTrue(d, hn::Or(at_max, negligible_x))) return fixed;
-    return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, zero, exp_vector(d, x)));
-  };
-  const V w0 = weight(q0), w1 = weight(q1), w2 = weight(q2), w3 = weight(q3);
-  const V total = hn::Add(hn::Add(hn::Add(w0, w1), w2), w3);
-  const hn::RebindToUnsigned<D> du;
-  hn::Vec<decltype(du)> key, position, spare;
-  load_streams(du, *s.streams, i, key, position, spare);
-  const V u = hn::Mul(
-      uniform_vector(d, key, s.streams->substream, position, spare, hn::FirstN(d, hn::Lanes(d))),
-      total);
-  store_streams(du, *s.streams, i, position, spare);
-  V cum = w0;
-  VI a = hn::IfThenElseZero(mask_i(hn::Le(cum, u)), ione);
-  cum = hn::Add(cum, w1);
-  a = hn::Add(a, hn::IfThenElseZero(mask_i(hn::Le(cum, u)), ione));
-  cum = hn::Add(cum, w2);
-  a = hn::Add(a, hn::IfThenElseZero(mask_i(hn::Le(cum, u)), ione));
   auto pick = [&](VI at, V v0, V v1, V v2, V v3) {
     return hn::IfThenElse(
         mask_d(hn::Eq(at, ione)), v1,
         hn::IfThenElse(mask_d(hn::Eq(at, hn::Set(di, 2))), v2,
                        hn::IfThenElse(mask_d(hn::Eq(at, hn::Set(di, 3))), v3, v0)));
   };
-  // A zero weight at the drawn index is rare (rounding at the top of the total): a branch that
-  // is nearly always predicted, not three rounds of selects on every step.
-  auto step_back = [&](VI at) {
-    return hn::And(hn::Gt(at, izero), mask_i(hn::Eq(pick(at, w0, w1, w2, w3), zero)));
-  };
-  for (auto back = step_back(a); !hn::AllFalse(di, back); back = step_back(a)) {
-    a = hn::IfThenElse(back, hn::Sub(a, ione), a);
+
+  // VDBE and epsilon-greedy: a uniform against epsilon decides, per lane, whether it explores.
+  const bool greedy_kind = c.kind == detail::kVdbe || c.kind == detail::kEpsilonGreedy;
+  auto explore = hn::Lt(one, zero);  // no lane (Highway 1.0.3 has no MaskFalse)
+  V epsilon = zero;
+  if (greedy_kind) {
+    epsilon = c.kind == detail::kVdbe ? hn::GatherIndex(d, s.epsilon, hn::ShiftRight<2>(row))
+                                      : hn::Set(d, c.epsilon);
+    explore = hn::Lt(uniform_vector(d, key, s.streams->substream, position, spare, all), epsilon);
   }
+
+  // The softmax draw, for every lane of the softmax agents and the exploring lanes of VDBE.
+  VI a = izero;
+  if (!greedy_kind || (c.kind == detail::kVdbe && !hn::AllFalse(d, explore))) {
+    const V inv = hn::Div(one, tau);
+    const V negligible = hn::Set(d, kNegligibleExponent);  // docs/model.md 2.1: e^-38
+    // The exponential only where some lane needs it: when every lane's weight is 1 (the
+    // maximum) or 0 (below e^-38), as in most steps of a nearly greedy agent, its result would
+    // be selected away in every lane.
+    auto weight = [&](V qk) {
+      const V x = hn::Mul(hn::Sub(qk, m), inv);
+      const auto at_max = hn::Eq(qk, m);
+      const auto negligible_x = hn::Lt(x, negligible);
+      const V fixed = hn::IfThenElseZero(at_max, one);
+      if (hn::AllTrue(d, hn::Or(at_max, negligible_x))) return fixed;
+      return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, zero, exp_vector(d, x)));
+    };
+    const V w0 = weight(q0), w1 = weight(q1), w2 = weight(q2), w3 = weight(q3);
+    const V total = hn::Add(hn::Add(hn::Add(w0, w1), w2), w3);
+    const V u = hn::Mul(
+        uniform_vector(d, key, s.streams->substream, position, spare, greedy_kind ? explore : all), total);
+    V cum = w0;
+    a = hn::IfThenElseZero(mask_i(hn::Le(cum, u)), ione);
+    cum = hn::Add(cum, w1);
+    a = hn::Add(a, hn::IfThenElseZero(mask_i(hn::Le(cum, u)), ione));
+    cum = hn::Add(cum, w2);
+    a = hn::Add(a, hn::IfThenElseZero(mask_i(hn::Le(cum, u)), ione));
+    // A zero weight at the drawn index is rare (rounding at the top of the total): a branch
+    // that is nearly always predicted, not three rounds of selects on every step.
+    auto step_back = [&](VI at) {
+      return hn::And(hn::Gt(at, izero), mask_i(hn::Eq(pick(at, w0, w1, w2, w3), zero)));
+    };
+    for (auto back = step_back(a); !hn::AllFalse(di, back); back = step_back(a)) {
+      a = hn::IfThenElse(back, hn::Sub(a, ione), a);
+    }
+  }
+
+  // The greedy action (soc::greedy_action): the pick-th of the maximal values, pick = below(ties)
+  // when there are ties. Epsilon-greedy's exploring lanes draw below(4) in the same call.
+  if (greedy_kind) {
+    const auto explore_i = mask_i(explore);
+    VI ties = izero;
+    for (const V qk : {q0, q1, q2, q3}) ties = hn::Add(ties, hn::IfThenElseZero(mask_i(hn::Eq(qk, m)), ione));
+    const auto tied = hn::AndNot(explore_i, hn::Gt(ties, ione));
+    const bool eg = c.kind == detail::kEpsilonGreedy;
+    const auto draws = eg ? hn::Or(tied, explore_i) : tied;
+    VI drawn = izero;
+    if (!hn::AllFalse(di, draws)) {
+      const VI n = eg ? hn::IfThenElse(explore_i, hn::Set(di, kMazeActions), ties) : ties;
+      drawn = hn::BitCast(di, below_vector(du, key, s.streams->substream, position, spare, hn::BitCast(du, n),
+                                           hn::RebindMask(du, draws)));
+    }
+    const VI nth = hn::IfThenElseZero(tied, drawn);
+    VI count = izero, greedy = izero;
+    std::int64_t k = 0;
+    for (const V qk : {q0, q1, q2, q3}) {
+      const auto maximal = mask_i(hn::Eq(qk, m));
+      greedy = hn::IfThenElse(hn::And(maximal, hn::Eq(count, nth)), hn::Set(di, k), greedy);
+      count = hn::Add(count, hn::IfThenElseZero(maximal, ione));
+      ++k;
+    }
+    a = hn::IfThenElse(explore_i, eg ? drawn : a, greedy);
+  }
+  store_streams(du, *s.streams, i, position, spare);
 
   // The move: next * 4 + event from the lane's layout.
   const VI base = hn::LoadU(di, s.base + i);
@@ -143,9 +194,35 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   const V target = hn::IfThenElse(mask_d(goal), r, hn::Add(r, hn::Mul(hn::Set(d, c.gamma), m2)));
   const V qa = pick(a, q0, q1, q2, q3);
   V alpha = hn::LoadU(d, s.alpha + i);
-  hn::ScatterIndex(hn::Add(qa, hn::Mul(alpha, hn::Sub(target, qa))), d, s.q, hn::Add(row, a));
+  const V updated = hn::Add(qa, hn::Mul(alpha, hn::Sub(target, qa)));
+  hn::ScatterIndex(updated, d, s.q, hn::Add(row, a));
+  bool attention = false;  // some lane needs the scalar part before the next step
 
-  if (c.kind == 2) {
+  if (c.kind == detail::kVdbe) {
+    // Tokic & Palm: x = exp(-|dQ| / sigma), f = (1 - x) / (1 + x), eps = f / 4 + (3/4) eps.
+    const V x = exp_vector(d, hn::Div(hn::Neg(hn::Abs(hn::Sub(updated, qa))), hn::Set(d, c.sigma)));
+    const V f = hn::Div(hn::Sub(one, x), hn::Add(one, x));
+    const V eps = hn::Add(hn::Mul(hn::Set(d, 1.0 / kMazeActions), f),
+                          hn::Mul(hn::Set(d, 1.0 - 1.0 / kMazeActions), epsilon));
+    hn::ScatterIndex(eps, d, s.epsilon, hn::ShiftRight<2>(row));
+  } else if (c.kind == detail::kMeta) {
+    r_mid = hn::Add(r_mid, hn::Div(hn::Sub(r, r_mid), hn::Set(d, c.tau_mid)));
+    r_long = hn::Add(r_long, hn::Div(hn::Sub(r, r_long), hn::Set(d, c.tau_long)));
+    hn::StoreU(r_mid, d, s.r_mid + i);
+    hn::StoreU(r_long, d, s.r_long + i);
+    if (c.perturb) {
+      // b += mu (r_mid - r_long) s, clamped to [log beta_min, log beta_max]; a new s after `hold` steps.
+      b = hn::Add(b, hn::Mul(hn::Mul(hn::Set(d, c.mu), hn::Sub(r_mid, r_long)), perturbation));
+      const V lo = hn::Set(d, c.log_min), hi = hn::Set(d, c.log_max);
+      b = hn::IfThenElse(hn::Lt(b, lo), lo, hn::IfThenElse(hn::Lt(hi, b), hi, b));
+      hn::StoreU(b, d, s.b + i);
+      const VI held = hn::Add(hn::LoadU(di, s.held + i), ione);
+      hn::StoreU(held, di, s.held + i);
+      const auto due = ge_i(held, hn::Set(di, c.hold));
+      hn::StoreU(hn::IfThenElseZero(due, ione), di, s.due + i);
+      attention = !hn::AllFalse(di, due);
+    }
+  } else if (c.kind == detail::kFrustration) {
     // The integrator, then soc::RegimeClassifier::update, statement by statement.
     const V f = hn::Add(hn::Mul(hn::Set(d, c.keep), level),
                         hn::Mul(hn::Set(d, c.gain), by_event(c.outcome)));
@@ -201,7 +278,7 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
       hn::StoreU(alpha, d, s.alpha + i);
     }
     hn::StoreU(hn::Add(hn::LoadU(d, s.f_sum + i), f), d, s.f_sum + i);
-  } else if (c.kind == 1) {
+  } else if (c.kind == detail::kAnnealed) {
     level = hn::IfThenElse(hn::Gt(level, floor), hn::Mul(level, hn::Set(d, c.decay)), level);
   }
   hn::StoreU(level, d, s.level + i);
@@ -212,7 +289,7 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   const VI done = hn::IfThenElse(goal, hn::Set(di, 2),
                                  hn::IfThenElseZero(ge_i(steps, hn::Set(di, c.cap)), ione));
   hn::StoreU(done, di, s.done + i);
-  return !hn::AllTrue(di, hn::Eq(done, izero));
+  return attention || !hn::AllTrue(di, hn::Eq(done, izero));
 }
 
 bool softmax_step_target(const detail::SoftmaxConstants& c, detail::SoftmaxLanes& s) {
@@ -298,17 +375,7 @@ namespace {
 
 constexpr std::size_t kIdle = std::numeric_limits<std::size_t>::max();
 
-// max_b q[b] over a row of 4, in action order (as QTable::max and the softmax's maximum).
-inline double row_max(const double* q) noexcept {
-  double m = q[0];
-  m = q[1] > m ? q[1] : m;
-  m = q[2] > m ? q[2] : m;
-  m = q[3] > m ? q[3] : m;
-  return m;
-}
-
-// PhiloxStream's draws on entry l of a batch (the state in its arrays), for the kernels whose
-// number of draws per step varies by lane.
+// PhiloxStream's draws on entry l of a batch (the state in its arrays), for the scalar part.
 inline std::uint64_t next_word(PhiloxBatch& b, std::size_t l) noexcept {
   std::uint64_t& position = b.position[l];
   std::uint64_t w;
@@ -325,185 +392,84 @@ inline std::uint64_t next_word(PhiloxBatch& b, std::size_t l) noexcept {
 inline double next_uniform(PhiloxBatch& b, std::size_t l) noexcept {
   return uniform_from_word(next_word(b, l));
 }
-inline std::uint32_t next_below(PhiloxBatch& b, std::size_t l, std::uint32_t n) noexcept {
-  std::uint64_t m = (next_word(b, l) >> 32) * n;
-  if (static_cast<std::uint32_t>(m) < n) {
-    const std::uint32_t threshold = below_threshold(n);
-    while (static_cast<std::uint32_t>(m) < threshold) m = (next_word(b, l) >> 32) * n;
-  }
-  return static_cast<std::uint32_t>(m >> 32);
-}
 
-// The maze side of a batch: every lane's run, position, step and epoch, its Q table and its
-// stream, the queue of runs, and the bookkeeping of epochs and runs. The agent kernels below do
-// the rest; run_batch ties the two together.
-struct MazeLanes {
-  MazeLanes(const MazeTables& m, std::size_t lane_count, std::span<const std::uint64_t> run_keys,
-            std::span<MazeRun> results, bool frustration_stats)
-      : maze(m),
-        lanes(lane_count),
-        row_stride(static_cast<std::size_t>(m.states()) * kMazeActions),
-        q(lane_count * row_stride),
-        pos(lane_count),
-        steps(lane_count),
-        epoch(lane_count),
-        run(lane_count, kIdle),
-        table(lane_count),
-        keys(run_keys),
-        out(results),
-        stats(frustration_stats) {
-    streams.key.assign(lane_count, 0);
-    streams.position.assign(lane_count, 0);
-    streams.spare.assign(lane_count, 0);
-  }
-
-  // Lane l takes the next run of the queue (true), or goes idle (false).
-  bool take(std::size_t l, double q_initial) {
-    if (next == keys.size()) {
-      run[l] = kIdle;
-      --active;
-      return false;
-    }
-    const std::size_t r = next++;
-    run[l] = r;
-    streams.key[l] = keys[r];
-    streams.position[l] = 0;
-    streams.spare[l] = 0;
-    std::fill_n(q.begin() + static_cast<std::ptrdiff_t>(l * row_stride), row_stride, q_initial);
-    epoch[l] = 0;
-    steps[l] = 0;
-    pos[l] = maze.start(0);
-    table[l] = maze.table(0);
-    const auto epochs = static_cast<std::size_t>(maze.epochs());
-    MazeRun& o = out[r];
-    o.steps.assign(epochs, 0);
-    if (stats) {
-      o.frustration_mean.assign(epochs, 0.0);
-      o.regime.assign(epochs, Regime::kControl);
-    } else {
-      o.frustration_mean.clear();
-      o.regime.clear();
-    }
-    return true;
-  }
-
-  const MazeTables& maze;
-  std::size_t lanes;
-  std::size_t row_stride;  // doubles per lane's Q table: states x 4
-  std::vector<double> q;   // lane l's table at l * row_stride, [state * 4 + action]
-  std::vector<std::int32_t> pos;
-  std::vector<std::int32_t> steps;             // steps taken in the current epoch
-  std::vector<std::int32_t> epoch;             // 0-based
-  std::vector<std::size_t> run;                // index into keys / out, or kIdle
-  std::vector<const MazeTables::Move*> table;  // the current epoch's transitions
-  PhiloxBatch streams;
-  std::span<const std::uint64_t> keys;
-  std::span<MazeRun> out;
-  bool stats;
-  std::size_t next = 0;    // the next run of the queue
-  std::size_t active = 0;  // lanes with a run
-};
-
-// Steps every run of the queue to its end. Kernel: start(l) (a new run in lane l),
-// prepare(l) (what the next action needs, before the batch's draws), draw() (the batch's
-// dispatched call), choose(l) -> action, learn(l, s, a, move, reward, terminal), and
-// end_epoch(l, run, e, steps) (the epoch's frustration statistics, if any).
-template <class Kernel>
-void run_batch(MazeLanes& lanes, Kernel& kernel) {
-  const int cap = lanes.maze.cap();
-  const int epochs = lanes.maze.epochs();
-  for (std::size_t l = 0; l < lanes.lanes; ++l) {
-    ++lanes.active;
-    if (lanes.take(l, kernel.q_initial())) {
-      kernel.start(l);
-      kernel.prepare(l);
-    }
-  }
-  while (lanes.active > 0) {
-    kernel.draw();
-    for (std::size_t l = 0; l < lanes.lanes; ++l) {
-      const std::size_t r = lanes.run[l];
-      if (r == kIdle) continue;
-      const int a = kernel.choose(l);
-      const int s = lanes.pos[l];
-      const MazeTables::Move move = lanes.table[l][s * kMazeActions + a];
-      const bool terminal = move.event == static_cast<std::uint8_t>(MazeEvent::kGoal);
-      const int steps = ++lanes.steps[l];
-      kernel.learn(l, s, a, move, lanes.maze.reward(move.event), terminal);
-      lanes.pos[l] = move.next;
-      if (terminal || steps >= cap) {
-        const int e = lanes.epoch[l];
-        lanes.out[r].steps[static_cast<std::size_t>(e)] = terminal ? steps : cap + 1;
-        kernel.end_epoch(l, r, e, steps);
-        if (e + 1 == epochs) {
-          if (!lanes.take(l, kernel.q_initial())) continue;
-          kernel.start(l);
-        } else {
-          lanes.epoch[l] = e + 1;
-          lanes.steps[l] = 0;
-          lanes.pos[l] = lanes.maze.start(e + 1);
-          lanes.table[l] = lanes.maze.table(e + 1);
-        }
-      }
-      kernel.prepare(l);
-    }
+// A standard normal deviate from the lane's stream: Marsaglia's polar method (two uniforms per
+// try, 1.27 tries on average, the second deviate of the pair discarded), with the engine's own
+// logarithm. soc::Rng::normal's Box-Muller needs a cosine, which would be one more function of
+// the engine's own.
+inline double normal_draw(PhiloxBatch& streams, std::size_t l) noexcept {
+  while (true) {
+    const double u = 2.0 * next_uniform(streams, l) - 1.0;
+    const double v = 2.0 * next_uniform(streams, l) - 1.0;
+    const double r2 = u * u + v * v;
+    if (r2 < 1.0 && r2 > 0.0) return u * std::sqrt(-2.0 * log_scalar(r2) / r2);
   }
 }
 
-// The Q-softmax agents (soc::QSoftmaxSpec): the lanes' state in arrays, stepped by the
-// dispatched softmax_step_target; this class does what is left, the ends of epochs and runs.
-class SoftmaxBatch {
+// The Q-value every entry of an agent's table starts at.
+double q_initial(const MazeAgent& agent) {
+  return std::visit([](const auto& spec) { return spec.q.initial; }, agent);
+}
+
+// A batch of lanes of one agent: the lanes' state in arrays, stepped by the dispatched
+// softmax_step_target; this class does what is left, the ends of epochs and runs and the meta-
+// learners' normal draws, for the lanes the step flags.
+class LaneBatch {
  public:
-  SoftmaxBatch(const MazeTables& maze, std::size_t lanes, std::span<const std::uint64_t> keys,
-               std::span<MazeRun> out, const QSoftmaxSpec& spec)
+  LaneBatch(const MazeTables& maze, std::size_t lanes, std::span<const std::uint64_t> keys,
+            std::span<MazeRun> out, const MazeAgent& agent)
       : maze_(maze),
-        spec_(spec),
         keys_(keys),
         out_(out),
         lanes_(lanes),
-        row_stride_(static_cast<std::size_t>(maze.states()) * kMazeActions) {
+        row_stride_(static_cast<std::size_t>(maze.states()) * kMazeActions),
+        q_initial_(q_initial(agent)) {
     detail::SoftmaxConstants& c = c_;
-    c.gamma = spec.q.gamma;
     c.reward = {maze.reward(0), maze.reward(1), maze.reward(2)};
-    c.outcome = {spec.outcomes[0], spec.outcomes[1], spec.outcomes[2]};
     c.cap = maze.cap();
-    if (spec.controller) {
-      const ControllerParams& p = *spec.controller;
-      c.kind = 2;
-      // keep and gain exactly as soc::Frustration computes them: f = 0, A_o = 1 gives
-      // 0 + gain * 1 = gain; f = 1, A_o = 0 gives keep * 1 + 0 = keep.
-      Frustration integrator(p.frustration);
-      integrator.set_value(0.0);
-      c.gain = integrator.update(1.0);
-      integrator.set_value(1.0);
-      c.keep = integrator.update(0.0);
-      c.floor = p.temperature.floor;
-      c.scale = p.temperature.scale;
-      c.scale_learning = p.learning_rate.kind == LearningRateKind::kFrustration;
-      c.alpha0 = p.learning_rate.alpha;
-      c.k = p.learning_rate.k;
-      c.regimes = p.regimes;
-    } else if (spec.temperature.kind == TemperatureKind::kAnnealed) {
-      c.kind = 1;
-      c.floor = spec.temperature.floor;
-      c.decay = spec.temperature.decay;
-    } else if (spec.temperature.kind == TemperatureKind::kConstant) {
-      c.value = spec.temperature.value;
+    if (const auto* q = std::get_if<QSoftmaxSpec>(&agent)) {
+      set_softmax(*q);
+    } else if (const auto* g = std::get_if<EpsilonGreedySpec>(&agent)) {
+      c.kind = detail::kEpsilonGreedy;
+      c.gamma = g->q.gamma;
+      fixed_alpha_ = g->q.alpha;
+      c.epsilon = g->epsilon;
+    } else if (const auto* v = std::get_if<VdbeSpec>(&agent)) {
+      c.kind = detail::kVdbe;
+      c.gamma = v->q.gamma;
+      fixed_alpha_ = v->q.alpha;
+      c.value = v->tau;
+      c.sigma = v->sigma;
+      epsilon0_ = v->epsilon0;
     } else {
-      // A frustration temperature without a controller: QSoftmaxAgent then uses f = 0 for good,
-      // a constant min(max(floor, scale * 0), DBL_MAX).
-      const double sf = spec.temperature.scale * 0.0;
-      const double t = spec.temperature.floor < sf ? sf : spec.temperature.floor;
-      c.value = std::min(t, std::numeric_limits<double>::max());
+      const auto& m = std::get<MetaSpec>(agent);
+      c.kind = detail::kMeta;
+      c.gamma = m.q.gamma;
+      fixed_alpha_ = m.q.alpha;
+      c.perturb = m.perturb;
+      c.tau_mid = m.tau_mid;
+      c.tau_long = m.tau_long;
+      c.mu = m.mu;
+      c.beta_scale = m.beta_scale;
+      c.beta_min = m.beta_min;
+      c.beta_max = m.beta_max;
+      c.log_min = log_scalar(m.beta_min);
+      c.log_max = log_scalar(m.beta_max);
+      c.hold = m.hold;
+      noise_ = m.noise;
+      log_beta0_ = log_scalar(m.beta0);
     }
     q_.assign(lanes * row_stride_, 0.0);
     base_.resize(lanes);
     for (std::size_t l = 0; l < lanes; ++l) base_[l] = static_cast<std::int64_t>(l * row_stride_);
     for (auto* v : {&row_, &tab_, &steps_, &done_, &regime_, &has_previous_, &above_f_, &above_h_,
-                    &in_elation_, &counts_[0], &counts_[1], &counts_[2], &counts_[3]}) {
+                    &in_elation_, &counts_[0], &counts_[1], &counts_[2], &counts_[3], &held_, &due_}) {
       v->assign(lanes, 0);
     }
-    for (auto* v : {&level_, &alpha_, &f_sum_, &previous_}) v->assign(lanes, 0.0);
+    for (auto* v : {&level_, &alpha_, &f_sum_, &previous_, &b_, &perturbation_, &r_mid_, &r_long_}) {
+      v->assign(lanes, 0.0);
+    }
+    if (c.kind == detail::kVdbe) epsilon_.assign(lanes * static_cast<std::size_t>(maze.states()), 0.0);
     run_.assign(lanes, kIdle);
     epoch_.assign(lanes, 0);
     streams_.key.assign(lanes, 0);
@@ -527,6 +493,13 @@ class SoftmaxBatch {
           .above_helpless = above_h_.data(),
           .in_elation = in_elation_.data(),
           .in_regime = {counts_[0].data(), counts_[1].data(), counts_[2].data(), counts_[3].data()},
+          .epsilon = epsilon_.data(),
+          .b = b_.data(),
+          .perturbation = perturbation_.data(),
+          .r_mid = r_mid_.data(),
+          .r_long = r_long_.data(),
+          .held = held_.data(),
+          .due = due_.data(),
           .streams = &streams_};
   }
 
@@ -538,12 +511,55 @@ class SoftmaxBatch {
     while (active_ > 0) {
       if (!HWY_DYNAMIC_DISPATCH(softmax_step_target)(c_, s_)) continue;
       for (std::size_t l = 0; l < lanes_; ++l) {
-        if (done_[l] != 0 && run_[l] != kIdle) end_epoch(l);
+        if (run_[l] == kIdle) continue;
+        if (done_[l] != 0) {
+          end_epoch(l);
+        } else if (due_[l] != 0) {
+          perturb(l);
+        }
       }
     }
   }
 
  private:
+  void set_softmax(const QSoftmaxSpec& spec) {
+    detail::SoftmaxConstants& c = c_;
+    c.gamma = spec.q.gamma;
+    fixed_alpha_ = spec.q.alpha;
+    c.outcome = {spec.outcomes[0], spec.outcomes[1], spec.outcomes[2]};
+    if (spec.controller) {
+      const ControllerParams& p = *spec.controller;
+      c.kind = detail::kFrustration;
+      // keep and gain exactly as soc::Frustration computes them: f = 0, A_o = 1 gives
+      // 0 + gain * 1 = gain; f = 1, A_o = 0 gives keep * 1 + 0 = keep.
+      Frustration integrator(p.frustration);
+      integrator.set_value(0.0);
+      c.gain = integrator.update(1.0);
+      integrator.set_value(1.0);
+      c.keep = integrator.update(0.0);
+      c.floor = p.temperature.floor;
+      c.scale = p.temperature.scale;
+      c.scale_learning = p.learning_rate.kind == LearningRateKind::kFrustration;
+      c.alpha0 = p.learning_rate.alpha;
+      c.k = p.learning_rate.k;
+      c.regimes = p.regimes;
+      initial_level_ = p.frustration.initial;
+    } else if (spec.temperature.kind == TemperatureKind::kAnnealed) {
+      c.kind = detail::kAnnealed;
+      c.floor = spec.temperature.floor;
+      c.decay = spec.temperature.decay;
+      initial_level_ = spec.temperature.tau0;
+    } else if (spec.temperature.kind == TemperatureKind::kConstant) {
+      c.value = spec.temperature.value;
+    } else {
+      // A frustration temperature without a controller: QSoftmaxAgent then uses f = 0 for good,
+      // a constant min(max(floor, scale * 0), DBL_MAX).
+      const double sf = spec.temperature.scale * 0.0;
+      const double t = spec.temperature.floor < sf ? sf : spec.temperature.floor;
+      c.value = std::min(t, std::numeric_limits<double>::max());
+    }
+  }
+
   // Lane l takes the next run of the queue, or goes idle (and keeps stepping its old state,
   // which nothing reads: its run is written, and no run comes after the queue's last).
   void take(std::size_t l) {
@@ -557,29 +573,40 @@ class SoftmaxBatch {
     streams_.key[l] = keys_[r];
     streams_.position[l] = 0;
     streams_.spare[l] = 0;
-    std::fill_n(q_.begin() + static_cast<std::ptrdiff_t>(l * row_stride_), row_stride_,
-                spec_.q.initial);
+    std::fill_n(q_.begin() + static_cast<std::ptrdiff_t>(l * row_stride_), row_stride_, q_initial_);
     epoch_[l] = 0;
     start_epoch(l, 0);
     regime_[l] = has_previous_[l] = above_f_[l] = above_h_[l] = in_elation_[l] = 0;
     previous_[l] = 0.0;
-    if (c_.kind == 2) {
-      level_[l] = spec_.controller->frustration.initial;
-      alpha_[l] = c_.scale_learning ? learning_rate(level_[l]) : spec_.q.alpha;
-    } else {
-      level_[l] = spec_.temperature.tau0;
-      alpha_[l] = spec_.q.alpha;
+    level_[l] = initial_level_;
+    const bool scaled = c_.kind == detail::kFrustration && c_.scale_learning;
+    alpha_[l] = scaled ? learning_rate(level_[l]) : fixed_alpha_;
+    if (c_.kind == detail::kVdbe) {
+      const auto states = static_cast<std::size_t>(maze_.states());
+      std::fill_n(epsilon_.begin() + static_cast<std::ptrdiff_t>(l * states), states, epsilon0_);
     }
+    b_[l] = log_beta0_;
+    perturbation_[l] = r_mid_[l] = r_long_[l] = 0.0;
+    held_[l] = due_[l] = 0;
+    // soc::MetaAgent draws its first perturbation at its first action, before any other draw.
+    if (c_.kind == detail::kMeta && c_.perturb) perturb(l);
     const auto epochs = static_cast<std::size_t>(maze_.epochs());
     MazeRun& o = out_[r];
     o.steps.assign(epochs, 0);
-    if (c_.kind == 2) {
+    if (c_.kind == detail::kFrustration) {
       o.frustration_mean.assign(epochs, 0.0);
       o.regime.assign(epochs, Regime::kControl);
     } else {
       o.frustration_mean.clear();
       o.regime.clear();
     }
+  }
+
+  // A new perturbation s = noise * N(0, 1) for lane l, held for `hold` steps.
+  void perturb(std::size_t l) {
+    perturbation_[l] = noise_ * normal_draw(streams_, l);
+    held_[l] = 0;
+    due_[l] = 0;
   }
 
   void start_epoch(std::size_t l, int e) {
@@ -596,17 +623,18 @@ class SoftmaxBatch {
     const auto steps = static_cast<int>(steps_[l]);
     MazeRun& o = out_[run_[l]];
     o.steps[ei] = done_[l] == 2 ? steps : maze_.cap() + 1;
-    if (c_.kind == 2) {
+    if (c_.kind == detail::kFrustration) {
       o.frustration_mean[ei] = f_sum_[l] / steps;
       std::size_t most = 0;  // the first regime with the most steps, as std::max_element
       for (std::size_t k = 1; k < 4; ++k) most = counts_[k][l] > counts_[most][l] ? k : most;
       o.regime[ei] = static_cast<Regime>(most);
     }
     if (e + 1 == maze_.epochs()) {
-      take(l);
+      take(l);  // a new run draws its first perturbation there
     } else {
       epoch_[l] = e + 1;
       start_epoch(l, e + 1);
+      if (due_[l] != 0) perturb(l);  // the step that ended the epoch also ended the hold
     }
   }
 
@@ -617,224 +645,26 @@ class SoftmaxBatch {
   }
 
   const MazeTables& maze_;
-  const QSoftmaxSpec& spec_;
   std::span<const std::uint64_t> keys_;
   std::span<MazeRun> out_;
   std::size_t lanes_;
   std::size_t row_stride_;
+  double q_initial_;
+  double initial_level_ = 0.0;  // f (frustration) or T (annealed) at the start of a run
+  double fixed_alpha_ = 1.0;    // alpha, unless the frustration agent scales it
+  double epsilon0_ = 1.0;       // VDBE
+  double noise_ = 0.0, log_beta0_ = 0.0;  // meta
   detail::SoftmaxConstants c_;
   detail::SoftmaxLanes s_;
-  std::vector<double> q_, level_, alpha_, f_sum_, previous_;
+  std::vector<double> q_, level_, alpha_, f_sum_, previous_, epsilon_, b_, perturbation_, r_mid_, r_long_;
   std::vector<std::int64_t> base_, row_, tab_, steps_, done_, regime_, has_previous_, above_f_,
-      above_h_, in_elation_;
+      above_h_, in_elation_, held_, due_;
   std::array<std::vector<std::int64_t>, 4> counts_;
   std::vector<std::size_t> run_;
   std::vector<int> epoch_;
   PhiloxBatch streams_;
   std::size_t next_ = 0;
   std::size_t active_ = 0;
-};
-
-// Epsilon-greedy (soc::EpsilonGreedyAgent): all scalar, draws from the lane's stream as it needs.
-class EpsilonGreedyKernel {
- public:
-  EpsilonGreedyKernel(MazeLanes& lanes, const EpsilonGreedySpec& spec)
-      : lanes_(lanes), spec_(spec) {}
-  double q_initial() const noexcept { return spec_.q.initial; }
-  void start(std::size_t) noexcept {}
-  void prepare(std::size_t) noexcept {}
-  void draw() noexcept {}
-  int choose(std::size_t l) noexcept {
-    PhiloxBatch& streams = lanes_.streams;
-    if (next_uniform(streams, l) < spec_.epsilon) {
-      return static_cast<int>(next_below(streams, l, kMazeActions));
-    }
-    // soc::greedy_action: the highest value, ties broken uniformly with one draw.
-    const double* q = row(l, lanes_.pos[l]);
-    double best = q[0];
-    int ties = 1;
-    for (int i = 1; i < kMazeActions; ++i) {
-      if (q[i] > best) {
-        best = q[i];
-        ties = 1;
-      } else if (q[i] == best) {
-        ++ties;
-      }
-    }
-    int pick =
-        ties == 1 ? 0 : static_cast<int>(next_below(streams, l, static_cast<std::uint32_t>(ties)));
-    for (int i = 0; i < kMazeActions; ++i) {
-      if (q[i] == best && pick-- == 0) return i;
-    }
-    return 0;
-  }
-  void learn(std::size_t l, int s, int a, MazeTables::Move move, double reward,
-             bool terminal) noexcept {
-    const double target = terminal ? reward : reward + spec_.q.gamma * row_max(row(l, move.next));
-    double& q = row(l, s)[a];
-    q += spec_.q.alpha * (target - q);
-  }
-  void end_epoch(std::size_t, std::size_t, int, int) noexcept {}
-
- private:
-  double* row(std::size_t l, int s) noexcept {
-    return lanes_.q.data() + l * lanes_.row_stride + static_cast<std::size_t>(s) * kMazeActions;
-  }
-  MazeLanes& lanes_;
-  const EpsilonGreedySpec& spec_;
-};
-
-// The softmax draw of the engine's definition (maze_engine.hpp), one lane, scalar: the same
-// operations as the vector step, for the lane kernels below.
-inline int softmax_draw(const double* q, double tau, PhiloxBatch& streams, std::size_t l) noexcept {
-  const double inv = 1.0 / tau;
-  const double m = row_max(q);
-  std::array<double, kMazeActions> w{};
-  for (std::size_t i = 0; i < kMazeActions; ++i) {
-    const double x = (q[i] - m) * inv;
-    w[i] = q[i] == m ? 1.0 : x < kNegligibleExponent ? 0.0 : exp_scalar(x);
-  }
-  const double total = ((w[0] + w[1]) + w[2]) + w[3];
-  const double u = next_uniform(streams, l) * total;
-  double cum = w[0];
-  int a = cum <= u ? 1 : 0;
-  cum = cum + w[1];
-  a += cum <= u ? 1 : 0;
-  cum = cum + w[2];
-  a += cum <= u ? 1 : 0;
-  while (a > 0 && w[static_cast<std::size_t>(a)] == 0.0) --a;
-  return a;
-}
-
-// soc::greedy_action on the lane's stream: the highest value, ties broken with one below(ties).
-inline int greedy_draw(const double* q, PhiloxBatch& streams, std::size_t l) noexcept {
-  double best = q[0];
-  int ties = 1;
-  for (int i = 1; i < kMazeActions; ++i) {
-    if (q[i] > best) {
-      best = q[i];
-      ties = 1;
-    } else if (q[i] == best) {
-      ++ties;
-    }
-  }
-  int pick = ties == 1 ? 0 : static_cast<int>(next_below(streams, l, static_cast<std::uint32_t>(ties)));
-  for (int i = 0; i < kMazeActions; ++i) {
-    if (q[i] == best && pick-- == 0) return i;
-  }
-  return 0;
-}
-
-// A standard normal deviate from the lane's stream: Marsaglia's polar method (two uniforms per
-// try, 1.27 tries on average, the second deviate of the pair discarded), with the engine's own
-// logarithm. soc::Rng::normal's Box-Muller needs a cosine, which would be one more function of
-// the engine's own.
-inline double normal_draw(PhiloxBatch& streams, std::size_t l) noexcept {
-  while (true) {
-    const double u = 2.0 * next_uniform(streams, l) - 1.0;
-    const double v = 2.0 * next_uniform(streams, l) - 1.0;
-    const double r2 = u * u + v * v;
-    if (r2 < 1.0 && r2 > 0.0) return u * std::sqrt(-2.0 * log_scalar(r2) / r2);
-  }
-}
-
-// The one-step Q backup of soc::QTable on a lane's table; returns the new Q(s, a).
-inline double q_backup(double* q_sa, const double* next_row, double alpha, double gamma, double reward,
-                       bool terminal) noexcept {
-  const double target = terminal ? reward : reward + gamma * row_max(next_row);
-  *q_sa += alpha * (target - *q_sa);
-  return *q_sa;
-}
-
-// VDBE-Softmax (soc::VdbeAgent), scalar per lane: epsilon(s) per lane and state.
-class VdbeKernel {
- public:
-  VdbeKernel(MazeLanes& lanes, const VdbeSpec& spec)
-      : lanes_(lanes), spec_(spec), states_(static_cast<std::size_t>(lanes.maze.states())),
-        epsilon_(lanes.lanes * states_, spec.epsilon0) {}
-  double q_initial() const noexcept { return spec_.q.initial; }
-  void start(std::size_t l) noexcept {
-    std::fill_n(epsilon_.begin() + static_cast<std::ptrdiff_t>(l * states_), states_, spec_.epsilon0);
-  }
-  void prepare(std::size_t) noexcept {}
-  void draw() noexcept {}
-  int choose(std::size_t l) noexcept {
-    const int s = lanes_.pos[l];
-    const double* q = row(l, s);
-    if (next_uniform(lanes_.streams, l) < epsilon_[l * states_ + static_cast<std::size_t>(s)]) {
-      return softmax_draw(q, spec_.tau, lanes_.streams, l);
-    }
-    return greedy_draw(q, lanes_.streams, l);
-  }
-  void learn(std::size_t l, int s, int a, MazeTables::Move move, double reward, bool terminal) noexcept {
-    double* q_sa = row(l, s) + a;
-    const double before = *q_sa;
-    const double after = q_backup(q_sa, row(l, move.next), spec_.q.alpha, spec_.q.gamma, reward, terminal);
-    const double x = exp_scalar(-std::fabs(after - before) / spec_.sigma);
-    const double f = (1.0 - x) / (1.0 + x);
-    constexpr double delta = 1.0 / kMazeActions;
-    double& eps = epsilon_[l * states_ + static_cast<std::size_t>(s)];
-    eps = delta * f + (1.0 - delta) * eps;
-  }
-  void end_epoch(std::size_t, std::size_t, int, int) noexcept {}
-
- private:
-  double* row(std::size_t l, int s) noexcept {
-    return lanes_.q.data() + l * lanes_.row_stride + static_cast<std::size_t>(s) * kMazeActions;
-  }
-  MazeLanes& lanes_;
-  const VdbeSpec& spec_;
-  std::size_t states_;
-  std::vector<double> epsilon_;
-};
-
-// Schweighofer & Doya's meta-learner (soc::MetaAgent), both variants, scalar per lane.
-class MetaKernel {
- public:
-  MetaKernel(MazeLanes& lanes, const MetaSpec& spec)
-      : lanes_(lanes), spec_(spec), log_beta0_(log_scalar(spec.beta0)), log_min_(log_scalar(spec.beta_min)),
-        log_max_(log_scalar(spec.beta_max)), state_(lanes.lanes) {}
-  double q_initial() const noexcept { return spec_.q.initial; }
-  void start(std::size_t l) noexcept { state_[l] = {.b = log_beta0_}; }
-  void prepare(std::size_t) noexcept {}
-  void draw() noexcept {}
-  int choose(std::size_t l) noexcept {
-    Lane& x = state_[l];
-    if (spec_.perturb && x.draw) {
-      x.s = spec_.noise * normal_draw(lanes_.streams, l);
-      x.held = 0;
-      x.draw = false;
-    }
-    const double raw = spec_.perturb ? exp_scalar(x.b + x.s) : spec_.beta_scale * exp_scalar(x.r_mid - x.r_long);
-    const double beta = std::clamp(raw, spec_.beta_min, spec_.beta_max);
-    return softmax_draw(row(l, lanes_.pos[l]), 1.0 / beta, lanes_.streams, l);
-  }
-  void learn(std::size_t l, int s, int a, MazeTables::Move move, double reward, bool terminal) noexcept {
-    q_backup(row(l, s) + a, row(l, move.next), spec_.q.alpha, spec_.q.gamma, reward, terminal);
-    Lane& x = state_[l];
-    x.r_mid += (reward - x.r_mid) / spec_.tau_mid;
-    x.r_long += (reward - x.r_long) / spec_.tau_long;
-    if (spec_.perturb) {
-      x.b += spec_.mu * (x.r_mid - x.r_long) * x.s;
-      x.b = std::clamp(x.b, log_min_, log_max_);
-      if (++x.held >= spec_.hold) x.draw = true;
-    }
-  }
-  void end_epoch(std::size_t, std::size_t, int, int) noexcept {}
-
- private:
-  struct Lane {
-    double r_mid = 0.0, r_long = 0.0, b = 0.0, s = 0.0;
-    int held = 0;
-    bool draw = true;
-  };
-  double* row(std::size_t l, int s) noexcept {
-    return lanes_.q.data() + l * lanes_.row_stride + static_cast<std::size_t>(s) * kMazeActions;
-  }
-  MazeLanes& lanes_;
-  const MetaSpec& spec_;
-  double log_beta0_, log_min_, log_max_;
-  std::vector<Lane> state_;
 };
 
 }  // namespace
@@ -849,26 +679,12 @@ void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
   if (keys.empty()) return;
   // Fewer lanes than runs would only step idle lanes; a run's result does not depend on it.
   const std::size_t lanes = std::min(width, keys.size());
-  if (const auto* q = std::get_if<QSoftmaxSpec>(&agent)) {
-    { const QSoftmaxAgent check(*q, maze.states(), kMazeActions); }  // the spec's validation
-    SoftmaxBatch(maze, lanes, keys, out, *q).run();
-  } else if (const auto* g = std::get_if<EpsilonGreedySpec>(&agent)) {
-    { const EpsilonGreedyAgent check(*g, maze.states(), kMazeActions); }
-    MazeLanes core(maze, lanes, keys, out, false);
-    EpsilonGreedyKernel k(core, *g);
-    run_batch(core, k);
-  } else if (const auto* v = std::get_if<VdbeSpec>(&agent)) {
-    { const VdbeAgent check(*v, maze.states(), kMazeActions); }
-    MazeLanes core(maze, lanes, keys, out, false);
-    VdbeKernel k(core, *v);
-    run_batch(core, k);
-  } else {
-    const auto& meta = std::get<MetaSpec>(agent);
-    { const MetaAgent check(meta, maze.states(), kMazeActions); }
-    MazeLanes core(maze, lanes, keys, out, false);
-    MetaKernel k(core, meta);
-    run_batch(core, k);
+  // Each spec's validation, as its agent's constructor does it.
+  {
+    const AgentSpec spec = std::visit([](const auto& a) { return AgentSpec{a}; }, agent);
+    const std::unique_ptr<Agent> check = make_agent(spec, maze.states(), kMazeActions);
   }
+  LaneBatch(maze, lanes, keys, out, agent).run();
 }
 
 std::vector<MazeRun> run_maze_engine(const MazeTables& maze, const MazeAgent& agent,

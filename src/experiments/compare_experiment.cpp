@@ -211,38 +211,69 @@ Interval ci_of(const std::vector<double>& xs, const RunSettings& run, const std:
   return bootstrap_mean_ci(xs, run.bootstrap, run.confidence, rng);
 }
 
-void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Grid& g) {
-  CsvWriter curves(dir / "curves.csv", {"maze", "agent", "epoch", "mean", "ci_low", "ci_high", "median"});
-  CsvWriter metrics(dir / "metrics.csv", {"maze", "agent", "metric", "mean", "ci_low", "ci_high", "runs", "never"});
-  CsvWriter ranking(dir / "ranking.csv", {"maze", "agent", "auc_mean", "rank"});
-  std::vector<double> mean_rank(c.agents.size(), 0.0);
+void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Grid& g, int threads) {
+  // Every interval has its own bootstrap stream, keyed by what it is of; they are computed on
+  // the thread pool first, then the rows are written in order.
+  BootstrapIntervals intervals;
+  auto add = [&](std::vector<double> xs, const std::string& key) {
+    return intervals.add(std::move(xs), make_stream(c.run.seed, "compare/bootstrap", key, 0));
+  };
+  struct CurveRow {
+    std::size_t maze, agent;
+    int epoch;
+    double mean, median;
+    std::size_t ci;
+  };
+  struct MetricRow {
+    std::size_t maze, agent;
+    const char* metric;
+    double mean;
+    std::size_t runs, never, ci;
+  };
+  std::vector<CurveRow> curve_rows;
+  std::vector<MetricRow> metric_rows;
+  std::vector<std::vector<std::pair<double, std::size_t>>> order(c.mazes.size());  // per maze: (auc mean, agent)
   for (std::size_t m = 0; m < c.mazes.size(); ++m) {
     const CompareMaze& maze = c.mazes[m];
-    std::vector<std::pair<double, std::size_t>> order;
     for (std::size_t a = 0; a < c.agents.size(); ++a) {
       const std::string& an = c.agents[a].name;
       for (int e = 0; e < maze.epochs; ++e) {
         std::vector<double> xs;
         for (const MazeRun& r : g[m][a]) xs.push_back(r.steps[static_cast<std::size_t>(e)]);
-        const Interval ci = ci_of(xs, c.run, fmt::format("{}/{}/curve/{}", maze.name, an, e));
-        curves.row(maze.name, an, e + 1, mean(xs), ci.low, ci.high, median(xs));
+        const double mn = mean(xs), md = median(xs);
+        curve_rows.push_back({m, a, e + 1, mn, md, add(std::move(xs), fmt::format("{}/{}/curve/{}", maze.name, an, e))});
       }
       const MetricSet ms = metrics_of(maze, g[m][a]);
       auto row = [&](const char* metric, const std::vector<double>& xs, std::size_t never) {
-        const Interval ci = ci_of(xs, c.run, fmt::format("{}/{}/{}", maze.name, an, metric));
-        metrics.row(maze.name, an, metric, xs.empty() ? std::nan("") : mean(xs), ci.low, ci.high, xs.size(), never);
+        metric_rows.push_back({m, a, metric, xs.empty() ? std::nan("") : mean(xs), xs.size(), never,
+                               add(xs, fmt::format("{}/{}/{}", maze.name, an, metric))});
       };
       row("pre_mean_steps", ms.pre, 0);
       row("recovery_epochs", ms.recovered, ms.never);
       row("recovery_epochs_censored", ms.recovery_censored, ms.never);
       row("capped_fraction_after", ms.capped, 0);
       row("auc_after", ms.auc, 0);
-      order.emplace_back(mean(ms.auc), a);
+      order[m].emplace_back(mean(ms.auc), a);
     }
-    std::sort(order.begin(), order.end());
-    for (std::size_t rank = 0; rank < order.size(); ++rank) {
-      ranking.row(maze.name, c.agents[order[rank].second].name, order[rank].first, rank + 1);
-      mean_rank[order[rank].second] += static_cast<double>(rank + 1) / static_cast<double>(c.mazes.size());
+  }
+  const std::vector<Interval> ci = intervals.compute(c.run.bootstrap, c.run.confidence, threads);
+
+  CsvWriter curves(dir / "curves.csv", {"maze", "agent", "epoch", "mean", "ci_low", "ci_high", "median"});
+  for (const CurveRow& w : curve_rows) {
+    curves.row(c.mazes[w.maze].name, c.agents[w.agent].name, w.epoch, w.mean, ci[w.ci].low, ci[w.ci].high, w.median);
+  }
+  CsvWriter metrics(dir / "metrics.csv", {"maze", "agent", "metric", "mean", "ci_low", "ci_high", "runs", "never"});
+  for (const MetricRow& w : metric_rows) {
+    metrics.row(c.mazes[w.maze].name, c.agents[w.agent].name, w.metric, w.mean, ci[w.ci].low, ci[w.ci].high, w.runs,
+                w.never);
+  }
+  CsvWriter ranking(dir / "ranking.csv", {"maze", "agent", "auc_mean", "rank"});
+  std::vector<double> mean_rank(c.agents.size(), 0.0);
+  for (std::size_t m = 0; m < c.mazes.size(); ++m) {
+    std::sort(order[m].begin(), order[m].end());
+    for (std::size_t rank = 0; rank < order[m].size(); ++rank) {
+      ranking.row(c.mazes[m].name, c.agents[order[m][rank].second].name, order[m][rank].first, rank + 1);
+      mean_rank[order[m][rank].second] += static_cast<double>(rank + 1) / static_cast<double>(c.mazes.size());
     }
   }
   for (std::size_t a = 0; a < c.agents.size(); ++a) ranking.row("all (mean rank)", c.agents[a].name, "", mean_rank[a]);
@@ -397,7 +428,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
                       !options.quiet);
     const Grid g = run_grid(c, c.agents, all, c.run.runs, threads, &progress, "compare/");
     progress.finish();
-    write_compare_tables(out.staging(), c, g);
+    write_compare_tables(out.staging(), c, g, threads);
     c.run.engine = engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
     std::vector<std::string> figures;
     for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");

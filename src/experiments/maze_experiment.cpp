@@ -226,7 +226,7 @@ std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults&
   return claims;
 }
 
-void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const MazeResults& r) {
+void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const MazeResults& r, int threads) {
   // The schedule as the figure draws it: each layout's epochs and shortest path.
   CsvWriter layouts(dir / "layouts.csv", {"layout", "first_epoch", "last_epoch", "shortest_path", "rows", "cols"});
   for (std::size_t l = 0, first = 1; l < c.schedule.layouts.size(); ++l) {
@@ -254,22 +254,32 @@ void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const
   steps.close();
 
   // Summary statistics per agent and epoch; every (agent, epoch) has its own bootstrap stream.
-  CsvWriter summary(dir / "summary.csv", {"agent", "epoch", "mean", "ci_low", "ci_high", "median", "capped_fraction"});
-  std::vector<double> xs;
+  struct Row {
+    std::size_t agent;
+    int epoch;
+    double mean, median, capped;
+  };
+  std::vector<Row> rows;
+  BootstrapIntervals intervals;
   for (std::size_t a = 0; a < c.agents.size(); ++a) {
     for (int e = 1; e <= c.epochs; ++e) {
-      xs.clear();
+      std::vector<double> xs;
+      xs.reserve(r.runs[a].size());
       std::size_t capped = 0;
       for (const MazeRun& m : r.runs[a]) {
         const int s = m.steps[static_cast<std::size_t>(e - 1)];
         xs.push_back(s);
         capped += s > c.cap ? 1 : 0;
       }
-      Rng rng = make_stream(c.run.seed, "maze/bootstrap", c.agents[a].name, static_cast<std::uint64_t>(e));
-      const Interval ci = bootstrap_mean_ci(xs, c.run.bootstrap, c.run.confidence, rng);
-      summary.row(c.agents[a].name, e, mean(xs), ci.low, ci.high, median(xs),
-                  static_cast<double>(capped) / static_cast<double>(xs.size()));
+      rows.push_back({a, e, mean(xs), median(xs), static_cast<double>(capped) / static_cast<double>(xs.size())});
+      intervals.add(std::move(xs), make_stream(c.run.seed, "maze/bootstrap", c.agents[a].name, static_cast<std::uint64_t>(e)));
     }
+  }
+  const std::vector<Interval> ci = intervals.compute(c.run.bootstrap, c.run.confidence, threads);
+  CsvWriter summary(dir / "summary.csv", {"agent", "epoch", "mean", "ci_low", "ci_high", "median", "capped_fraction"});
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& w = rows[i];
+    summary.row(c.agents[w.agent].name, w.epoch, w.mean, ci[i].low, ci[i].high, w.median, w.capped);
   }
   summary.close();
 }
@@ -376,7 +386,7 @@ ExperimentResult maze_experiment(const RunOptions& options) {
   const MazeResults results = run_maze(c, threads, &progress);
   progress.finish();
 
-  write_maze_tables(out.staging(), c, results);
+  write_maze_tables(out.staging(), c, results, threads);
   c.run.engine = engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, maze_claims(c, results),
                            options, plot_maze, {"fig5.svg"});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -53,6 +54,25 @@ void parallel_for(std::size_t tasks, int threads, const std::function<void(std::
   if (!failed) worker();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+}
+
+std::size_t BootstrapIntervals::add(std::vector<double> sample, Rng rng) {
+  samples_.push_back(std::move(sample));
+  streams_.push_back(rng);
+  return samples_.size() - 1;
+}
+
+std::vector<Interval> BootstrapIntervals::compute(int resamples, double level, int threads) const {
+  std::vector<Interval> out(samples_.size());
+  parallel_for(samples_.size(), threads, [&](std::size_t i) {
+    if (samples_[i].empty()) {
+      out[i] = {std::nan(""), std::nan("")};
+      return;
+    }
+    Rng rng = streams_[i];
+    out[i] = bootstrap_mean_ci(samples_[i], resamples, level, rng);
+  });
+  return out;
 }
 
 }  // namespace soc

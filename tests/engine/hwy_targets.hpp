@@ -2,7 +2,7 @@
 // One gtest parameter per Highway target: every target compiled into the test executable
 // (HWY_TARGETS of the including file) that this CPU supports, HWY_SCALAR included. The fixture
 // restricts dynamic dispatch to the parameter's target for the duration of the test, so
-// HWY_DYNAMIC_DISPATCH, in the test and in soc_engine alike, runs that target's code.
+// HWY_DYNAMIC_DISPATCH, in the test and in soc_core alike, runs that target's code.
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -413,9 +413,9 @@ TEST(MazeEngine, RejectsWhatItCannotRun) {
   EXPECT_TRUE(run_maze_engine(fx.maze, frustration, {}, {}).empty());
 }
 
-// "dispatched" records the target soc_engine's dispatch actually picked: a parameter that
-// soc_engine does not compile (AVX3_DL, which only this test executable asks for) runs the
-// best target soc_engine has within the mock, HWY_SCALAR.
+// "dispatched" records the target soc_core's dispatch actually picked: a parameter that
+// soc_core does not compile (AVX3_DL, which only this test executable asks for) runs the
+// best target soc_core has within the mock, HWY_SCALAR.
 class MazeEngineTargets : public TargetTest {};
 
 TEST_P(MazeEngineTargets, EveryTargetGivesTheSameBytes) {

@@ -1,5 +1,5 @@
 #pragma once
-// The lane state of the vectorised Q-softmax step (maze_engine.cpp), shared between the part of
+// The lane state of the vector step (maze_engine.cpp), shared between the part of
 // maze_engine.cpp compiled once and the part compiled per Highway target (which re-includes the
 // file, so these types cannot be defined there). Internal to the engine.
 //
@@ -14,10 +14,13 @@
 
 namespace soc::engine::detail {
 
+/// The agents of the vector step.
+enum Kind : int { kConstant = 0, kAnnealed = 1, kFrustration = 2, kVdbe = 3, kMeta = 4, kEpsilonGreedy = 5 };
+
 /// What every lane of a batch shares: the agent's constants and the maze's.
 struct SoftmaxConstants {
-  int kind = 0;                   // 0 constant, 1 annealed, 2 frustration (a controller)
-  double value = 1.0;             // constant: tau
+  int kind = kConstant;
+  double value = 1.0;             // constant and VDBE: tau
   double floor = 0.0;             // annealed, frustration
   double decay = 1.0;             // annealed
   double scale = 1.0;             // frustration: tau = min(max(floor, scale * f), DBL_MAX)
@@ -29,6 +32,13 @@ struct SoftmaxConstants {
   std::array<double, 3> outcome{};  // A_o by soc::MazeEvent
   std::int64_t cap = 1;
   RegimeParams regimes{};
+  double epsilon = 0.1;  // epsilon-greedy
+  double sigma = 1.0;    // VDBE
+  // The meta-learners (soc::MetaSpec): beta = clamp(exp(b + s)) or clamp(beta_scale exp(r_mid - r_long)).
+  bool perturb = true;
+  double tau_mid = 100.0, tau_long = 1000.0, mu = 0.1, beta_scale = 1.0;
+  double beta_min = 1e-3, beta_max = 1e3, log_min = 0.0, log_max = 0.0;  // log_* = log_scalar(beta_*)
+  std::int64_t hold = 100;
 };
 
 /// Every lane's state (pointers into arrays of `lanes` entries owned by the batch).
@@ -52,6 +62,15 @@ struct SoftmaxLanes {
   std::int64_t* above_helpless = nullptr;
   std::int64_t* in_elation = nullptr;
   std::array<std::int64_t*, 4> in_regime{};  // steps of the epoch spent in each regime
+  double* epsilon = nullptr;  // VDBE: epsilon(s), lane after lane; lane l's state s at row / 4
+  // The meta-learners: b, the perturbation s, the running averages, steps s has been held, and
+  // whether a new s is due (drawn by the scalar part, from the lane's stream, before the step).
+  double* b = nullptr;
+  double* perturbation = nullptr;
+  double* r_mid = nullptr;
+  double* r_long = nullptr;
+  std::int64_t* held = nullptr;
+  std::int64_t* due = nullptr;
   PhiloxBatch* streams = nullptr;
 };
 

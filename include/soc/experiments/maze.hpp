@@ -71,9 +71,10 @@ double capped_fraction(const MazeResults& r, std::size_t agent, int first, int l
 
 std::vector<Claim> maze_claims(const MazeExperimentConfig& config, const MazeResults& results);
 
-/// Writes steps.csv and summary.csv into `dir`.
+/// Writes layouts.csv, steps.csv and summary.csv into `dir` (the bootstrap intervals on
+/// `threads` threads; the bytes do not depend on it).
 void write_maze_tables(const std::filesystem::path& dir, const MazeExperimentConfig& config,
-                       const MazeResults& results);
+                       const MazeResults& results, int threads = 1);
 
 /// Draws fig5.svg and fig5.png from dir/summary.csv and dir/manifest.json (or
 /// from `config` when given). Returns false when gnuplot is missing.

@@ -5,6 +5,10 @@
 // The first exception a task throws stops the hand-out and is rethrown.
 #include <cstddef>
 #include <functional>
+#include <vector>
+
+#include "soc/core/random.hpp"
+#include "soc/core/stats.hpp"
 
 namespace soc {
 
@@ -15,5 +19,20 @@ int resolve_threads(int requested);
 
 void parallel_for(std::size_t tasks, int threads, const std::function<void(std::size_t)>& task,
                   Progress* progress = nullptr);
+
+/// Bootstrap intervals of the mean (soc::bootstrap_mean_ci) for many samples, computed on the
+/// thread pool: add() each sample with its own stream, then compute(). Interval i is what
+/// bootstrap_mean_ci(sample i, resamples, level, its stream) returns, whatever the thread count;
+/// an empty sample gives {NaN, NaN}.
+class BootstrapIntervals {
+ public:
+  /// Returns the sample's index.
+  std::size_t add(std::vector<double> sample, Rng rng);
+  std::vector<Interval> compute(int resamples, double level, int threads) const;
+
+ private:
+  std::vector<std::vector<double>> samples_;
+  std::vector<Rng> streams_;
+};
 
 }  // namespace soc
