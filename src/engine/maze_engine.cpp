@@ -49,10 +49,13 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
 
   // The Q row of each lane's state, and the temperature.
   const VI row = hn::LoadU(di, s.row + i);
-  const V q0 = hn::GatherIndex(d, s.q, row);
-  const V q1 = hn::GatherIndex(d, s.q, hn::Add(row, ione));
-  const V q2 = hn::GatherIndex(d, s.q, hn::Add(row, hn::Set(di, 2)));
-  const V q3 = hn::GatherIndex(d, s.q, hn::Add(row, hn::Set(di, 3)));
+  // The row is the one the last step gathered as its next state's (kept in s.current, with the
+  // backup's new value where the move stayed in the same state), or the scalar part's at the
+  // start of an epoch: four loads instead of four gathers.
+  const V q0 = hn::LoadU(d, s.current[0] + i);
+  const V q1 = hn::LoadU(d, s.current[1] + i);
+  const V q2 = hn::LoadU(d, s.current[2] + i);
+  const V q3 = hn::LoadU(d, s.current[3] + i);
   V level = hn::LoadU(d, s.level + i);
   const V floor = hn::Set(d, c.floor);
   const hn::RebindToUnsigned<D> du;
@@ -286,6 +289,16 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   const VI steps = hn::Add(hn::LoadU(di, s.steps + i), ione);
   hn::StoreU(steps, di, s.steps + i);
   hn::StoreU(next_row, di, s.row + i);
+  // The next state's row for the next step: Q(s', .) as gathered, which the scatter above changed
+  // only where s' = s (a bump), at the action taken.
+  {
+    const auto same = hn::Eq(next_row, row);
+    const V nk[4] = {n0, n1, n2, n3};
+    for (std::int64_t k = 0; k < 4; ++k) {
+      const auto changed = mask_d(hn::And(same, hn::Eq(a, hn::Set(di, k))));
+      hn::StoreU(hn::IfThenElse(changed, updated, nk[k]), d, s.current[static_cast<std::size_t>(k)] + i);
+    }
+  }
   const VI done = hn::IfThenElse(goal, hn::Set(di, 2),
                                  hn::IfThenElseZero(ge_i(steps, hn::Set(di, c.cap)), ione));
   hn::StoreU(done, di, s.done + i);
@@ -466,7 +479,8 @@ class LaneBatch {
                     &in_elation_, &counts_[0], &counts_[1], &counts_[2], &counts_[3], &held_, &due_}) {
       v->assign(lanes, 0);
     }
-    for (auto* v : {&level_, &alpha_, &f_sum_, &previous_, &b_, &perturbation_, &r_mid_, &r_long_}) {
+    for (auto* v : {&level_, &alpha_, &f_sum_, &previous_, &b_, &perturbation_, &r_mid_, &r_long_, &current_[0],
+                    &current_[1], &current_[2], &current_[3]}) {
       v->assign(lanes, 0.0);
     }
     if (c.kind == detail::kVdbe) epsilon_.assign(lanes * static_cast<std::size_t>(maze.states()), 0.0);
@@ -493,6 +507,7 @@ class LaneBatch {
           .above_helpless = above_h_.data(),
           .in_elation = in_elation_.data(),
           .in_regime = {counts_[0].data(), counts_[1].data(), counts_[2].data(), counts_[3].data()},
+          .current = {current_[0].data(), current_[1].data(), current_[2].data(), current_[3].data()},
           .epsilon = epsilon_.data(),
           .b = b_.data(),
           .perturbation = perturbation_.data(),
@@ -612,6 +627,7 @@ class LaneBatch {
   void start_epoch(std::size_t l, int e) {
     steps_[l] = 0;
     row_[l] = base_[l] + std::int64_t{maze_.start(e)} * kMazeActions;
+    for (std::size_t k = 0; k < kMazeActions; ++k) current_[k][l] = q_[static_cast<std::size_t>(row_[l]) + k];
     tab_[l] = maze_.code_offset(e);
     f_sum_[l] = 0.0;
     for (auto& c : counts_) c[l] = 0;
@@ -660,6 +676,7 @@ class LaneBatch {
   std::vector<std::int64_t> base_, row_, tab_, steps_, done_, regime_, has_previous_, above_f_,
       above_h_, in_elation_, held_, due_;
   std::array<std::vector<std::int64_t>, 4> counts_;
+  std::array<std::vector<double>, 4> current_;  // Q(s, .) of each lane's state s
   std::vector<std::size_t> run_;
   std::vector<int> epoch_;
   PhiloxBatch streams_;

@@ -267,6 +267,21 @@ void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Gri
     metrics.row(c.mazes[w.maze].name, c.agents[w.agent].name, w.metric, w.mean, ci[w.ci].low, ci[w.ci].high, w.runs,
                 w.never);
   }
+  // Per run: the metrics of metrics.csv before they are averaged (recovery empty: never).
+  CsvWriter runs(dir / "runs.csv", {"maze", "agent", "run", "pre_mean_steps", "post_mean_steps",
+                                    "capped_fraction_after", "recovery_epochs"});
+  for (std::size_t m = 0; m < c.mazes.size(); ++m) {
+    const CompareMaze& maze = c.mazes[m];
+    const double after = maze.epochs - maze.schedule.switch_after.front();
+    for (std::size_t a = 0; a < c.agents.size(); ++a) {
+      const MetricSet ms = metrics_of(maze, g[m][a]);
+      for (std::size_t r = 0; r < ms.pre.size(); ++r) {
+        const double rec = ms.recovery_censored[r] > after ? std::nan("") : ms.recovery_censored[r];
+        runs.row(maze.name, c.agents[a].name, r, ms.pre[r], ms.auc[r] / after, ms.capped[r], rec);
+      }
+    }
+  }
+  runs.close();
   CsvWriter ranking(dir / "ranking.csv", {"maze", "agent", "auc_mean", "rank"});
   std::vector<double> mean_rank(c.agents.size(), 0.0);
   for (std::size_t m = 0; m < c.mazes.size(); ++m) {

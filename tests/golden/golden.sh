@@ -3,6 +3,10 @@
 # tests/golden/SHA256SUMS, so that a change that alters any result shows up even when every
 # claim still passes. After an intended change of the model, regenerate the file and say why
 # in the commit:   SOC_BIN=build/soc tests/golden/golden.sh --update
+#
+# maze-reference and compare-reference are the same runs stepped by the reference engine
+# ([run] engine = "reference": soc::MazeEnv and the agents, PCG64, glibc's exp), whose hashes
+# are those of the builds before the lockstep engine: it is that engine, bit for bit.
 set -euo pipefail
 soc=$(realpath "${SOC_BIN:?SOC_BIN must name the soc executable}")
 here=$(cd "$(dirname "$0")" && pwd)
@@ -15,8 +19,12 @@ run reaching --runs 3 --out reaching
 run infants --runs 3 --out infants
 run helplessness --runs 3 --out helplessness
 run compare --runs 2 --out compare
+run maze --runs 3 --out maze-reference --set 'run.engine="reference"'
+run compare --runs 2 --out compare-reference --set 'run.engine="reference"'
 files=(maze/steps.csv maze/claims.csv reaching/trials.csv reaching/claims.csv infants/trials.csv
-       infants/claims.csv helplessness/epochs.csv helplessness/claims.csv compare/curves.csv compare/metrics.csv)
+       infants/claims.csv helplessness/epochs.csv helplessness/claims.csv compare/curves.csv compare/metrics.csv
+       compare/runs.csv maze-reference/steps.csv maze-reference/claims.csv compare-reference/curves.csv
+       compare-reference/metrics.csv)
 if [ "${1:-}" = --update ]; then
   sha256sum "${files[@]}" > "$here/SHA256SUMS"
   echo "golden: wrote $here/SHA256SUMS"

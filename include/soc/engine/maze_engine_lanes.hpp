@@ -62,6 +62,7 @@ struct SoftmaxLanes {
   std::int64_t* above_helpless = nullptr;
   std::int64_t* in_elation = nullptr;
   std::array<std::int64_t*, 4> in_regime{};  // steps of the epoch spent in each regime
+  std::array<double*, 4> current{};          // Q(s, a) of the lane's state s, a = 0..3
   double* epsilon = nullptr;  // VDBE: epsilon(s), lane after lane; lane l's state s at row / 4
   // The meta-learners: b, the perturbation s, the running averages, steps s has been held, and
   // whether a new s is due (drawn by the scalar part, from the lane's stream, before the step).
