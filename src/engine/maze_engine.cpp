@@ -33,7 +33,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 // scalar code computes). Rows of Q and moves are gathered per lane, the new Q(s, a) scattered;
 // lanes never share a table, so no two lanes of a scatter write one address. Returns whether
 // some lane ended its epoch (done != 0), which the scalar bookkeeping then handles.
-template <class D>
+template <int kPhase, class D>
 HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxLanes& s,
                         std::size_t i) {
   using V = hn::Vec<D>;
@@ -58,12 +58,28 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   const V q3 = hn::LoadU(d, s.current[3] + i);
   V level = hn::LoadU(d, s.level + i);
   const V floor = hn::Set(d, c.floor);
+  V b = zero, perturbation = zero, r_mid = zero, r_long = zero;  // the meta-learners
+  if (c.kind == detail::kMeta) {
+    b = hn::LoadU(d, s.b + i);
+    perturbation = hn::LoadU(d, s.perturbation + i);
+    r_mid = hn::LoadU(d, s.r_mid + i);
+    r_long = hn::LoadU(d, s.r_long + i);
+  }
+  auto pick = [&](VI at, V v0, V v1, V v2, V v3) {
+    return hn::IfThenElse(
+        mask_d(hn::Eq(at, ione)), v1,
+        hn::IfThenElse(mask_d(hn::Eq(at, hn::Set(di, 2))), v2,
+                       hn::IfThenElse(mask_d(hn::Eq(at, hn::Set(di, 3))), v3, v0)));
+  };
+  VI a = izero;      // the action
+  V epsilon = zero;  // VDBE: epsilon(s) of the lane's state
+  if constexpr (kPhase == 0) {
+  // Phase 0: the draws and the action (stored in s.action for phase 1).
   const hn::RebindToUnsigned<D> du;
   hn::Vec<decltype(du)> key, position, spare;
   load_streams(du, *s.streams, i, key, position, spare);
   const auto all = hn::FirstN(d, hn::Lanes(d));
   V tau = hn::Set(d, c.value);  // constant, VDBE
-  V b, perturbation, r_mid, r_long;
   if (c.kind == detail::kFrustration) {
     // min(max(floor, scale * f), DBL_MAX)
     const V sf = hn::Mul(hn::Set(d, c.scale), level);
@@ -74,10 +90,6 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
     tau = hn::IfThenElse(hn::Lt(floor, level), level, floor);  // max(floor, T)
   } else if (c.kind == detail::kMeta) {
     // tau = 1 / clamp(raw, beta_min, beta_max), raw = exp(b + s) or beta_scale exp(r_mid - r_long)
-    b = hn::LoadU(d, s.b + i);
-    perturbation = hn::LoadU(d, s.perturbation + i);
-    r_mid = hn::LoadU(d, s.r_mid + i);
-    r_long = hn::LoadU(d, s.r_long + i);
     const V raw = c.perturb ? exp_vector(d, hn::Add(b, perturbation))
                             : hn::Mul(hn::Set(d, c.beta_scale), exp_vector(d, hn::Sub(r_mid, r_long)));
     const V lo = hn::Set(d, c.beta_min), hi = hn::Set(d, c.beta_max);
@@ -90,17 +102,10 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   m = hn::IfThenElse(hn::Gt(q1, m), q1, m);
   m = hn::IfThenElse(hn::Gt(q2, m), q2, m);
   m = hn::IfThenElse(hn::Gt(q3, m), q3, m);
-  auto pick = [&](VI at, V v0, V v1, V v2, V v3) {
-    return hn::IfThenElse(
-        mask_d(hn::Eq(at, ione)), v1,
-        hn::IfThenElse(mask_d(hn::Eq(at, hn::Set(di, 2))), v2,
-                       hn::IfThenElse(mask_d(hn::Eq(at, hn::Set(di, 3))), v3, v0)));
-  };
 
   // VDBE and epsilon-greedy: a uniform against epsilon decides, per lane, whether it explores.
   const bool greedy_kind = c.kind == detail::kVdbe || c.kind == detail::kEpsilonGreedy;
   auto explore = hn::Lt(one, zero);  // no lane (Highway 1.0.3 has no MaskFalse)
-  V epsilon = zero;
   if (greedy_kind) {
     epsilon = c.kind == detail::kVdbe ? hn::GatherIndex(d, s.epsilon, hn::ShiftRight<2>(row))
                                       : hn::Set(d, c.epsilon);
@@ -108,7 +113,6 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   }
 
   // The softmax draw, for every lane of the softmax agents and the exploring lanes of VDBE.
-  VI a = izero;
   if (!greedy_kind || (c.kind == detail::kVdbe && !hn::AllFalse(d, explore))) {
     const V inv = hn::Div(one, tau);
     const V negligible = hn::Set(d, kNegligibleExponent);  // docs/model.md 2.1: e^-38
@@ -170,6 +174,13 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
     a = hn::IfThenElse(explore_i, eg ? drawn : a, greedy);
   }
   store_streams(du, *s.streams, i, position, spare);
+  hn::StoreU(a, di, s.action + i);
+  if (c.kind == detail::kVdbe) hn::StoreU(epsilon, d, s.epsilon_at + i);
+  return false;
+  } else {
+  // Phase 1: the move, the backup and every update.
+  a = hn::LoadU(di, s.action + i);
+  if (c.kind == detail::kVdbe) epsilon = hn::LoadU(d, s.epsilon_at + i);
 
   // The move: next * 4 + event from the lane's layout.
   const VI base = hn::LoadU(di, s.base + i);
@@ -303,23 +314,33 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
                                  hn::IfThenElseZero(ge_i(steps, hn::Set(di, c.cap)), ione));
   hn::StoreU(done, di, s.done + i);
   return attention || !hn::AllTrue(di, hn::Eq(done, izero));
+  }
 }
 
-bool softmax_step_target(const detail::SoftmaxConstants& c, detail::SoftmaxLanes& s) {
+// Phase 0 of every vector of lanes, then phase 1 of every vector: each phase's vectors are
+// independent, so their latency chains (the exponentials and the draw; the gathers of the move and
+// the next row) overlap in the core instead of one vector's whole step waiting on the last's.
+template <int kPhase>
+HWY_INLINE bool step_phase(const detail::SoftmaxConstants& c, detail::SoftmaxLanes& s) {
   const hn::ScalableTag<double> d;
   const std::size_t n = hn::Lanes(d);
   const std::size_t lanes = s.lanes;
   bool any = false;
   std::size_t i = 0;
-  for (; i + n <= lanes; i += n) any |= step_at(d, c, s, i);
+  for (; i + n <= lanes; i += n) any |= step_at<kPhase>(d, c, s, i);
   // The rest in vectors of at most 4, 2 and 1 lanes (a width of 4 on AVX-512 is one half
   // vector, not four single lanes).
   const hn::CappedTag<double, 4> d4;
   const hn::CappedTag<double, 2> d2;
-  for (; i + hn::Lanes(d4) <= lanes; i += hn::Lanes(d4)) any |= step_at(d4, c, s, i);
-  for (; i + hn::Lanes(d2) <= lanes; i += hn::Lanes(d2)) any |= step_at(d2, c, s, i);
-  for (; i < lanes; ++i) any |= step_at(hn::CappedTag<double, 1>(), c, s, i);
+  for (; i + hn::Lanes(d4) <= lanes; i += hn::Lanes(d4)) any |= step_at<kPhase>(d4, c, s, i);
+  for (; i + hn::Lanes(d2) <= lanes; i += hn::Lanes(d2)) any |= step_at<kPhase>(d2, c, s, i);
+  for (; i < lanes; ++i) any |= step_at<kPhase>(hn::CappedTag<double, 1>(), c, s, i);
   return any;
+}
+
+bool softmax_step_target(const detail::SoftmaxConstants& c, detail::SoftmaxLanes& s) {
+  step_phase<0>(c, s);
+  return step_phase<1>(c, s);
 }
 
 }  // namespace soc::engine::HWY_NAMESPACE
@@ -476,11 +497,11 @@ class LaneBatch {
     base_.resize(lanes);
     for (std::size_t l = 0; l < lanes; ++l) base_[l] = static_cast<std::int64_t>(l * row_stride_);
     for (auto* v : {&row_, &tab_, &steps_, &done_, &regime_, &has_previous_, &above_f_, &above_h_,
-                    &in_elation_, &counts_[0], &counts_[1], &counts_[2], &counts_[3], &held_, &due_}) {
+                    &in_elation_, &counts_[0], &counts_[1], &counts_[2], &counts_[3], &held_, &due_, &action_}) {
       v->assign(lanes, 0);
     }
     for (auto* v : {&level_, &alpha_, &f_sum_, &previous_, &b_, &perturbation_, &r_mid_, &r_long_, &current_[0],
-                    &current_[1], &current_[2], &current_[3]}) {
+                    &current_[1], &current_[2], &current_[3], &epsilon_at_}) {
       v->assign(lanes, 0.0);
     }
     if (c.kind == detail::kVdbe) epsilon_.assign(lanes * static_cast<std::size_t>(maze.states()), 0.0);
@@ -515,6 +536,8 @@ class LaneBatch {
           .r_long = r_long_.data(),
           .held = held_.data(),
           .due = due_.data(),
+          .action = action_.data(),
+          .epsilon_at = epsilon_at_.data(),
           .streams = &streams_};
   }
 
@@ -672,9 +695,10 @@ class LaneBatch {
   double noise_ = 0.0, log_beta0_ = 0.0;  // meta
   detail::SoftmaxConstants c_;
   detail::SoftmaxLanes s_;
-  std::vector<double> q_, level_, alpha_, f_sum_, previous_, epsilon_, b_, perturbation_, r_mid_, r_long_;
+  std::vector<double> q_, level_, alpha_, f_sum_, previous_, epsilon_, b_, perturbation_, r_mid_, r_long_,
+      epsilon_at_;
   std::vector<std::int64_t> base_, row_, tab_, steps_, done_, regime_, has_previous_, above_f_,
-      above_h_, in_elation_, held_, due_;
+      above_h_, in_elation_, held_, due_, action_;
   std::array<std::vector<std::int64_t>, 4> counts_;
   std::array<std::vector<double>, 4> current_;  // Q(s, .) of each lane's state s
   std::vector<std::size_t> run_;

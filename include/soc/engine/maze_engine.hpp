@@ -173,7 +173,7 @@ struct RunStreams {
 };
 
 struct EngineOptions {
-  std::size_t width = 8;          ///< lanes per batch, >= 1 (bench/README.md: 8 is the fastest)
+  std::size_t width = 16;         ///< lanes per batch, >= 1 (bench/README.md: 16 is the fastest)
   int threads = 1;                ///< as soc::parallel_for (0 = every core)
   std::size_t runs_per_task = 0;  ///< runs per thread-pool task; 0 = 4 * width
   /// Step every run with the one-step API instead (soc::run_maze_once: soc::MazeEnv, the

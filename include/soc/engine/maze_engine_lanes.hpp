@@ -72,6 +72,9 @@ struct SoftmaxLanes {
   double* r_long = nullptr;
   std::int64_t* held = nullptr;
   std::int64_t* due = nullptr;
+  // Between the step's two phases (maze_engine.cpp): the action, and VDBE's epsilon(s).
+  std::int64_t* action = nullptr;
+  double* epsilon_at = nullptr;
   PhiloxBatch* streams = nullptr;
 };
 
