@@ -42,20 +42,6 @@ Rng::Rng(std::uint64_t key) {
   engine_ = pcg64(join(w0, w1), join(w2, w3));
 }
 
-std::uint64_t Rng::below(std::uint64_t n) noexcept {
-  // Lemire (2019), "Fast random integer generation in an interval".
-  u128 m = u128(engine_()) * u128(n);
-  auto low = static_cast<std::uint64_t>(m);
-  if (low < n) {
-    const std::uint64_t threshold = (0 - n) % n;
-    while (low < threshold) {
-      m = u128(engine_()) * u128(n);
-      low = static_cast<std::uint64_t>(m);
-    }
-  }
-  return static_cast<std::uint64_t>(m >> 64);
-}
-
 double Rng::normal() noexcept {
   const double u1 = 1.0 - uniform();  // in (0, 1]: the logarithm is finite
   const double u2 = uniform();

@@ -293,7 +293,7 @@ std::vector<Claim> helplessness_claims(const HelplessnessConfig& c, const std::v
 }
 
 void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
-                               const std::vector<std::vector<HelplessRun>>& runs) {
+                               const std::vector<std::vector<HelplessRun>>& runs, int threads) {
   const auto per = static_cast<std::size_t>(c.attempts);
   if (c.write_attempts) {
     CsvWriter t(dir / "attempts.csv", {"agent", "run", "epoch", "attempt", "goal_cm", "reached_for", "response",
@@ -344,6 +344,15 @@ void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
     // Successes per epoch and the share of attempts in each regime, mean over runs with a 95% interval.
     CsvWriter t(dir / "summary.csv", {"agent", "epoch", "successes_mean", "ci_low", "ci_high", "goal_cm_mean",
                                       "control", "frustrated", "helpless", "elation"});
+    // Every (agent, epoch) interval has its own bootstrap stream; computed on the thread pool.
+    struct Row {
+      std::size_t agent;
+      int epoch;
+      double successes, goal;
+      std::array<double, 4> in;
+    };
+    std::vector<Row> rows;
+    BootstrapIntervals intervals;
     for (std::size_t a = 0; a < runs.size(); ++a) {
       for (int e = 0; e < c.epochs; ++e) {
         xs.clear();
@@ -358,13 +367,17 @@ void write_helplessness_tables(const fs::path& dir, const HelplessnessConfig& c,
           goal += c.goals[r.attempts[static_cast<std::size_t>(e + 1) * per - 1].goal];
           xs.push_back(succ);
         }
-        Rng rng = make_stream(c.run.seed, "helplessness/bootstrap", c.agents[a].name, static_cast<std::uint64_t>(e));
-        const Interval ci = bootstrap_mean_ci(xs, c.run.bootstrap, c.run.confidence, rng);
         const double n = static_cast<double>(runs[a].size());
         const double na = n * static_cast<double>(per);
-        t.row(c.agents[a].name, e + 1, mean(xs), ci.low, ci.high, goal / n, in[0] / na, in[1] / na, in[2] / na,
-              in[3] / na);
+        rows.push_back({a, e + 1, mean(xs), goal / n, {in[0] / na, in[1] / na, in[2] / na, in[3] / na}});
+        intervals.add(xs, make_stream(c.run.seed, "helplessness/bootstrap", c.agents[a].name, static_cast<std::uint64_t>(e)));
       }
+    }
+    const std::vector<Interval> ci = intervals.compute(c.run.bootstrap, c.run.confidence, threads);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Row& w = rows[i];
+      t.row(c.agents[w.agent].name, w.epoch, w.successes, ci[i].low, ci[i].high, w.goal, w.in[0], w.in[1], w.in[2],
+            w.in[3]);
     }
     t.close();
   }
@@ -528,7 +541,7 @@ ExperimentResult helplessness_experiment(const RunOptions& options) {
   Progress progress("helplessness runs", c.agents.size() * static_cast<std::size_t>(c.run.runs), !options.quiet);
   const auto runs = run_helplessness(c, threads, &progress);
   progress.finish();
-  write_helplessness_tables(out.staging(), c, runs);
+  write_helplessness_tables(out.staging(), c, runs, threads);
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start,
                            helplessness_claims(c, runs), options, plot_helplessness,
                            {"helplessness_successes.svg", "helplessness_regimes.svg", "helplessness_entropy.svg"});

@@ -258,7 +258,8 @@ std::string stage_of(const ReachingConfig& c, int session) {
 }
 }  // namespace
 
-void write_reaching_tables(const fs::path& dir, const ReachingConfig& c, const std::vector<ReachingRun>& runs) {
+void write_reaching_tables(const fs::path& dir, const ReachingConfig& c, const std::vector<ReachingRun>& runs,
+                           int threads) {
   const int per = c.trials_per_session();
   {
     CsvWriter t(dir / "trials.csv", {"run", "session", "trial", "distance_cm", "reached_for", "success", "prediction",
@@ -287,17 +288,24 @@ void write_reaching_tables(const fs::path& dir, const ReachingConfig& c, const s
   {
     CsvWriter s(dir / "summary.csv", {"session", "trial", "global_trial", "stage", "frustration_mean", "ci_low",
                                       "ci_high", "reach_rate"});
+    // Every trial's interval has its own bootstrap stream; they are computed on the thread pool.
+    BootstrapIntervals intervals;
+    std::vector<std::pair<double, double>> means;  // per global trial: mean frustration, reach rate
     for (int g = 0; g < c.sessions * per; ++g) {
       double reached = 0.0;
       for (std::size_t r = 0; r < runs.size(); ++r) {
         xs[r] = runs[r].trials[static_cast<std::size_t>(g)].frustration;
         reached += runs[r].trials[static_cast<std::size_t>(g)].reached_for ? 1.0 : 0.0;
       }
-      Rng rng = make_stream(c.run.seed, "reaching/bootstrap", "frustration", static_cast<std::uint64_t>(g));
-      const Interval ci = bootstrap_mean_ci(xs, c.run.bootstrap, c.run.confidence, rng);
+      means.emplace_back(mean(xs), reached / static_cast<double>(runs.size()));
+      intervals.add(xs, make_stream(c.run.seed, "reaching/bootstrap", "frustration", static_cast<std::uint64_t>(g)));
+    }
+    const std::vector<Interval> ci = intervals.compute(c.run.bootstrap, c.run.confidence, threads);
+    for (int g = 0; g < c.sessions * per; ++g) {
       const int session = g / per + 1;
-      s.row(session, g % per + 1, g + 1, stage_of(c, session), mean(xs), ci.low, ci.high,
-            reached / static_cast<double>(runs.size()));
+      const auto gi = static_cast<std::size_t>(g);
+      s.row(session, g % per + 1, g + 1, stage_of(c, session), means[gi].first, ci[gi].low, ci[gi].high,
+            means[gi].second);
     }
     s.close();
   }
@@ -422,7 +430,7 @@ ExperimentResult reaching_experiment(const RunOptions& options) {
   Progress progress("reaching runs", static_cast<std::size_t>(c.run.runs), !options.quiet);
   const std::vector<ReachingRun> runs = run_reaching(c, threads, &progress);
   progress.finish();
-  write_reaching_tables(out.staging(), c, runs);
+  write_reaching_tables(out.staging(), c, runs, threads);
   return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, reaching_claims(c, runs),
                            options, plot_reaching, {"fig6.svg", "fig7.svg"});
 }

@@ -33,8 +33,21 @@ class Rng {
 
   /// Uniform double in [0, 1) with 53 random bits.
   double uniform() noexcept { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  /// Uniform integer in [0, n); n must be > 0.
-  std::uint64_t below(std::uint64_t n) noexcept;
+  /// Uniform integer in [0, n); n must be > 0. Lemire (2019), "Fast random integer generation
+  /// in an interval" (inline: the bootstrap draws it a million times per interval).
+  std::uint64_t below(std::uint64_t n) noexcept {
+    using u128 = pcg_extras::pcg128_t;
+    u128 m = u128(engine_()) * u128(n);
+    auto low = static_cast<std::uint64_t>(m);
+    if (low < n) {
+      const std::uint64_t threshold = (0 - n) % n;
+      while (low < threshold) {
+        m = u128(engine_()) * u128(n);
+        low = static_cast<std::uint64_t>(m);
+      }
+    }
+    return static_cast<std::uint64_t>(m >> 64);
+  }
   /// Standard normal deviate (Box-Muller: two uniforms per deviate, nothing cached,
   /// so a stream's position never depends on how many normals were drawn before).
   double normal() noexcept;

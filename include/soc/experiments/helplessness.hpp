@@ -106,8 +106,9 @@ std::vector<std::vector<HelplessRun>> run_helplessness(const HelplessnessConfig&
 
 std::vector<Claim> helplessness_claims(const HelplessnessConfig& config,
                                        const std::vector<std::vector<HelplessRun>>& runs);
+/// The bootstrap intervals on `threads` threads (the bytes do not depend on it).
 void write_helplessness_tables(const std::filesystem::path& dir, const HelplessnessConfig& config,
-                               const std::vector<std::vector<HelplessRun>>& runs);
+                               const std::vector<std::vector<HelplessRun>>& runs, int threads = 1);
 bool plot_helplessness(const std::filesystem::path& dir);
 ExperimentResult helplessness_experiment(const RunOptions& options);
 

@@ -85,8 +85,9 @@ std::vector<ReachingRun> run_reaching(const ReachingConfig& config, int threads,
 double session_mean_frustration(const ReachingConfig& config, const ReachingRun& run, int session);
 
 std::vector<Claim> reaching_claims(const ReachingConfig& config, const std::vector<ReachingRun>& runs);
+/// The bootstrap intervals on `threads` threads (the bytes do not depend on it).
 void write_reaching_tables(const std::filesystem::path& dir, const ReachingConfig& config,
-                           const std::vector<ReachingRun>& runs);
+                           const std::vector<ReachingRun>& runs, int threads = 1);
 bool plot_reaching(const std::filesystem::path& dir);
 ExperimentResult reaching_experiment(const RunOptions& options);
 
