@@ -49,7 +49,8 @@ void BM_MazeRun(benchmark::State& state) {
 }
 BENCHMARK(BM_MazeRun)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
-// The experiment engine with its thread pool: 3 agents x 20 runs on all cores.
+// soc::run_maze as soc maze runs it: the lockstep engine (maze_engine.hpp) on the thread pool,
+// the 4 agents x 20 runs.
 void BM_MazeExperiment(benchmark::State& state) {
   const soc::MazeExperimentConfig config = paper_config(20);
   const int threads = static_cast<int>(state.range(0));

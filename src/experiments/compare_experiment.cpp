@@ -301,8 +301,6 @@ void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Gri
 
 bool plot_compare(const fs::path& dir) {
   const nlohmann::json m = read_plot_manifest(dir);
-  static const std::array<const char*, 10> colours = {"#c0392b", "#2471a3", "#229954", "#8e44ad", "#d68910",
-                                                      "#17a589", "#5d6d7e", "#a04000", "#1b2631", "#f1948a"};
   bool ok = true;
   if (fs::exists(dir / "sweep.csv")) {
     const CsvTable t = read_csv(dir / "sweep.csv");
@@ -324,7 +322,7 @@ bool plot_compare(const fs::path& dir) {
     std::string plots;
     for (std::size_t i = 0; i < agents.size(); ++i) {
       plots += fmt::format("'sweep.dat' index {0} using 1:2:3:4 with yerrorlines lw 2 pt 7 lc rgb '{1}' title {2}, ",
-                           i, colours[i % colours.size()], gnuplot_quote(agents[i]));
+                           i, series_colour(i), gnuplot_quote(agents[i]));
     }
     plots.resize(plots.size() - 2);
     body += "plot " + plots + "\n";
@@ -356,7 +354,7 @@ bool plot_compare(const fs::path& dir) {
         gnuplot_quote("maze: " + maze), sw, sw);
     std::string plots;
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      const char* col = colours[i % colours.size()];
+      const char* col = series_colour(i);
       plots += fmt::format("{0} index {1} using 1:3:4 with filledcurves lc rgb '{2}' notitle, "
                            "{0} index {1} using 1:2 with lines lw 2 lc rgb '{2}' title {3}, ",
                            gnuplot_quote(name + ".dat"), i, col, gnuplot_quote(agents[i]));
@@ -395,7 +393,7 @@ bool plot_compare(const fs::path& dir) {
   std::string plots;
   for (std::size_t i = 0; i < mazes.size(); ++i) {
     plots += fmt::format("'compare_recovery.dat' using {}:{}:{}:xtic(1) lc rgb '{}' title {}, ", 3 * i + 2,
-                         3 * i + 3, 3 * i + 4, colours[i % colours.size()], gnuplot_quote(mazes[i]));
+                         3 * i + 3, 3 * i + 4, series_colour(i), gnuplot_quote(mazes[i]));
   }
   plots.resize(plots.size() - 2);
   body += "plot " + plots + "\n";

@@ -14,6 +14,7 @@
 #include "soc/core/stats.hpp"
 #include "soc/experiments/agent_config.hpp"
 #include "soc/experiments/helplessness.hpp"
+#include "soc/experiments/experiment.hpp"
 #include "soc/experiments/runner.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
@@ -529,22 +530,31 @@ bool plot_helplessness(const fs::path& dir) {
   return ok;
 }
 
-ExperimentResult helplessness_experiment(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  Config config = load_config(options, "configs/helplessness.toml");
-  const HelplessnessConfig c = parse_helplessness_config(config);
+namespace {
+WorkEstimate helplessness_work(const HelplessnessConfig& c) {
   const double attempts =
       static_cast<double>(c.agents.size()) * static_cast<double>(c.run.runs) * c.epochs * c.attempts;
-  check_work(options, {attempts, attempts * (c.write_attempts ? 64.0 : 8.0), "attempts"});
-  const int threads = resolve_threads(options.threads);
-  OutputDir out = open_output(options, "helplessness");
-  Progress progress("helplessness runs", c.agents.size() * static_cast<std::size_t>(c.run.runs), !options.quiet);
-  const auto runs = run_helplessness(c, threads, &progress);
-  progress.finish();
-  write_helplessness_tables(out.staging(), c, runs, threads);
-  return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start,
-                           helplessness_claims(c, runs), options, plot_helplessness,
-                           {"helplessness_successes.svg", "helplessness_regimes.svg", "helplessness_entropy.svg"});
+  return {attempts, attempts * (c.write_attempts ? 64.0 : 8.0), "attempts"};
+}
+std::size_t helplessness_tasks(const HelplessnessConfig& c) {
+  return c.agents.size() * static_cast<std::size_t>(c.run.runs);
+}
+}  // namespace
+
+ExperimentResult helplessness_experiment(const RunOptions& options) {
+  static const ExperimentSpec<HelplessnessConfig, std::vector<std::vector<HelplessRun>>> spec{
+      .name = kExperiment.data(),
+      .default_config = "configs/helplessness.toml",
+      .parse = parse_helplessness_config,
+      .work = helplessness_work,
+      .progress_label = "helplessness runs",
+      .tasks = helplessness_tasks,
+      .run = run_helplessness,
+      .write = write_helplessness_tables,
+      .claims = helplessness_claims,
+      .plot = plot_helplessness,
+      .figures = {"helplessness_successes.svg", "helplessness_regimes.svg", "helplessness_entropy.svg"}};
+  return run_experiment(spec, options);
 }
 
 }  // namespace soc

@@ -9,6 +9,7 @@
 #include "soc/core/stats.hpp"
 #include "soc/experiments/agent_config.hpp"
 #include "soc/experiments/infants.hpp"
+#include "soc/experiments/experiment.hpp"
 #include "soc/experiments/runner.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
@@ -398,22 +399,32 @@ bool plot_infants(const fs::path& dir) {
   return run_gnuplot(dir, "fig2", svg_and_png("fig2", body, 980, 520));
 }
 
-ExperimentResult infants_experiment(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  Config config = load_config(options, "configs/infants.toml");
-  const InfantsConfig c = parse_infants_config(config);
+namespace {
+WorkEstimate infants_work(const InfantsConfig& c) {
   // A sequence has two close trials, the distances, and two close trials again.
   const double trials = static_cast<double>(c.run.runs) * static_cast<double>(c.groups.size()) * c.infants *
                         c.protocol.sequences * (static_cast<double>(c.protocol.distances.size()) + 4.0);
-  check_work(options, {trials, trials * 64.0, "trials"});
-  const int threads = resolve_threads(options.threads);
-  OutputDir out = open_output(options, "infants");
-  Progress progress("infant cohorts", static_cast<std::size_t>(c.run.runs), !options.quiet);
-  const Cohorts cohorts = run_infants(c, threads, &progress);
-  progress.finish();
-  write_infants_tables(out.staging(), c, cohorts);
-  return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, infants_claims(c, cohorts),
-                           options, plot_infants, {"fig2.svg"});
+  return {trials, trials * 64.0, "trials"};
+}
+std::size_t infants_tasks(const InfantsConfig& c) { return static_cast<std::size_t>(c.run.runs); }
+}  // namespace
+
+ExperimentResult infants_experiment(const RunOptions& options) {
+  static const ExperimentSpec<InfantsConfig, Cohorts> spec{
+      .name = kExperiment.data(),
+      .default_config = "configs/infants.toml",
+      .parse = parse_infants_config,
+      .work = infants_work,
+      .progress_label = "infant cohorts",
+      .tasks = infants_tasks,
+      .run = run_infants,
+      .write = [](const fs::path& dir, const InfantsConfig& c, const Cohorts& cohorts, int) {
+        write_infants_tables(dir, c, cohorts);
+      },
+      .claims = infants_claims,
+      .plot = plot_infants,
+      .figures = {"fig2.svg"}};
+  return run_experiment(spec, options);
 }
 
 }  // namespace soc

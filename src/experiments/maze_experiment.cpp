@@ -10,6 +10,7 @@
 #include "soc/core/stats.hpp"
 #include "soc/engine/maze_engine.hpp"
 #include "soc/experiments/maze.hpp"
+#include "soc/experiments/experiment.hpp"
 #include "soc/experiments/runner.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
@@ -313,8 +314,6 @@ bool draw_fig5(const fs::path& dir, const CsvTable& summary, const PlotInputs& i
   for (const auto& [from, to, shortest] : in.shortest) dat << from << ' ' << shortest << "\n" << to << ' ' << shortest << '\n';
   dat.close();
 
-  static const std::array<const char*, 8> colours = {"#c0392b", "#2471a3", "#229954", "#8e44ad",
-                                                     "#d68910", "#17a589", "#5d6d7e", "#a04000"};
   std::string body =
       "set datafile commentschars '#'\n"
       "set logscale y\n"
@@ -333,7 +332,7 @@ bool draw_fig5(const fs::path& dir, const CsvTable& summary, const PlotInputs& i
   }
   std::string plots;
   for (std::size_t i = 0; i < in.agents.size(); ++i) {
-    const char* col = colours[i % colours.size()];
+    const char* col = series_colour(i);
     plots += fmt::format("'fig5.dat' index {0} using 1:3:4 with filledcurves lc rgb '{1}' notitle, ", i, col);
     plots += fmt::format("'fig5.dat' index {0} using 1:2 with lines lw 2 lc rgb '{1}' title {2}, ", i, col,
                          gnuplot_quote(in.agents[i]));
@@ -370,26 +369,33 @@ bool plot_maze(const fs::path& dir) {
   return draw_fig5(dir, summary, p);
 }
 
+namespace {
+WorkEstimate maze_work(const MazeExperimentConfig& c) {
+  const double runs = static_cast<double>(c.agents.size()) * static_cast<double>(c.run.runs);
+  // Every epoch capped is the most a run can take; one CSV row (~64 bytes) per epoch.
+  return {runs * c.epochs * (c.cap + 1.0), runs * c.epochs * 64.0};
+}
+std::size_t maze_tasks(const MazeExperimentConfig& c) { return c.agents.size() * static_cast<std::size_t>(c.run.runs); }
+nlohmann::json maze_engine_record(const MazeExperimentConfig& c, int threads) {
+  return engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
+}
+}  // namespace
+
 ExperimentResult maze_experiment(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  Config config = load_config(options, "configs/maze.toml");
-  MazeExperimentConfig c = parse_maze_config(config);
-  {
-    const double runs = static_cast<double>(c.agents.size()) * static_cast<double>(c.run.runs);
-    // Every epoch capped is the most a run can take; one CSV row (~64 bytes) per epoch.
-    check_work(options, {runs * c.epochs * (c.cap + 1.0), runs * c.epochs * 64.0});
-  }
-  const int threads = resolve_threads(options.threads);
-  OutputDir out = open_output(options, "maze");
-
-  Progress progress("maze runs", c.agents.size() * static_cast<std::size_t>(c.run.runs), !options.quiet);
-  const MazeResults results = run_maze(c, threads, &progress);
-  progress.finish();
-
-  write_maze_tables(out.staging(), c, results, threads);
-  c.run.engine = engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
-  return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, maze_claims(c, results),
-                           options, plot_maze, {"fig5.svg"});
+  static const ExperimentSpec<MazeExperimentConfig, MazeResults> spec{
+      .name = kExperiment.data(),
+      .default_config = "configs/maze.toml",
+      .parse = parse_maze_config,
+      .work = maze_work,
+      .progress_label = "maze runs",
+      .tasks = maze_tasks,
+      .run = run_maze,
+      .write = write_maze_tables,
+      .claims = maze_claims,
+      .plot = plot_maze,
+      .figures = {"fig5.svg"},
+      .engine = maze_engine_record};
+  return run_experiment(spec, options);
 }
 
 }  // namespace soc

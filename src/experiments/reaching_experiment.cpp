@@ -11,6 +11,7 @@
 #include "soc/core/stats.hpp"
 #include "soc/experiments/reaching.hpp"
 #include "soc/experiments/agent_config.hpp"
+#include "soc/experiments/experiment.hpp"
 #include "soc/experiments/runner.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
@@ -419,20 +420,28 @@ bool plot_reaching(const fs::path& dir) {
   return ok;
 }
 
-ExperimentResult reaching_experiment(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  Config config = load_config(options, "configs/reaching.toml");
-  const ReachingConfig c = parse_reaching_config(config);
+namespace {
+WorkEstimate reaching_work(const ReachingConfig& c) {
   const double trials = static_cast<double>(c.run.runs) * c.sessions * c.trials_per_session();
-  check_work(options, {trials, trials * 64.0, "trials"});
-  const int threads = resolve_threads(options.threads);
-  OutputDir out = open_output(options, "reaching");
-  Progress progress("reaching runs", static_cast<std::size_t>(c.run.runs), !options.quiet);
-  const std::vector<ReachingRun> runs = run_reaching(c, threads, &progress);
-  progress.finish();
-  write_reaching_tables(out.staging(), c, runs, threads);
-  return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, reaching_claims(c, runs),
-                           options, plot_reaching, {"fig6.svg", "fig7.svg"});
+  return {trials, trials * 64.0, "trials"};
+}
+std::size_t reaching_tasks(const ReachingConfig& c) { return static_cast<std::size_t>(c.run.runs); }
+}  // namespace
+
+ExperimentResult reaching_experiment(const RunOptions& options) {
+  static const ExperimentSpec<ReachingConfig, std::vector<ReachingRun>> spec{
+      .name = kExperiment.data(),
+      .default_config = "configs/reaching.toml",
+      .parse = parse_reaching_config,
+      .work = reaching_work,
+      .progress_label = "reaching runs",
+      .tasks = reaching_tasks,
+      .run = run_reaching,
+      .write = write_reaching_tables,
+      .claims = reaching_claims,
+      .plot = plot_reaching,
+      .figures = {"fig6.svg", "fig7.svg"}};
+  return run_experiment(spec, options);
 }
 
 }  // namespace soc

@@ -2,6 +2,7 @@
 // Figures with gnuplot. A figure is a gnuplot script plus its data file, kept in
 // the output folder next to the SVG and PNG it draws, so a figure can be
 // restyled by editing the script and running `gnuplot fig5.gp` there.
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -29,6 +30,14 @@ bool gnuplot_available();
 /// set its own terminals and outputs. Returns false (and prints a warning on
 /// stderr) when gnuplot is missing or fails; figures are then absent.
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& name, const std::string& script);
+
+/// The colour of series i in the figures with one line per agent (soc maze, soc compare):
+/// ten distinct colours, repeating after ten.
+inline const char* series_colour(std::size_t i) noexcept {
+  static constexpr const char* kColours[] = {"#c0392b", "#2471a3", "#229954", "#8e44ad", "#d68910",
+                                             "#17a589", "#5d6d7e", "#a04000", "#1b2631", "#f1948a"};
+  return kColours[i % (sizeof kColours / sizeof kColours[0])];
+}
 
 /// The terminal settings soc's figures share, for an SVG and a PNG of one plot:
 /// the script body is emitted twice, once per output.

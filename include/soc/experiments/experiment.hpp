@@ -1,0 +1,83 @@
+#pragma once
+// An experiment as a description, and the one driver that runs every experiment so described.
+//
+// What differs between experiments is what they are: their configuration, their runs, their
+// tables, their claims, their figures. What they do with those is the same, in the same order,
+// and lives here once:
+//
+//   1. load the configuration (--config or the default, then --runs, --seed, every --set);
+//   2. parse it into the experiment's Setup, every key checked (soc::ConfigError names it);
+//   3. estimate the work and refuse past the limits without --yes (check_work);
+//   4. open the output folder (a staging folder that becomes --out only when all is written);
+//   5. the runs, on the thread pool, with a progress line;
+//   6. the experiment's CSV tables into the staging folder;
+//   7. claims.csv, manifest.json (with what stepped the runs, if the experiment says), the
+//      figures, and the staging folder renamed into place (finish_experiment).
+//
+// A new experiment is then its Setup and Results types, the functions of an ExperimentSpec, and
+// one line in the registry (docs/extending.md):
+//
+//   ExperimentResult maze_experiment(const RunOptions& options) {
+//     static const ExperimentSpec<MazeExperimentConfig, MazeResults> spec{
+//         .name = "maze", .default_config = "configs/maze.toml", .parse = parse_maze_config,
+//         .work = maze_work, .progress_label = "maze runs", .tasks = maze_tasks, .run = run_maze,
+//         .write = write_maze_tables, .claims = maze_claims, .plot = plot_maze,
+//         .figures = {"fig5.svg"}, .engine = maze_engine_record};
+//     return run_experiment(spec, options);
+//   }
+//
+// Setup must have a `RunSettings run` member (runs, seed, bootstrap, confidence), as every
+// experiment's configuration has.
+#include <chrono>
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "soc/experiments/common.hpp"
+#include "soc/experiments/runner.hpp"
+#include "soc/io/progress.hpp"
+
+namespace soc {
+
+template <class Setup, class Results>
+struct ExperimentSpec {
+  const char* name = "";            ///< the manifest's experiment and the default folder, results/<name>
+  const char* default_config = "";  ///< the configuration without --config, e.g. "configs/maze.toml"
+  Setup (*parse)(Config&) = nullptr;
+  /// An upper bound of the work, before anything runs (check_work).
+  WorkEstimate (*work)(const Setup&) = nullptr;
+  const char* progress_label = "";  ///< e.g. "maze runs"
+  std::size_t (*tasks)(const Setup&) = nullptr;  ///< what the progress line counts to
+  Results (*run)(const Setup&, int threads, Progress*) = nullptr;
+  /// The experiment's tables, into the staging folder.
+  void (*write)(const std::filesystem::path&, const Setup&, const Results&, int threads) = nullptr;
+  std::vector<Claim> (*claims)(const Setup&, const Results&) = nullptr;
+  bool (*plot)(const std::filesystem::path&) = nullptr;
+  std::vector<std::string> figures;  ///< the SVG files `plot` draws
+  /// The manifest's "engine" record (what stepped the runs), or nullptr for none.
+  nlohmann::json (*engine)(const Setup&, int threads) = nullptr;
+};
+
+/// Runs the experiment `spec` describes with the command line's options (the steps above).
+template <class Setup, class Results>
+ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Config config = load_config(options, spec.default_config);
+  const Setup setup = spec.parse(config);
+  check_work(options, spec.work(setup));
+  const int threads = resolve_threads(options.threads);
+  OutputDir out = open_output(options, spec.name);
+  Progress progress(spec.progress_label, spec.tasks(setup), !options.quiet);
+  const Results results = spec.run(setup, threads, &progress);
+  progress.finish();
+  spec.write(out.staging(), setup, results, threads);
+  RunSettings settings = setup.run;
+  if (spec.engine != nullptr) settings.engine = spec.engine(setup, threads);
+  return finish_experiment(out, spec.name, config, settings, threads, start, spec.claims(setup, results), options,
+                           spec.plot, spec.figures);
+}
+
+}  // namespace soc
