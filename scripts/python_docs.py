@@ -10,9 +10,11 @@ import soc
 INTRO = """# soc from Python
 
 The C++ core of soc as the Python module `soc` (pybind11): one source of truth, the C++ code, at
-C++ speed, with NumPy arrays. `soc.run` runs the command's experiments and gives its results for
-the same seed; a Python loop over `MazeEnv` with the stream `soc.Rng.stream(seed, "maze", agent,
-run)` reproduces `soc maze` step for step (tested for the frustration and annealed agents).
+C++ speed, with NumPy arrays. `soc.run` runs the command's experiments, through the same lockstep
+engine, and gives its results for the same seed. A Python loop over `MazeEnv` with the stream
+`soc.Rng.stream(seed, "maze", agent, run)` is the one-step API: it reproduces, step for step,
+`soc maze --set 'run.engine="reference"'` (tested for the frustration and annealed agents), whose
+runs are other runs than the engine's of the same distribution (docs/model.md, 6.1).
 `ReachingEnv` draws its trial orders from a stream of its own (`reset(seed=...)`), not from the
 reaching experiment's. For `compare`, `soc.run` returns the learning curves (`curves.csv`); its
 metrics and rankings are in the command's output folder.
@@ -38,7 +40,7 @@ f.update(-0.5); f.value, f.e_f(), f.regime, f.temperature
 
 env = soc.MazeEnv(["data/mazes/m1.txt", "data/mazes/m2.txt"], schedule=[80], cap=5000)
 agent = soc.make_agent("frustration", env.observation_space.n)
-rng = soc.Rng.stream(0, "maze", "frustration", 0)    # the stream of `soc maze`'s run 0
+rng = soc.Rng.stream(0, "maze", "frustration", 0)    # run 0 of `soc maze` with run.engine = "reference"
 s, info = env.reset()
 a = agent.act(s, rng)
 s2, r, terminated, truncated, info = env.step(a)

@@ -48,8 +48,9 @@ void init_core(py::module_& m) {
             return make_stream(seed, experiment, agent, run);
           },
           py::arg("seed"), py::arg("experiment"), py::arg("agent"), py::arg("run"),
-          "The stream soc gives run `run` of `agent` in `experiment` with root seed `seed`: the same numbers "
-          "as the soc command.")
+          "The PCG64 stream of run `run` of `agent` in `experiment` with root seed `seed`: the numbers the "
+          "soc command draws for that run with run.engine = \"reference\" (the lockstep engine draws its "
+          "own Philox stream from the same key).")
       .def("uniform", &Rng::uniform, "A uniform double in [0, 1) (53 random bits).")
       .def(
           "below",

@@ -114,6 +114,13 @@ head -1 t1/steps.csv | grep -qx 'agent,run,epoch,steps,reached,frustration_mean,
 [ "$(wc -l < t1/steps.csv)" -eq $((4 * 12 * 140 + 1)) ] && ok "steps.csv rows" || bad "steps.csv rows" "$(wc -l < t1/steps.csv)"
 head -1 t1/summary.csv | grep -qx 'agent,epoch,mean,ci_low,ci_high,median,capped_fraction' && ok "summary.csv header" || bad "summary.csv header"
 grep -q '"runs": 12' t1/manifest.json && grep -q '"leak": 1.0' t1/manifest.json && ok "manifest has the resolved configuration" || bad "manifest has the resolved configuration" "$(head -30 t1/manifest.json)"
+grep -q '"stepper": {' t1/manifest.json && grep -q '"frustration": "lanes"' t1/manifest.json \
+  && grep -q '"target": "' t1/manifest.json && ok "manifest records what stepped the runs" \
+  || bad "manifest records what stepped the runs" "$(grep -A8 '"engine"' t1/manifest.json)"
+expect "run.engine must be lanes or reference" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
+[ ! -e tbad ] && ok "a bad run.engine writes nothing" || bad "a bad run.engine writes nothing"
+expect "the reference engine runs" 0 "wrote" -- maze --runs 2 --quiet --out tref --set 'run.engine="reference"'
+grep -q '"frustration": "reference"' tref/manifest.json && ok "manifest says reference" || bad "manifest says reference"
 "$soc" maze --runs 12 --threads 2 --quiet --out t2 >/dev/null 2>&1 || bad "maze on 2 threads"
 cmp -s t1/steps.csv t2/steps.csv && cmp -s t1/summary.csv t2/summary.csv && cmp -s t1/claims.csv t2/claims.csv \
   && ok "same seed, 1 and 2 threads: identical bytes" || bad "same seed, 1 and 2 threads: identical bytes"
