@@ -413,6 +413,59 @@ TEST(MazeEngine, RejectsWhatItCannotRun) {
   EXPECT_TRUE(run_maze_engine(fx.maze, frustration, {}, {}).empty());
 }
 
+// run_maze_jobs, the engine's entry point for soc maze and soc compare: several jobs on one pool,
+// each run what run_maze_lanes (or, for Dyna-Q+ and on request, soc::run_maze_once with the PCG64
+// stream of the same key) gives it; a job that cannot run is refused before any run starts.
+TEST(MazeEngine, JobsRunEachAgentWhereItBelongs) {
+  const Fixture& fx = fixture();
+  const NamedAgent& frustration = agent_named(fx.config, "frustration");
+  const NamedAgent dyna{"dyna-q+", DynaSpec{}};
+  constexpr int kEpochs = 12, kCap = 400;
+  const MazeTables short_maze(fx.config.schedule, kCap, fx.config.rewards, kEpochs);
+  std::vector<std::uint64_t> keys(9);
+  for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = stream_key(3, "jobs", "x", i);
+  std::vector<MazeRun> a(keys.size()), b(keys.size());
+  const MazeJob base{.schedule = &fx.config.schedule, .cap = kCap, .rewards = &fx.config.rewards, .epochs = kEpochs};
+  std::vector<MazeJob> jobs(2, base);
+  jobs[0].agent = &frustration;
+  jobs[0].keys = keys;
+  jobs[0].out = a;
+  jobs[1].agent = &dyna;
+  jobs[1].keys = keys;
+  jobs[1].out = b;
+  const EngineOptions options{.width = 4, .threads = 2, .runs_per_task = 2};
+  EXPECT_EQ(stepper_of(frustration.spec, options), Stepper::kLanes);
+  EXPECT_EQ(stepper_of(dyna.spec, options), Stepper::kReference);
+  EXPECT_EQ(stepper_of(frustration.spec, {.reference = true}), Stepper::kReference);
+  run_maze_jobs(jobs, options);
+  std::vector<MazeRun> lanes(keys.size());
+  run_maze_lanes(short_maze, *maze_agent(frustration.spec), keys, 8, lanes);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    EXPECT_EQ(bytes(a[i]), bytes(lanes[i])) << i;
+    const MazeRun once = run_maze_once(fx.config.schedule, kCap, fx.config.rewards, kEpochs, dyna, Rng(keys[i]));
+    EXPECT_EQ(bytes(b[i]), bytes(once)) << i;
+  }
+  // The reference engine for every agent on request.
+  std::vector<MazeRun> ref(keys.size());
+  jobs[0].out = ref;
+  run_maze_jobs(std::span(jobs).first(1), {.width = 4, .threads = 2, .reference = true});
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    EXPECT_EQ(bytes(ref[i]), bytes(run_maze_once(fx.config.schedule, kCap, fx.config.rewards, kEpochs, frustration,
+                                                 Rng(keys[i]))));
+  }
+  // A bad second job: nothing of the first runs.
+  const NamedAgent broken{"broken", EpsilonGreedySpec{.q = {}, .epsilon = 2.0}};
+  std::vector<MazeRun> untouched(keys.size());
+  jobs[0].out = untouched;
+  jobs[1].agent = &broken;
+  EXPECT_THROW(run_maze_jobs(jobs, options), std::invalid_argument);
+  for (const MazeRun& r : untouched) EXPECT_TRUE(r.steps.empty());
+  // One output slot per key.
+  jobs[1].agent = &dyna;
+  jobs[1].out = std::span(b).first(3);
+  EXPECT_THROW(run_maze_jobs(jobs, options), std::invalid_argument);
+}
+
 // "dispatched" records the target soc_core's dispatch actually picked: a parameter that
 // soc_core does not compile (AVX3_DL, which only this test executable asks for) runs the
 // best target soc_core has within the mock, HWY_SCALAR.
