@@ -62,8 +62,8 @@ struct WorkEstimate {
   double bytes = 0.0;  ///< results held in memory and written to the CSV files
   const char* unit = "agent steps";
 };
-/// Past these a run needs --yes: 10^11 agent steps (about 40 minutes at the maze's
-/// 20 M steps/s per core on 2 cores) or 8 GiB of results.
+/// Past these a run needs --yes: 10^11 agent steps (about 15 minutes of the maze engine at
+/// 50-60 M steps/s per core on 2 cores, 40 minutes of the one-step loop) or 8 GiB of results.
 inline constexpr double kMaxSteps = 1e11;
 inline constexpr double kMaxBytes = 8.0 * 1024 * 1024 * 1024;
 /// The most trials (or attempts) one run of the reaching or helplessness experiment
