@@ -53,37 +53,37 @@
 //                chosen by CPU; the engine's own exponential keeps the bits the same everywhere.
 //                The two differ by about 1e-16 in absolute terms.)
 //
-// What is vectorised. For the Q-softmax agents, the whole step: one dispatched call per batch
-// step (softmax_step_target in maze_engine.cpp) runs, on vectors of lanes, the softmax draw
-// above (each lane's Q row gathered from its table, maximum, 1/tau, the exponentials (skipped
-// for a vector in which no lane needs one: every weight 1 or 0), weights, Philox uniform,
-// inverse CDF), the move (gathered from the layout's table), the backup (the
-// next row gathered, the new Q(s, a) scattered), the temperature or the integrator, the learning
-// rate and the regime classifier (soc::RegimeClassifier::update, statement by statement), each
-// scalar operation of the definitions one vector operation, each conditional a select. Only the
-// ends of epochs and runs (results, refills) are scalar, for the lanes the step flags.
-// exp_vector gives exp_scalar's bits on every lane of every target, the uniforms are
-// PhiloxStream's, and the rest is IEEE arithmetic, comparisons and integer counts, so which
-// target ran and which lanes shared a vector changes nothing. Epsilon-greedy is all scalar
-// (below). bench/README.md ("The lockstep maze engine") has the measurements and what bounds
-// them.
+// The other agents, per lane:
+//   epsilon-greedy  one uniform; if it is below epsilon, a = below(4), else the greedy action:
+//                   the first of the maximal values in action order, or, with t > 1 of them,
+//                   the below(t)-th (soc::greedy_action); then the backup above.
+//   VDBE-Softmax    one uniform against epsilon(s); below it, the softmax draw above at the
+//                   spec's tau (a second uniform), else the greedy action as above; after the
+//                   backup, x = exp_scalar(-|Q_new - Q_old| / sigma), f = (1 - x) / (1 + x),
+//                   epsilon(s) = (1/4) f + (3/4) epsilon(s).
+//   meta-learners   every `hold` steps (and before the first) s = noise * a standard normal
+//                   (Marsaglia's polar method, the first deviate of each accepted pair, with the
+//                   engine's log_scalar, log.hpp); beta = clamp(exp_scalar(b + s), beta_min,
+//                   beta_max) (the deterministic variant: beta_scale * exp_scalar(r_mid -
+//                   r_long)), the softmax draw above at tau = 1 / beta; after the backup
+//                   r_mid += (r - r_mid) / tau_mid, r_long likewise, and b = clamp(b + mu (r_mid -
+//                   r_long) s, log_scalar(beta_min), log_scalar(beta_max)), as soc::MetaAgent.
 //
-// Epsilon-greedy (soc::EpsilonGreedySpec) runs in the same lanes, per-lane scalar code through
-// a "lane kernel" (maze_engine.cpp: start, prepare, draw, choose, learn, end_epoch, called by
-// run_batch, which does the maze, the refills and the results): one uniform; if it is below
-// epsilon an action from below(4), else the greedy action, ties broken by below(ties). Its draws
-// per step vary, so its lanes draw from their Philox entries one word at a time.
-//
-// VDBE-Softmax (soc::VdbeSpec) and the meta-learners (soc::MetaSpec) run in lane kernels the
-// same way, scalar per lane: VDBE one uniform, then the softmax draw above at its tau (a second
-// uniform) or the greedy action (ties by below(ties)), and after the backup
-// epsilon(s) = f / 4 + (3/4) epsilon(s), f = (1 - x) / (1 + x), x = exp_scalar(-|dQ| / sigma);
-// meta a normal perturbation every `hold` steps (Marsaglia's polar method with the engine's
-// log_scalar, log.hpp), beta = clamp(exp_scalar(b + s), beta_min, beta_max) (the deterministic
-// variant: beta_scale * exp_scalar(r_mid - r_long)), the softmax draw above at tau = 1 / beta,
-// and b, r_mid, r_long as soc::MetaAgent. Their per-step work is as sequential as the agents'
-// (a draw, an exponential, a backup), so they gain from lanes only what the scalar loop loses
-// to the Agent interface; a vector step like softmax_step_target's would be the next step.
+// What is vectorised: the whole step of every agent above. One dispatched call per batch step
+// (softmax_step_target in maze_engine.cpp) runs it on vectors of lanes, in two phases over all
+// the batch's vectors: first the draws (the Q row of the lane's state, kept from the previous
+// step's gather of the next row; maximum, 1/tau, the exponentials (skipped for a vector in which
+// no lane needs one: every weight 1 or 0), weights, Philox uniforms, inverse CDF; the explore
+// uniform and the greedy choice with its tie draw, masked to the lanes that draw), then the move
+// (gathered from the layout's table), the backup (the next row gathered, the new Q(s, a)
+// scattered) and every update (temperature, integrator, learning rate, regime classifier,
+// epsilon(s), the meta-learners' averages and b), each scalar operation of the definitions one
+// vector operation, each conditional a select. The masked draws give each lane exactly the words
+// its definition draws. Only the ends of epochs and runs (results, refills) and the
+// meta-learners' normal deviates are scalar, for the lanes the step flags. exp_vector gives
+// exp_scalar's bits on every lane of every target, the uniforms are PhiloxStream's, and the rest
+// is IEEE arithmetic, comparisons and integer counts, so which target ran and which lanes shared
+// a vector changes nothing. bench/README.md has the measurements and what bounds them.
 //
 // Dyna-Q+ (soc::DynaSpec) is not run in lanes: each real step makes `planning` (10) simulated
 // backups, each drawing a visited state and one of its tried actions from per-run lists of
