@@ -84,14 +84,14 @@ struct HelplessnessConfig {
 
 HelplessnessConfig parse_helplessness_config(Config& config);
 
-struct Attempt {
+struct Attempt {  // 24 bytes: every attempt of every run is kept (the doubles first, no padding between)
+  double frustration = 0.0;   ///< f when the attempt was made (before its outcome)
+  double entropy = 0.0;       ///< of the response choice; NaN when it did not reach
   std::uint8_t goal = 0;
   bool reached_for = false;
   std::int8_t response = -1;  ///< -1 when it did not reach
   bool success = false;
-  double frustration = 0.0;   ///< f when the attempt was made (before its outcome)
   Regime regime = Regime::kControl;  ///< after the attempt
-  double entropy = 0.0;       ///< of the response choice; NaN when it did not reach
 };
 
 struct HelplessRun {
