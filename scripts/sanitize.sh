@@ -35,6 +35,8 @@ cmake --build "$build" --parallel
 # is also soc's "a claim failed", which some tests accept. Leaks are reported too (LeakSanitizer,
 # on by default with ASan on x86-64).
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-abort_on_error=1:halt_on_error=1:print_stacktrace=1}
+# The engine's tests leave out the capped agents' 300 000-step runs here (maze_engine_test.cpp).
+export SOC_SANITIZED=1
 asan=abort_on_error=1:check_initialization_order=1:strict_init_order=1
 if [ $# -gt 0 ]; then
   ASAN_OPTIONS=${ASAN_OPTIONS:-$asan:detect_stack_use_after_return=1} \

@@ -408,6 +408,7 @@ std::optional<MazeAgent> maze_agent(const AgentSpec& spec) {
 namespace {
 
 constexpr std::size_t kIdle = std::numeric_limits<std::size_t>::max();
+constexpr std::size_t kWaiting = kIdle - 1;  // takes the next run at the next even step (LaneBatch)
 
 // PhiloxStream's draws on entry l of a batch (the state in its arrays), for the scalar part.
 inline std::uint64_t next_word(PhiloxBatch& b, std::size_t l) noexcept {
@@ -493,6 +494,8 @@ class LaneBatch {
       noise_ = m.noise;
       log_beta0_ = log_scalar(m.beta0);
     }
+    aligned_ = c.kind == detail::kConstant || c.kind == detail::kAnnealed || c.kind == detail::kFrustration ||
+               c.kind == detail::kMeta;
     q_.assign(lanes * row_stride_, 0.0);
     base_.resize(lanes);
     for (std::size_t l = 0; l < lanes; ++l) base_[l] = static_cast<std::int64_t>(l * row_stride_);
@@ -547,9 +550,18 @@ class LaneBatch {
       take(l);
     }
     while (active_ > 0) {
-      if (!HWY_DYNAMIC_DISPATCH(softmax_step_target)(c_, s_)) continue;
+      const bool flagged = HWY_DYNAMIC_DISPATCH(softmax_step_target)(c_, s_);
+      ++batch_steps_;
+      if (!flagged && waiting_ == 0) continue;
       for (std::size_t l = 0; l < lanes_; ++l) {
         if (run_[l] == kIdle) continue;
+        if (run_[l] == kWaiting) {
+          if (batch_steps_ % 2 == 0) {
+            --waiting_;
+            take(l);
+          }
+          continue;
+        }
         if (done_[l] != 0) {
           end_epoch(l);
         } else if (due_[l] != 0) {
@@ -669,7 +681,17 @@ class LaneBatch {
       o.regime[ei] = static_cast<Regime>(most);
     }
     if (e + 1 == maze_.epochs()) {
-      take(l);  // a new run draws its first perturbation there
+      // Philox computes a block (two words) for a vector when one of its lanes is at an even
+      // position. The agents that draw one word per step (and normals two per try) keep every
+      // lane's position as even as the step count if each run starts at an even step, so that
+      // a block serves two steps of the whole vector: a new run waits for one. Its results do
+      // not depend on when it starts.
+      if (aligned_ && batch_steps_ % 2 != 0 && next_ < keys_.size()) {
+        run_[l] = kWaiting;
+        ++waiting_;
+      } else {
+        take(l);  // a new run draws its first perturbation there
+      }
     } else {
       epoch_[l] = e + 1;
       start_epoch(l, e + 1);
@@ -706,6 +728,9 @@ class LaneBatch {
   PhiloxBatch streams_;
   std::size_t next_ = 0;
   std::size_t active_ = 0;
+  std::uint64_t batch_steps_ = 0;  // calls of the vector step so far
+  std::size_t waiting_ = 0;    // lanes in kWaiting
+  bool aligned_ = false;       // every step draws one word (kConstant, kAnnealed, kFrustration, kMeta)
 };
 
 }  // namespace

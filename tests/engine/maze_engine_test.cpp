@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -48,6 +49,13 @@ const NamedAgent& agent_named(const MazeExperimentConfig& c, std::string_view na
 
 // The paper's four agents and two more: frustration with learning_rate = "frustration", and
 // epsilon-greedy.
+// Under the sanitizers (scripts/sanitize.sh sets SOC_SANITIZED=1) the per-agent loops leave out
+// the agents whose runs are capped after the switch (300 000 steps a run: annealed-0.001,
+// annealed-0.05, VDBE), which made up most of the sanitizer stage: the sanitizers look for memory
+// and undefined-behaviour errors, and the other agents' runs go through the same code, every
+// kind of lane included. The plain build runs every agent.
+bool sanitized() { return std::getenv("SOC_SANITIZED") != nullptr; }
+
 std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
   std::vector<NamedAgent> agents = c.agents;
   NamedAgent lr = agent_named(c, "frustration");
@@ -89,6 +97,11 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
   agents.push_back({"meta", MetaSpec{.q = {}, .perturb = true, .beta0 = 10.0, .mu = 0.5, .noise = 1.0, .hold = 7,
                                      .beta_min = 0.5, .beta_max = 50.0}});
   agents.push_back({"meta-simple", MetaSpec{.q = {}, .perturb = false, .beta_scale = 20.0}});
+  if (sanitized()) {
+    std::erase_if(agents, [](const NamedAgent& a) {
+      return a.name == "annealed-0.001" || a.name == "annealed-0.05" || a.name == "vdbe";
+    });
+  }
   return agents;
 }
 
@@ -425,7 +438,8 @@ TEST(MazeEngine, JobsRunEachAgentWhereItBelongs) {
   std::vector<std::uint64_t> keys(9);
   for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = stream_key(3, "jobs", "x", i);
   std::vector<MazeRun> a(keys.size()), b(keys.size());
-  const MazeJob base{.schedule = &fx.config.schedule, .cap = kCap, .rewards = &fx.config.rewards, .epochs = kEpochs};
+  const MazeJob base{.schedule = &fx.config.schedule, .cap = kCap, .rewards = &fx.config.rewards,
+                     .epochs = kEpochs, .agent = nullptr, .keys = {}, .out = {}};
   std::vector<MazeJob> jobs(2, base);
   jobs[0].agent = &frustration;
   jobs[0].keys = keys;
@@ -525,7 +539,7 @@ TEST(MazeEngine, ReproducesThePapersChangingMaze) {
 // the two means are equal.
 TEST(MazeEngine, SameDistributionAsTheScalarEngine) {
   const Fixture& fx = fixture();
-  constexpr std::size_t kN = 200;
+  const std::size_t kN = sanitized() ? 60 : 200;  // the test holds at any n; 200 gives it power
   const auto runs = run_indices(kN);
   for (const NamedAgent& a : fx.agents) {
     const auto batched = run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs,

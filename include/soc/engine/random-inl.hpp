@@ -79,9 +79,10 @@ HWY_INLINE void philox_block_vector(DU du, hwy::HWY_NAMESPACE::Vec<DU> key,
   for (int round = 0; round < philox::kRounds; ++round) {
     const V p0 = philox_detail::mul_low32(du, m0, c0);  // hi0 : lo0
     const V p1 = philox_detail::mul_low32(du, m1, c2);  // hi1 : lo1
-    c0 = hn::Xor(hn::Xor(hn::ShiftRight<32>(p1), c1), k0);
+    // Xor3: one ternary-logic instruction on AVX-512 (vpternlogq), two xors elsewhere.
+    c0 = hn::Xor3(hn::ShiftRight<32>(p1), c1, k0);
     c1 = p1;  // lo1 in the low half
-    c2 = hn::Xor(hn::Xor(hn::ShiftRight<32>(p0), c3), k1);
+    c2 = hn::Xor3(hn::ShiftRight<32>(p0), c3, k1);
     c3 = p0;  // lo0 in the low half
     k0 = hn::Add(k0, w0);
     k1 = hn::Add(k1, w1);
