@@ -26,13 +26,16 @@ HWY_BEFORE_NAMESPACE();
 namespace soc::engine::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// One step of every lane of a Q-softmax batch on vectors of lanes: the softmax draw (the op
-// sequence of maze_engine.hpp), the maze's move, the backup, the temperature or frustration
-// update and the regime classifier, each scalar operation of those definitions one vector
+// One phase of one step of the lanes [i, i + Lanes(d)), for every agent of the engine (the
+// definitions in maze_engine.hpp). Phase 0: the draws and the action (stored in s.action), the
+// explore decision and the softmax or greedy choice. Phase 1: the maze's move, the backup and
+// every update (temperature, integrator and regime classifier, learning rate, VDBE's epsilon(s),
+// the meta-learners' averages and b). Each scalar operation of the definitions is one vector
 // operation here, every conditional a select (a masked blend picks, per lane, the operand the
-// scalar code computes). Rows of Q and moves are gathered per lane, the new Q(s, a) scattered;
-// lanes never share a table, so no two lanes of a scatter write one address. Returns whether
-// some lane ended its epoch (done != 0), which the scalar bookkeeping then handles.
+// scalar code computes). Moves and next rows are gathered per lane, the new Q(s, a) and
+// epsilon(s) scattered; lanes never share a table, so no two lanes of a scatter write one
+// address. Phase 0 returns false; phase 1 returns whether some lane ended its epoch (done != 0)
+// or needs a new perturbation (due), which the scalar bookkeeping then handles.
 template <int kPhase, class D>
 HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxLanes& s,
                         std::size_t i) {
@@ -378,7 +381,6 @@ MazeTables::MazeTables(const MazeSchedule& schedule, int cap, const MazeRewards&
   states_ = schedule.layouts.front().cells();
   // As MazeEnv::build_table: a move that stays is a bump, a move onto the goal ends the epoch.
   for (const MazeLayout& m : schedule.layouts) {
-    std::vector<Move> table(static_cast<std::size_t>(states_) * kMazeActions);
     for (int s = 0; s < states_; ++s) {
       const Cell from = m.cell(s);
       for (int a = 0; a < kMazeActions; ++a) {
@@ -386,12 +388,9 @@ MazeTables::MazeTables(const MazeSchedule& schedule, int cap, const MazeRewards&
         const MazeEvent e = to == from       ? MazeEvent::kBump
                             : to == m.goal() ? MazeEvent::kGoal
                                              : MazeEvent::kMove;
-        table[static_cast<std::size_t>(s * kMazeActions + a)] = {m.index(to),
-                                                                 static_cast<std::uint8_t>(e)};
+        codes_.push_back(std::int64_t{m.index(to)} * 4 + static_cast<std::int64_t>(e));
       }
     }
-    for (const Move& mv : table) codes_.push_back(std::int64_t{mv.next} * 4 + mv.event);
-    tables_.push_back(std::move(table));
     starts_.push_back(m.index(m.start()));
   }
   for (int e = 1; e <= epochs; ++e) layout_of_epoch_.push_back(schedule.layout_at(e));
@@ -580,13 +579,17 @@ class LaneBatch {
     if (spec.controller) {
       const ControllerParams& p = *spec.controller;
       c.kind = detail::kFrustration;
-      // keep and gain exactly as soc::Frustration computes them: f = 0, A_o = 1 gives
-      // 0 + gain * 1 = gain; f = 1, A_o = 0 gives keep * 1 + 0 = keep.
-      Frustration integrator(p.frustration);
-      integrator.set_value(0.0);
-      c.gain = integrator.update(1.0);
-      integrator.set_value(1.0);
-      c.keep = integrator.update(0.0);
+      // keep and gain as soc::Frustration defines them, with the engine's exponentials in place
+      // of glibc's (chosen by CPU): the exact scheme keep = e^(-L dt), gain = (1 - e^(-L dt)) / L
+      // (dt when L = 0), the Euler scheme 1 - L dt and dt.
+      const FrustrationParams& fp = p.frustration;
+      if (fp.scheme == IntegrationScheme::kExact) {
+        c.keep = exp_scalar(-fp.leak * fp.dt);
+        c.gain = fp.leak == 0.0 ? fp.dt : -expm1_scalar(-fp.leak * fp.dt) / fp.leak;
+      } else {
+        c.keep = 1.0 - fp.leak * fp.dt;
+        c.gain = fp.dt;
+      }
       c.floor = p.temperature.floor;
       c.scale = p.temperature.scale;
       c.scale_learning = p.learning_rate.kind == LearningRateKind::kFrustration;
@@ -743,7 +746,7 @@ void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
     throw std::invalid_argument("run_maze_lanes: one output slot per stream key is needed");
   }
   if (keys.empty()) return;
-  // Fewer lanes than runs would only step idle lanes; a run's result does not depend on it.
+  // More lanes than runs would only step idle lanes; a run's result does not depend on it.
   const std::size_t lanes = std::min(width, keys.size());
   // Each spec's validation, as its agent's constructor does it.
   {

@@ -201,7 +201,7 @@ Grid run_grid(const CompareConfig& c, const std::vector<NamedAgent>& agents, con
                       .agent = &agents[a], .keys = k, .out = g[m][a]});
     }
   }
-  engine::run_maze_jobs(jobs, {.threads = threads, .reference = c.reference}, progress);
+  engine::run_maze_jobs(jobs, engine::experiment_engine_options(c.reference, threads), progress);
   return g;
 }
 
@@ -442,7 +442,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     const Grid g = run_grid(c, c.agents, all, c.run.runs, threads, &progress, "compare/");
     progress.finish();
     write_compare_tables(out.staging(), c, g, threads);
-    c.run.engine = engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
+    c.run.engine = engine::engine_record(c.agents, engine::experiment_engine_options(c.reference, threads));
     std::vector<std::string> figures;
     for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
     figures.push_back("compare_recovery.svg");
@@ -498,7 +498,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   t.close();
   RunSettings s = c.run;
   s.runs = c.sweep_runs;
-  s.engine = engine::engine_record(variants, {.threads = threads, .reference = c.reference});
+  s.engine = engine::engine_record(variants, engine::experiment_engine_options(c.reference, threads));
   return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options,
                            plot_compare, {"compare_sweep.svg"});
 }

@@ -139,7 +139,7 @@ MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* 
     jobs.push_back({.schedule = &config.schedule, .cap = config.cap, .rewards = &config.rewards, .epochs = config.epochs,
                     .agent = &config.agents[a], .keys = keys[a], .out = r.runs[a]});
   }
-  engine::run_maze_jobs(jobs, {.threads = threads, .reference = config.reference}, progress);
+  engine::run_maze_jobs(jobs, engine::experiment_engine_options(config.reference, threads), progress);
   return r;
 }
 
@@ -377,7 +377,7 @@ WorkEstimate maze_work(const MazeExperimentConfig& c) {
 }
 std::size_t maze_tasks(const MazeExperimentConfig& c) { return c.agents.size() * static_cast<std::size_t>(c.run.runs); }
 nlohmann::json maze_engine_record(const MazeExperimentConfig& c, int threads) {
-  return engine::engine_record(c.agents, {.threads = threads, .reference = c.reference});
+  return engine::engine_record(c.agents, engine::experiment_engine_options(c.reference, threads));
 }
 }  // namespace
 

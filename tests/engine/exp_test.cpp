@@ -180,3 +180,42 @@ TEST(EngineExp, TrueErrorAgainstLongDouble) {
 }
 
 }  // namespace
+
+namespace {
+
+// expm1_scalar against glibc's expm1: both signs, the series' range |x| <= 0.5 densely, its
+// edges, tiny arguments (where e^x - 1 would cancel), and the range of -L dt in the integrator.
+TEST(EngineExpm1, WithinOneUlpOfStdExpm1) {
+  std::mt19937_64 g(7);
+  std::uint64_t worst = 0;
+  double worst_x = 0.0;
+  std::size_t identical = 0, n = 0;
+  auto check = [&](double x) {
+    const double a = soc::engine::expm1_scalar(x), b = std::expm1(x);
+    ASSERT_EQ(std::signbit(a), std::signbit(b)) << "at x = " << x;
+    const std::uint64_t d = ulp_distance(std::fabs(a), std::fabs(b));
+    identical += d == 0;
+    ++n;
+    if (d > worst) worst = d, worst_x = x;
+  };
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), wide(-50.0, 5.0);
+  for (int i = 0; i < 2'000'000; ++i) {
+    check(unit(g));
+    check(wide(g));
+    check(std::ldexp(unit(g), -static_cast<int>(g() % 60)));
+  }
+  for (double edge : {0.5, -0.5}) {
+    double x = edge;
+    for (int i = 0; i < 1000; ++i) x = std::nextafter(x, 0.0), check(x);
+    x = edge;
+    for (int i = 0; i < 1000; ++i) x = std::nextafter(x, 2.0 * edge), check(x);
+  }
+  std::printf("  expm1_scalar vs std::expm1: worst %llu ULP (at %a), identical on %.2f%% of %zu\n",
+              static_cast<unsigned long long>(worst), worst_x,
+              100.0 * static_cast<double>(identical) / static_cast<double>(n), n);
+  EXPECT_LE(worst, 1u) << "at x = " << worst_x;
+  EXPECT_EQ(soc::engine::expm1_scalar(0.0), 0.0);
+  EXPECT_TRUE(std::isnan(soc::engine::expm1_scalar(std::nan(""))));
+}
+
+}  // namespace

@@ -30,10 +30,11 @@ TEST(EngineLog, WithinOneUlpOfStdLog) {
     ++n;
     if (d > worst) worst = d, at = x;
   };
-  // Random bit patterns: every binade, subnormals included.
+  // Every binade, uniformly (biased exponent 1..2046 and a random significand), and subnormals.
   for (int i = 0; i < 2'000'000; ++i) {
-    const double x = std::bit_cast<double>(g() & 0x7fefffffffffffffULL);
-    if (x > 0.0) check(x);
+    const std::uint64_t exponent = 1 + g() % 2046, significand = g() & 0x000fffffffffffffULL;
+    check(std::bit_cast<double>(exponent << 52 | significand));
+    if (i % 16 == 0 && significand != 0) check(std::bit_cast<double>(significand));  // subnormal
   }
   // Around 1 (where log is small and the reduction's f is tiny), sqrt(2)/2 and sqrt(2) (where
   // m is halved), and the (0, 1] range of the polar method's r^2.

@@ -130,8 +130,8 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
     const FrustrationParams& fp = qs->controller->frustration;
     const double l = fp.leak, dt = fp.dt;
     if (fp.scheme == IntegrationScheme::kExact) {
-      keep = std::exp(-l * dt);
-      gain = l == 0.0 ? dt : -std::expm1(-l * dt) / l;
+      keep = exp_scalar(-l * dt);
+      gain = l == 0.0 ? dt : -expm1_scalar(-l * dt) / l;
     } else {
       keep = 1.0 - l * dt;
       gain = dt;

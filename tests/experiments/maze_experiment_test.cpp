@@ -51,6 +51,9 @@ TEST(MazeExperiment, PaperConfigurationIsWhatThePaperSays) {
   EXPECT_EQ(f.q_softmax().q.gamma, 0.99);
 }
 
+// At 6 runs each agent is one task of the engine's pool, so the thread counts here move whole
+// agents between threads; runs split between threads and batches within one agent are
+// MazeEngine.WidthsAndThreadsGiveTheSameBytes (tests/engine/maze_engine_test.cpp).
 TEST(MazeExperiment, SameSeedSameResultsWhateverTheThreadCount) {
   const MazeExperimentConfig c = paper(6);
   const MazeResults one = run_maze(c, 1);

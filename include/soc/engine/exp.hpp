@@ -146,6 +146,23 @@ inline double exp_scalar(double x) noexcept {
   return (p * s1) * s2;
 }
 
+/// e^x - 1, accurate near 0 (the frustration integrator's gain (1 - e^(-L dt)) / L, which
+/// tends to dt as L -> 0): for |x| <= 0.5 the Taylor series x + x^2/2! + ... + x^18/18! (Horner;
+/// its truncation error below 0.5^19/19! = 1.6e-23), else exp_scalar(x) - 1. At most 1 ULP from
+/// glibc's expm1 (tests/engine/exp_test.cpp). Scalar only: the engine needs it once per run.
+inline double expm1_scalar(double x) noexcept {
+  if (x != x) return x + x;
+  if (x < -0.5 || x > 0.5) return exp_scalar(x) - 1.0;
+  constexpr double kInverseFactorials[] = {
+      1.0 / 355687428096000.0, 1.0 / 20922789888000.0, 1.0 / 1307674368000.0, 1.0 / 87178291200.0,
+      1.0 / 6227020800.0,      1.0 / 479001600.0,      1.0 / 39916800.0,      1.0 / 3628800.0,
+      1.0 / 362880.0,          1.0 / 40320.0,          1.0 / 5040.0,          1.0 / 720.0,
+      1.0 / 120.0,             1.0 / 24.0,             1.0 / 6.0,             1.0 / 2.0};  // 1/17! .. 1/2!
+  double p = 1.0 / 6402373705728000.0;  // 1/18!
+  for (const double c : kInverseFactorials) p = c + x * p;
+  return x + (x * x) * p;
+}
+
 /// out[i] = exp_scalar(x[i]) for every i, vectorised with Highway's dynamic dispatch (the best
 /// target this CPU supports). out.size() == x.size(); out may be x.
 void exp_array(std::span<const double> x, std::span<double> out);

@@ -1,5 +1,5 @@
 #pragma once
-// The engine's own natural logarithm and normal deviates, the same bits on every machine.
+// The engine's own natural logarithm, the same bits on every machine.
 //
 // Why: the meta-learners' lanes (maze_engine.cpp) need log(beta0), log(beta_min), log(beta_max)
 // and a normal perturbation every `hold` steps. glibc's log is chosen at run time by CPU (an FMA
@@ -30,7 +30,8 @@ inline constexpr double kLn2Hi = 0x1.62e42feep-1;
 inline constexpr double kLn2Lo = 0x1.a39ef35793c76p-33;
 /// 2^54, to bring a subnormal into the normal range.
 inline constexpr double kTwo54 = 0x1p54;
-/// The significand bits of sqrt(2)/2's upper word, below which m is doubled (m in [0.707, 1.414)).
+/// The bit pattern of sqrt(2)/2; sqrt(2)'s is this plus 2^52 (one more in the exponent field): a
+/// significand in [1, 2) at or above sqrt(2) is halved, so that m is in [sqrt(2)/2, sqrt(2)).
 inline constexpr std::uint64_t kSqrtHalfBits = 0x3fe6a09e667f3bcdULL;
 }  // namespace log_constants
 

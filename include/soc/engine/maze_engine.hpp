@@ -22,8 +22,9 @@
 // contiguous, lane after lane), position, step in the epoch, epoch, temperature or frustration
 // state, regime classifier, per-epoch accumulators and its Philox stream (entry l of a
 // PhiloxBatch: key, words drawn, spare word; the counter starts at 0 for each run). A lane whose
-// run ends takes the next run of the batch's queue at once, so lanes idle only when the queue is
-// empty. Lanes never read each other's state; the lockstep only shares the dispatched vector
+// run ends takes the next run of the batch's queue (at once, or, for the agents that draw one word
+// per step, at the next even batch step, so that one Philox block serves two steps of a whole
+// vector), so lanes idle only at the end of the queue and for at most one step between runs. Lanes never read each other's state; the lockstep only shares the dispatched vector
 // calls of a step.
 //
 // One step of the Q-softmax agents, per lane, is this sequence of IEEE operations (the
@@ -45,8 +46,8 @@
 //   constant     tau = value
 //   annealed     tau = max(floor, T), T = tau0 at the start of a run, T = T * decay after each
 //                step while T > floor (the clock runs over all epochs)
-//   frustration  f = keep * f + gain * A_o (keep, gain: soc::Frustration's constants, taken from
-//                it bit for bit), the lane's regime classifier fed f
+//   frustration  f = keep * f + gain * A_o (keep = exp_scalar(-L dt), gain = -expm1_scalar(-L dt) / L,
+//                dt when L = 0; Euler: 1 - L dt and dt), the lane's regime classifier fed f
 //                (soc::RegimeClassifier::update), and tau = min(max(floor, scale * f), DBL_MAX);
 //                with learning_rate = "frustration", alpha = alpha0 * clamp(1 - exp_scalar(-f / k),
 //                0, 1). (soc_core computes E_f with std::expm1, whose glibc implementation is
@@ -118,10 +119,6 @@ namespace soc::engine {
 /// shared read-only by every lane and thread.
 class MazeTables {
  public:
-  struct Move {
-    std::int32_t next;   ///< the cell the action leads to (the same cell for a bump)
-    std::uint8_t event;  ///< soc::MazeEvent
-  };
   /// Validates as soc::MazeEnv does (soc::ConfigError, std::invalid_argument).
   MazeTables(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs);
 
@@ -131,12 +128,10 @@ class MazeTables {
   [[nodiscard]] double reward(int event) const noexcept {
     return rewards_[static_cast<std::size_t>(event)];
   }
-  /// The table of the layout in force at epoch `e` (0-based): [state * 4 + action].
-  [[nodiscard]] const Move* table(int e) const noexcept {
-    return tables_[layout_of_epoch_[static_cast<std::size_t>(e)]].data();
-  }
-  /// Every layout's table as codes next * 4 + event, layout after layout (the vector step
-  /// gathers from it), and where the layout of epoch `e` (0-based) starts in it.
+  /// Every layout's transitions as codes next * 4 + event (next: the cell the action leads to,
+  /// the same cell for a bump; event: soc::MazeEvent), [layout][state * 4 + action] layout after
+  /// layout (the vector step gathers from it), and where the layout of epoch `e` (0-based)
+  /// starts in it.
   [[nodiscard]] const std::int64_t* codes() const noexcept { return codes_.data(); }
   [[nodiscard]] std::int64_t code_offset(int e) const noexcept {
     return static_cast<std::int64_t>(layout_of_epoch_[static_cast<std::size_t>(e)] *
@@ -152,8 +147,7 @@ class MazeTables {
   int cap_ = 0;
   int epochs_ = 0;
   std::array<double, kMazeEvents> rewards_{};
-  std::vector<std::vector<Move>> tables_;     // per layout
-  std::vector<std::int64_t> codes_;           // tables_ as next * 4 + event, concatenated
+  std::vector<std::int64_t> codes_;           // per layout, concatenated
   std::vector<std::int32_t> starts_;          // per layout
   std::vector<std::size_t> layout_of_epoch_;  // per epoch, 0-based
 };
@@ -181,6 +175,11 @@ struct EngineOptions {
   /// Its runs are other runs (another generator), from the same distribution.
   bool reference = false;
 };
+
+/// The options soc maze and soc compare run the engine with, and record in the manifest.
+inline EngineOptions experiment_engine_options(bool reference, int threads) {
+  return {.threads = threads, .reference = reference};
+}
 
 /// How a run of an agent is stepped: by the engine's lanes, or by the one-step loop
 /// (soc::run_maze_once), for the agents the engine does not run (Dyna-Q+) or on request.
