@@ -2,6 +2,7 @@
 //
 // Exit codes: 0 success; 1 the run finished but a claim failed; 2 bad command
 // line, configuration or input file (nothing is written); 3 any other failure.
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "soc/core/error.hpp"
 #include "soc/experiments/registry.hpp"
 #include "soc/experiments/replicate.hpp"
+#include "soc/io/names.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/version.hpp"
 
@@ -88,6 +90,41 @@ int report(const soc::ExperimentResult& r) {
   return 0;
 }
 
+// What a mistyped word on the command line was probably meant to be: an unknown subcommand (the
+// first word) gets the nearest subcommand, an unknown --option the nearest option of the
+// subcommand it was given to. Empty when nothing is near.
+std::string command_line_hint(const CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> commands;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(c->get_name());
+  if (argc < 2) return fmt::format(" (one of: {})", fmt::join(commands, ", "));
+  const std::string first = argv[1];
+  if (first.empty() || first[0] == '-') return {};
+  const CLI::App* cmd = nullptr;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (c->get_name() == first) cmd = c;
+  }
+  if (cmd == nullptr) {
+    const std::string near = soc::closest_name(first, commands);
+    return fmt::format("; \"{}\" is not a subcommand{} (the subcommands: {})", soc::printable(first),
+                       near.empty() ? std::string() : fmt::format(", did you mean \"{}\"?", near),
+                       fmt::join(commands, ", "));
+  }
+  std::vector<std::string> options;
+  for (const CLI::Option* o : cmd->get_options([](const CLI::Option*) { return true; })) {
+    for (const std::string& n : o->get_lnames()) options.push_back("--" + n);
+  }
+  std::string hints;
+  for (int i = 2; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word.rfind("--", 0) != 0) continue;
+    word = word.substr(0, word.find('='));
+    if (std::find(options.begin(), options.end(), word) != options.end()) continue;
+    const std::string near = soc::closest_name(word, options);
+    if (!near.empty()) hints += fmt::format("; {} is not an option of {}, did you mean {}?", soc::printable(word), first, near);
+  }
+  return hints;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,7 +168,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    fmt::print(stderr, "soc: {}\nRun 'soc --help' for the usage.\n", e.what());
+    fmt::print(stderr, "soc: {}{}\nRun 'soc --help' for the usage.\n", e.what(), command_line_hint(app, argc, argv));
     return 2;
   }
 

@@ -424,23 +424,6 @@ std::vector<std::string> ConfigSection::table_keys() const {
   return keys;
 }
 
-namespace {
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-}  // namespace
-
 std::vector<std::string> ConfigSection::named_tables(std::string_view what,
                                                      const std::vector<std::string>& defining_keys) const {
   const std::vector<std::string> keys = table_keys();
@@ -464,16 +447,7 @@ std::vector<std::string> ConfigSection::named_tables(std::string_view what,
       const std::string joined = key + "." + std::string(sub.str());
       if (v.is_table() && std::find(known.begin(), known.end(), joined) != known.end()) suggestion = joined;
     }
-    if (suggestion.empty()) {
-      std::size_t best = std::numeric_limits<std::size_t>::max();
-      for (const std::string& k : known) {
-        const std::size_t d = edit_distance(key, k);
-        if (d < best && d <= std::max<std::size_t>(2, k.size() / 3)) {
-          best = d;
-          suggestion = k;
-        }
-      }
-    }
+    if (suggestion.empty()) suggestion = closest_name(key, known);
     std::string message = fmt::format("{}: no {} named \"{}\"; {}s are: {}", where(key), what, key, what,
                                       known.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(known, ", ")));
     if (!suggestion.empty()) message += fmt::format("; did you mean \"{}\"?", suggestion);

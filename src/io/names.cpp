@@ -1,5 +1,9 @@
 #include "soc/io/names.hpp"
 
+#include <algorithm>
+#include <limits>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
@@ -83,6 +87,34 @@ std::string printable(std::string_view text) {
 void require_text(std::string_view where, std::string_view what, std::string_view text, TextKind kind) {
   if (is_valid_text(text, kind)) return;
   throw ConfigError(fmt::format("{}: {} \"{}\" is not allowed: {}", where, what, printable(text), text_rule(kind)));
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string closest_name(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best_name;
+  std::size_t best = std::numeric_limits<std::size_t>::max();
+  for (const std::string& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best && d <= std::max<std::size_t>(2, c.size() / 3)) {
+      best = d;
+      best_name = c;
+    }
+  }
+  return best_name;
 }
 
 }  // namespace soc

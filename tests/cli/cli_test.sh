@@ -10,6 +10,8 @@ expect "maze help" 0 "--set" -- maze --help
 expect "version" 0 "^soc [0-9]+\.[0-9]+\.[0-9]+" -- --version
 expect "no subcommand" 2 "subcommand" --
 expect "unknown subcommand" 2 "soc --help" -- mazes
+expect "a mistyped subcommand gets the nearest" 2 'did you mean "maze"' -- maz
+expect "a mistyped option gets the nearest" 2 "did you mean --runs" -- maze --rusn 5
 expect "unknown option" 2 "--bogus" -- maze --bogus
 expect "runs must be positive" 2 "runs" -- maze --runs 0
 expect "threads not a number" 2 "threads" -- maze --threads many

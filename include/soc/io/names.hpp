@@ -12,8 +12,10 @@
 //
 // Strings that reach a gnuplot script also go through gnuplot_quote (io/plot.hpp),
 // which cannot be escaped: the patterns give clear errors, the quoting is the guarantee.
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace soc {
 
@@ -29,5 +31,11 @@ std::string printable(std::string_view text);
 /// Throws soc::ConfigError "<where>: <what> "<text>" is not allowed: <rule>" when
 /// `text` does not follow the rule of `kind`.
 void require_text(std::string_view where, std::string_view what, std::string_view text, TextKind kind);
+
+/// Levenshtein distance (insertions, deletions, substitutions) between two strings.
+std::size_t edit_distance(std::string_view a, std::string_view b);
+/// The candidate nearest to `word` for a "did you mean" hint: the first at the smallest edit
+/// distance, if that is at most max(2, its length / 3); empty otherwise.
+std::string closest_name(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace soc
