@@ -18,6 +18,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the input files in manifest.json
 
 add_library(soc_core STATIC
   src/core/frustration.cpp
@@ -67,7 +68,7 @@ target_include_directories(soc_core PUBLIC
 target_include_directories(soc_core SYSTEM PUBLIC ${PCG_INCLUDE_DIR})
 target_link_libraries(soc_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto)
 target_compile_options(soc_core PRIVATE -fno-math-errno -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<BOOL:${SOC_WARNINGS_AS_ERRORS}>:-Werror>)
 
@@ -77,6 +78,21 @@ target_compile_options(soc_core PRIVATE -fno-math-errno -Wall -Wextra -Wpedantic
 target_compile_options(soc_core PUBLIC $<BUILD_INTERFACE:-ffp-contract=off>)
 include(cmake/engine.cmake)  # the lockstep run engine (Highway), part of soc_core
 
+# What the manifest records of the build: the source commit (when built from a git checkout, with
+# "-dirty" for uncommitted changes; taken when CMake configures, which scripts/setup.sh does on
+# every run), the build type and the compiler.
+set(SOC_SOURCE_COMMIT "")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD
+                  OUTPUT_VARIABLE SOC_SOURCE_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" status --porcelain --untracked-files=no
+                  OUTPUT_VARIABLE soc_git_changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(SOC_SOURCE_COMMIT AND soc_git_changes)
+    string(APPEND SOC_SOURCE_COMMIT "-dirty")
+  endif()
+endif()
+set(SOC_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/version.hpp @ONLY)
 # The data the command line finds when it is run from the build tree or the source tree.
 target_compile_definitions(soc_core PRIVATE SOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

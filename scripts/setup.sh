@@ -8,7 +8,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(
   g++ make cmake ninja-build pkg-config     # the toolchain (make runs the parallel LTO link)
   libgtest-dev libbenchmark-dev             # tests and benchmarks
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev libhwy-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev libhwy-dev libssl-dev
   gnuplot-nox fonts-dejavu-core             # figures
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python module
 )

@@ -116,6 +116,26 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
   m["finished_utc"] = stamp;
   m["config_file"] = config.file().string();
   m["config"] = config.resolved();
+  // Provenance: the build, and the SHA-256 of every input file as it is now (the configuration
+  // and every file it names; null for one that cannot be read, e.g. a config given as a string).
+  m["build"] = {{"version", kVersion},
+                {"source_commit", std::string(kSourceCommit).empty() ? nlohmann::json() : nlohmann::json(kSourceCommit)},
+                {"build_type", kBuildType},
+                {"compiler", kCompiler}};
+  nlohmann::json inputs = nlohmann::json::array();
+  for (const fs::path& p : config.input_files()) {
+    nlohmann::json hash;
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) {
+      try {
+        hash = sha256_hex(read_input_file(p, "an input file"));
+      } catch (const ConfigError&) {
+        // unreadable now: recorded without a hash
+      }
+    }
+    inputs.push_back({{"path", p.string()}, {"sha256", hash}});
+  }
+  m["inputs"] = inputs;
   nlohmann::json cl = nlohmann::json::array();
   for (const Claim& c : claims) {
     if (!c.skipped.empty()) {

@@ -379,6 +379,7 @@ std::filesystem::path ConfigSection::path(std::string_view key, std::string_view
   }
   std::filesystem::path p = resolve_against(n != nullptr && config_->from_set(child_parts(path_, key)), config_->file_, text);
   record(key) = p.string();
+  config_->inputs_.push_back(p);
   return p;
 }
 
@@ -397,6 +398,7 @@ std::vector<std::filesystem::path> ConfigSection::paths(std::string_view key, co
   nlohmann::json& j = record(key);
   j = nlohmann::json::array();
   for (const auto& p : out) j.push_back(p.string());
+  config_->inputs_.insert(config_->inputs_.end(), out.begin(), out.end());
   return out;
 }
 
@@ -470,6 +472,15 @@ std::string ConfigSection::colour(std::string_view key, std::string_view fallbac
   std::string v = string(key, fallback);
   require_text(where(key), name(key), v, TextKind::kColour);
   return v;
+}
+
+std::vector<std::filesystem::path> Config::input_files() const {
+  std::vector<std::filesystem::path> out;
+  if (!file_.empty()) out.push_back(file_);
+  for (const auto& p : inputs_) {
+    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace soc

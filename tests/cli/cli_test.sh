@@ -119,6 +119,12 @@ grep -q '"runs": 12' t1/manifest.json && grep -q '"leak": 1.0' t1/manifest.json 
 grep -q '"stepper": {' t1/manifest.json && grep -q '"frustration": "lanes"' t1/manifest.json \
   && grep -q '"target": "' t1/manifest.json && ok "manifest records what stepped the runs" \
   || bad "manifest records what stepped the runs" "$(grep -A8 '"engine"' t1/manifest.json)"
+config_sha=$(sha256sum "$SOC_SOURCE/configs/maze.toml" | cut -d' ' -f1)
+m1_sha=$(sha256sum "$SOC_SOURCE/data/mazes/m1.txt" | cut -d' ' -f1)
+grep -q "\"sha256\": \"$config_sha\"" t1/manifest.json && grep -q "\"sha256\": \"$m1_sha\"" t1/manifest.json \
+  && grep -q '"compiler": "' t1/manifest.json && grep -q '"build_type": "' t1/manifest.json \
+  && ok "manifest hashes the input files and names the build" \
+  || bad "manifest hashes the input files and names the build" "$(grep -A20 '"inputs"' t1/manifest.json)"
 expect "run.engine must be lanes or reference" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
 [ ! -e tbad ] && ok "a bad run.engine writes nothing" || bad "a bad run.engine writes nothing"
 expect "the reference engine runs" 0 "wrote" -- maze --runs 2 --quiet --out tref --set 'run.engine="reference"'

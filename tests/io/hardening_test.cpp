@@ -112,6 +112,24 @@ TEST(InputFiles, OnlyRegularFilesWithinTheLimit) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 
+// The manifest's hashes: SHA-256 known answers (FIPS 180-2, appendix B), and the input files a
+// configuration names, in order, without repeats.
+TEST(Provenance, Sha256AndTheInputFilesOfAConfiguration) {
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  const fs::path dir = scratch("provenance");
+  std::ofstream(dir / "c.toml") << "[maze]\nlayouts = [\"a.txt\", \"b.txt\", \"a.txt\"]\n";
+  Config c = Config::from_file(dir / "c.toml");
+  c.root().section("maze").paths("layouts", {});
+  const std::vector<fs::path> inputs = c.input_files();
+  ASSERT_EQ(inputs.size(), 3u);
+  EXPECT_EQ(inputs[0], dir / "c.toml");
+  EXPECT_EQ(inputs[1].filename(), "a.txt");
+  EXPECT_EQ(inputs[2].filename(), "b.txt");
+}
+
 constexpr const char* kAgents = R"(
 [agents."annealed-0.05"]
 temperature = "annealed"

@@ -123,6 +123,9 @@ class Config {
   void check_unknown() const;
   [[nodiscard]] const nlohmann::json& resolved() const noexcept { return resolved_; }
   [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
+  /// Every input file the configuration named: its own file (if any), then each path that
+  /// path() and paths() returned, in the order asked, without repeats (the manifest hashes them).
+  [[nodiscard]] std::vector<std::filesystem::path> input_files() const;
 
  private:
   friend class ConfigSection;
@@ -133,6 +136,7 @@ class Config {
   nlohmann::json resolved_ = nlohmann::json::object();
   std::map<std::vector<std::string>, std::set<std::string>> requested_;
   std::set<std::vector<std::string>> overridden_;  // keys given with --set (and everything under them)
+  std::vector<std::filesystem::path> inputs_;       // paths handed out by path() and paths()
   /// "--set" when the key (or a table above it) came from --set.
   [[nodiscard]] bool from_set(const std::vector<std::string>& parts) const;
 };

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace soc {
 
@@ -17,5 +18,8 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;
 /// file, or holds more than `limit` bytes.
 std::string read_input_file(const std::filesystem::path& file, const char* what = "the file",
                             std::size_t limit = kMaxInputBytes);
+
+/// The SHA-256 of `data` as 64 lower-case hexadecimal digits (OpenSSL's libcrypto).
+std::string sha256_hex(std::string_view data);
 
 }  // namespace soc
