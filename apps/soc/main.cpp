@@ -41,6 +41,9 @@ void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
         ->allow_extra_args(false)
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd->add_option("--agents", cli.options.agents, "run only these agents of the configuration: --agents a,b")
+        ->type_name("NAME,...")
+        ->delimiter(',');
   }
   cmd->add_option("--runs", cli.runs, "independent runs (seeds) per agent, 1 to 10^7")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10'000'000}));

@@ -53,6 +53,7 @@ Config load_config(const RunOptions& options, const fs::path& default_config) {
   if (options.runs) config.set(fmt::format("run.runs={}", *options.runs));
   if (options.seed) config.set(fmt::format("run.seed={}", *options.seed));
   for (const std::string& s : options.sets) config.set(s);
+  if (!options.agents.empty()) config.keep_only_tables("agents", options.agents, "--agents");
   return config;
 }
 

@@ -483,4 +483,26 @@ std::vector<std::filesystem::path> Config::input_files() const {
   return out;
 }
 
+void Config::keep_only_tables(std::string_view section, const std::vector<std::string>& names, std::string_view flag) {
+  toml::table* t = impl_->doc[section].as_table();
+  if (t == nullptr) throw ConfigError(fmt::format("{}: this configuration has no [{}]", flag, section));
+  std::vector<std::string> present;
+  for (auto&& [k, v] : *t) {
+    if (v.is_table()) present.emplace_back(k.str());
+  }
+  for (const std::string& n : names) {
+    if (std::find(present.begin(), present.end(), n) != present.end()) continue;
+    const std::string near = closest_name(n, present);
+    throw ConfigError(fmt::format("{}: no [{}] table named \"{}\"; they are: {}{}", flag, section, printable(n),
+                                  fmt::join(present, ", "),
+                                  near.empty() ? std::string() : fmt::format("; did you mean \"{}\"?", near)));
+  }
+  toml::table* in_file = impl_->file_doc[section].as_table();
+  for (const std::string& k : present) {
+    if (std::find(names.begin(), names.end(), k) != names.end()) continue;
+    t->erase(k);
+    if (in_file != nullptr) in_file->erase(k);
+  }
+}
+
 }  // namespace soc

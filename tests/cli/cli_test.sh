@@ -125,6 +125,13 @@ grep -q "\"sha256\": \"$config_sha\"" t1/manifest.json && grep -q "\"sha256\": \
   && grep -q '"compiler": "' t1/manifest.json && grep -q '"build_type": "' t1/manifest.json \
   && ok "manifest hashes the input files and names the build" \
   || bad "manifest hashes the input files and names the build" "$(grep -A20 '"inputs"' t1/manifest.json)"
+expect "--agents runs only those agents" 0 "wrote" -- maze --runs 2 --quiet --out tagents --agents frustration,constant-0.1
+[ "$(tail -n +2 tagents/summary.csv | cut -d, -f1 | sort -u | tr '\n' ' ')" = "constant-0.1 frustration " ] \
+  && ! grep -q 'annealed-0.001' tagents/steps.csv && ok "--agents: the tables hold those agents alone" \
+  || bad "--agents: the tables hold those agents alone" "$(cut -d, -f1 tagents/summary.csv | sort -u)"
+expect "--agents with a misspelt name" 2 'did you mean "frustration"' -- maze --runs 2 --quiet --out tagents2 --agents frustraton
+[ ! -e tagents2 ] && ok "--agents with a misspelt name writes nothing" || bad "--agents with a misspelt name writes nothing"
+expect "--agents where there are none" 2 "has no \[agents\]" -- reaching --runs 2 --quiet --out tagents3 --agents x
 expect "run.engine must be lanes or reference" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
 [ ! -e tbad ] && ok "a bad run.engine writes nothing" || bad "a bad run.engine writes nothing"
 expect "the reference engine runs" 0 "wrote" -- maze --runs 2 --quiet --out tref --set 'run.engine="reference"'

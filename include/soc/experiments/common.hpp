@@ -21,6 +21,7 @@ namespace soc {
 struct RunOptions {
   std::optional<std::filesystem::path> config;  ///< --config; the experiment's default otherwise
   std::vector<std::string> sets;                ///< --set key=value, in order
+  std::vector<std::string> agents;              ///< --agents a,b: only these [agents] tables
   std::optional<std::int64_t> runs;             ///< --runs (run.runs)
   std::optional<std::int64_t> seed;             ///< --seed (run.seed)
   int threads = 0;                              ///< --threads, 0 = every core
@@ -46,7 +47,8 @@ struct ExperimentResult {
 /// next to the executable's parent folder, or in the source tree it was built from.
 std::filesystem::path find_data_file(const std::filesystem::path& relative);
 
-/// Loads --config (or the default config), then applies --runs, --seed and every --set.
+/// Loads --config (or the default config), then applies --runs, --seed, every --set and
+/// --agents (only those [agents] tables).
 Config load_config(const RunOptions& options, const std::filesystem::path& default_config);
 
 struct RunSettings {

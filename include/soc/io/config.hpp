@@ -119,6 +119,10 @@ class Config {
   /// Applies one "key=value" override (value in TOML syntax; a bare word is a string).
   void set(std::string_view assignment);
   ConfigSection root() { return ConfigSection(this, {}); }
+  /// Keeps only the named tables of [section] (soc's --agents): every other table under it is
+  /// dropped, before any getter reads them. ConfigError naming `flag` when the configuration has
+  /// no [section] or a name is not one of its tables (with the nearest name).
+  void keep_only_tables(std::string_view section, const std::vector<std::string>& names, std::string_view flag);
   /// Throws ConfigError listing every key that no getter asked for.
   void check_unknown() const;
   [[nodiscard]] const nlohmann::json& resolved() const noexcept { return resolved_; }
