@@ -386,8 +386,12 @@ TEST(MazeEngine, WidthsAndThreadsGiveTheSameBytes) {
   const auto runs = run_indices(kRuns);
   for (const NamedAgent& a : fx.agents) {
     const auto& expected = width1().at(a.name);
-    for (std::size_t width : {4u, 8u, 16u, 5u}) {
-      for (int threads : {1, 2}) {
+    // Under the sanitizers two widths on two threads (odd, so lanes refill unevenly; and wide).
+    const std::vector<std::size_t> widths = sanitized() ? std::vector<std::size_t>{5, 16}
+                                                        : std::vector<std::size_t>{4, 8, 16, 5};
+    const std::vector<int> thread_counts = sanitized() ? std::vector<int>{2} : std::vector<int>{1, 2};
+    for (std::size_t width : widths) {
+      for (int threads : thread_counts) {
         const auto got = bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name},
                                                runs, {.width = width, .threads = threads}));
         EXPECT_EQ(got, expected) << a.name << " width " << width << " threads " << threads;
@@ -491,7 +495,8 @@ TEST_P(MazeEngineTargets, EveryTargetGivesTheSameBytes) {
   RecordProperty("dispatched", dispatch_target_name());
   for (const NamedAgent& a : fx.agents) {
     if (a.name == "annealed-0.001") continue;  // capped epochs: slow, and no different here
-    for (std::size_t width : {1u, 8u, 16u}) {
+    // Under the sanitizers one width per target (the widths are compared on one target above).
+    for (std::size_t width : sanitized() ? std::vector<std::size_t>{16} : std::vector<std::size_t>{1, 8, 16}) {
       const auto got = bytes(
           run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs, {.width = width}));
       EXPECT_EQ(got, width1().at(a.name))
