@@ -41,6 +41,8 @@ void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
         ->allow_extra_args(false)
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd->add_flag("--print-config", cli.options.print_config,
+                  "print the resolved configuration (every key, defaults included) as TOML, and run nothing");
     cmd->add_option("--agents", cli.options.agents, "run only these agents of the configuration: --agents a,b")
         ->type_name("NAME,...")
         ->delimiter(',');
@@ -78,6 +80,10 @@ void finish_options(CLI::App* cmd, Cli& cli) {
 }
 
 int report(const soc::ExperimentResult& r) {
+  if (!r.printed_config.empty()) {
+    fmt::print("{}", r.printed_config);
+    return 0;
+  }
   fmt::print("{}: wrote {} in {:.1f} s\n", r.experiment, r.out.string(), r.wall_seconds);
   if (r.claims.empty()) {
     fmt::print("claims: none (this experiment checks no claim of the paper)\n");

@@ -48,6 +48,13 @@ fs::path find_data_file(const fs::path& relative) {
                                 relative.string()));
 }
 
+ExperimentResult printed_config_result(const std::string& experiment, const Config& config) {
+  ExperimentResult r;
+  r.experiment = experiment;
+  r.printed_config = config.resolved_toml();
+  return r;
+}
+
 Config load_config(const RunOptions& options, const fs::path& default_config) {
   Config config = Config::from_file(options.config ? *options.config : find_data_file(default_config));
   if (options.runs) config.set(fmt::format("run.runs={}", *options.runs));

@@ -410,6 +410,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     config.set(fmt::format("sweep.runs={}", *options.runs));
   }
   CompareConfig c = parse_compare_config(config);
+  if (options.print_config) return printed_config_result(std::string(kExperiment), config);
   {
     // Every epoch capped is the most a run can take; Dyna-Q+ adds its planning backups.
     // One CSV row (~64 bytes) per epoch.

@@ -505,4 +505,56 @@ void Config::keep_only_tables(std::string_view section, const std::vector<std::s
   }
 }
 
+namespace {
+// The TOML value of a JSON value of the resolved configuration (objects are tables, arrays of
+// objects arrays of tables; integers stay integers).
+void put_toml(toml::table& into, const std::string& key, const nlohmann::json& v);
+toml::array toml_array(const nlohmann::json& a) {
+  toml::array out;
+  for (const nlohmann::json& e : a) {
+    if (e.is_object()) {
+      toml::table t;
+      for (const auto& [k, x] : e.items()) put_toml(t, k, x);
+      out.push_back(std::move(t));
+    } else if (e.is_array()) {
+      out.push_back(toml_array(e));
+    } else if (e.is_boolean()) {
+      out.push_back(e.get<bool>());
+    } else if (e.is_number_integer()) {
+      out.push_back(e.get<std::int64_t>());
+    } else if (e.is_number()) {
+      out.push_back(e.get<double>());
+    } else if (e.is_string()) {
+      out.push_back(e.get<std::string>());
+    }
+  }
+  return out;
+}
+void put_toml(toml::table& into, const std::string& key, const nlohmann::json& v) {
+  if (v.is_object()) {
+    toml::table t;
+    for (const auto& [k, x] : v.items()) put_toml(t, k, x);
+    into.insert_or_assign(key, std::move(t));
+  } else if (v.is_array()) {
+    into.insert_or_assign(key, toml_array(v));
+  } else if (v.is_boolean()) {
+    into.insert_or_assign(key, v.get<bool>());
+  } else if (v.is_number_integer()) {
+    into.insert_or_assign(key, v.get<std::int64_t>());
+  } else if (v.is_number()) {
+    into.insert_or_assign(key, v.get<double>());
+  } else if (v.is_string()) {
+    into.insert_or_assign(key, v.get<std::string>());
+  }
+}
+}  // namespace
+
+std::string Config::resolved_toml() const {
+  toml::table t;
+  for (const auto& [k, v] : resolved_.items()) put_toml(t, k, v);
+  std::ostringstream out;
+  out << t << '\n';
+  return out.str();
+}
+
 }  // namespace soc

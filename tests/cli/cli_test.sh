@@ -132,6 +132,18 @@ expect "--agents runs only those agents" 0 "wrote" -- maze --runs 2 --quiet --ou
 expect "--agents with a misspelt name" 2 'did you mean "frustration"' -- maze --runs 2 --quiet --out tagents2 --agents frustraton
 [ ! -e tagents2 ] && ok "--agents with a misspelt name writes nothing" || bad "--agents with a misspelt name writes nothing"
 expect "--agents where there are none" 2 "has no \[agents\]" -- reaching --runs 2 --quiet --out tagents3 --agents x
+# --print-config: the resolved TOML, every default included, nothing run or written; and it is a
+# configuration that runs the same runs.
+"$soc" maze --print-config --runs 3 --set maze.cap=3000 > printed.toml 2>printed.err
+code=$?
+[ "$code" -eq 0 ] && grep -q '^cap = 3000' printed.toml && grep -q '^\[agents.frustration\]' printed.toml \
+  && grep -q '^leak = 1' printed.toml && [ ! -e results ] && ok "--print-config prints the resolved TOML and writes nothing" \
+  || bad "--print-config prints the resolved TOML and writes nothing" "exit $code: $(head -20 printed.toml) $(cat printed.err)"
+"$soc" maze --config printed.toml --quiet --out tprinted >/dev/null 2>&1
+"$soc" maze --runs 3 --set maze.cap=3000 --quiet --out tunprinted >/dev/null 2>&1
+cmp -s tprinted/steps.csv tunprinted/steps.csv && ok "the printed configuration runs the same runs" \
+  || bad "the printed configuration runs the same runs"
+expect "--print-config checks the configuration" 2 "maze.capp" -- maze --print-config --set maze.capp=3
 expect "run.engine must be lanes or reference" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
 [ ! -e tbad ] && ok "a bad run.engine writes nothing" || bad "a bad run.engine writes nothing"
 expect "the reference engine runs" 0 "wrote" -- maze --runs 2 --quiet --out tref --set 'run.engine="reference"'

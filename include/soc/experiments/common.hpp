@@ -31,17 +31,22 @@ struct RunOptions {
   bool yes = false;                             ///< --yes: run past the work limits (check_work)
   bool sweep = false;                           ///< soc compare --sweep: the parameter sweep instead
   bool figures = true;                          ///< draw the figures (soc.run from Python turns them off)
+  bool print_config = false;                    ///< --print-config: print the resolved TOML and run nothing
   std::string command_line;                     ///< recorded in the manifest
 };
 
 struct ExperimentResult {
   std::string experiment;
+  std::string printed_config;  ///< --print-config: the resolved configuration; nothing was run or written
   std::filesystem::path out;
   std::vector<Claim> claims;
   std::vector<std::string> figures;  ///< file names of the figures drawn (SVG)
   double wall_seconds = 0.0;
   [[nodiscard]] std::size_t failed_claims() const;
 };
+
+/// What --print-config returns: the experiment's resolved configuration as TOML, nothing run.
+ExperimentResult printed_config_result(const std::string& experiment, const Config& config);
 
 /// Finds a file shipped with soc (configs/..., data/...): under $SOC_DATA_DIR,
 /// next to the executable's parent folder, or in the source tree it was built from.

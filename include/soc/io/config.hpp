@@ -126,6 +126,9 @@ class Config {
   /// Throws ConfigError listing every key that no getter asked for.
   void check_unknown() const;
   [[nodiscard]] const nlohmann::json& resolved() const noexcept { return resolved_; }
+  /// resolved() as a TOML document (soc's --print-config): every key the experiment read, with
+  /// the value it used, defaults included; a valid --config for the same run.
+  [[nodiscard]] std::string resolved_toml() const;
   [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
   /// Every input file the configuration named: its own file (if any), then each path that
   /// path() and paths() returned, in the order asked, without repeats (the manifest hashes them).
