@@ -205,12 +205,6 @@ Grid run_grid(const CompareConfig& c, const std::vector<NamedAgent>& agents, con
   return g;
 }
 
-Interval ci_of(const std::vector<double>& xs, const RunSettings& run, const std::string& key) {
-  if (xs.empty()) return {std::nan(""), std::nan("")};
-  Rng rng = make_stream(run.seed, "compare/bootstrap", key, 0);
-  return bootstrap_mean_ci(xs, run.bootstrap, run.confidence, rng);
-}
-
 void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Grid& g, int threads) {
   // Every interval has its own bootstrap stream, keyed by what it is of; they are computed on
   // the thread pool first, then the rows are written in order.
@@ -233,6 +227,7 @@ void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Gri
   std::vector<CurveRow> curve_rows;
   std::vector<MetricRow> metric_rows;
   std::vector<std::vector<std::pair<double, std::size_t>>> order(c.mazes.size());  // per maze: (auc mean, agent)
+  std::vector<std::vector<MetricSet>> metric_sets(c.mazes.size());                 // [maze][agent]
   for (std::size_t m = 0; m < c.mazes.size(); ++m) {
     const CompareMaze& maze = c.mazes[m];
     for (std::size_t a = 0; a < c.agents.size(); ++a) {
@@ -243,7 +238,7 @@ void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Gri
         const double mn = mean(xs), md = median(xs);
         curve_rows.push_back({m, a, e + 1, mn, md, add(std::move(xs), fmt::format("{}/{}/curve/{}", maze.name, an, e))});
       }
-      const MetricSet ms = metrics_of(maze, g[m][a]);
+      const MetricSet& ms = metric_sets[m].emplace_back(metrics_of(maze, g[m][a]));
       auto row = [&](const char* metric, const std::vector<double>& xs, std::size_t never) {
         metric_rows.push_back({m, a, metric, xs.empty() ? std::nan("") : mean(xs), xs.size(), never,
                                add(xs, fmt::format("{}/{}/{}", maze.name, an, metric))});
@@ -274,7 +269,7 @@ void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Gri
     const CompareMaze& maze = c.mazes[m];
     const double after = maze.epochs - maze.schedule.switch_after.front();
     for (std::size_t a = 0; a < c.agents.size(); ++a) {
-      const MetricSet ms = metrics_of(maze, g[m][a]);
+      const MetricSet& ms = metric_sets[m][a];
       for (std::size_t r = 0; r < ms.pre.size(); ++r) {
         const double rec = ms.recovery_censored[r] > after ? std::nan("") : ms.recovery_censored[r];
         runs.row(maze.name, c.agents[a].name, r, ms.pre[r], ms.auc[r] / after, ms.capped[r], rec);
@@ -470,11 +465,20 @@ ExperimentResult compare_experiment(const RunOptions& options) {
                                   "ci_high", "pre_mean_steps", "never_recovered"});
   const CompareMaze& mz = c.mazes[maze];
   const double after = mz.epochs - mz.schedule.switch_after.front();
+  std::vector<MetricSet> sets;
+  std::vector<double> post_means;
+  BootstrapIntervals intervals;  // one stream per variant, as the tables'
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    const MetricSet ms = metrics_of(mz, g[0][i]);
+    const MetricSet& ms = sets.emplace_back(metrics_of(mz, g[0][i]));
     std::vector<double> post;
     for (double a : ms.auc) post.push_back(a / after);
-    const Interval ci = ci_of(post, c.run, variants[i].name);
+    post_means.push_back(mean(post));
+    intervals.add(std::move(post), make_stream(c.run.seed, "compare/bootstrap", variants[i].name, 0));
+  }
+  const std::vector<Interval> cis = intervals.compute(c.run.bootstrap, c.run.confidence, threads);
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const MetricSet& ms = sets[i];
+    const Interval& ci = cis[i];
     const auto base = std::find_if(c.agents.begin(), c.agents.end(),
                                    [&](const NamedAgent& a) { return a.name == what[i].first->agent; });
     // The default value, to put every agent's sweep on one relative axis.
@@ -493,7 +497,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
           if constexpr (std::is_same_v<S, DynaSpec>) def = s.kappa;
         },
         base->spec);
-    t.row(mz.name, what[i].first->agent, what[i].first->parameter, what[i].second, what[i].second / def, mean(post),
+    t.row(mz.name, what[i].first->agent, what[i].first->parameter, what[i].second, what[i].second / def, post_means[i],
           ci.low, ci.high, mean(ms.pre), static_cast<double>(ms.never) / static_cast<double>(ms.pre.size()));
   }
   t.close();
