@@ -1,7 +1,8 @@
 // soc: the command line. Subcommands only parse and dispatch; the work is in soc_core.
 //
-// Exit codes: 0 success; 1 the run finished but a claim failed; 2 bad command
-// line, configuration or input file (nothing is written); 3 any other failure.
+// Exit codes: 0 the run completed (whatever its claims say; they are in claims.csv and on stderr);
+// 1 with --strict, the run completed but a claim failed; 2 bad command line, configuration or
+// input file (nothing is written); 3 any other failure.
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
@@ -32,6 +33,19 @@ struct Cli {
   std::string plot_dir;
 };
 
+// A check for an integer option that names what it wants: "expected an integer from 1 to 10000000,
+// got abc" (CLI11's Range would say "Value abc not in range").
+CLI::Validator integer_in(std::int64_t low, std::int64_t high) {
+  return CLI::Validator(
+      [low, high](std::string& text) -> std::string {
+        std::int64_t v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec == std::errc() && end == text.data() + text.size() && v >= low && v <= high) return {};
+        return fmt::format("expected an integer from {} to {}, got \"{}\"", low, high, soc::printable(text));
+      },
+      fmt::format("INT in [{} - {}]", low, high));
+}
+
 void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
   if (full) {
     cmd->add_option("--config", cli.config, "TOML configuration (default: the experiment's paper configuration)")
@@ -48,16 +62,19 @@ void add_run_options(CLI::App* cmd, Cli& cli, bool full) {
         ->delimiter(',');
   }
   cmd->add_option("--runs", cli.runs, "independent runs (seeds) per agent, 1 to 10^7")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{10'000'000}));
+      ->check(integer_in(1, 10'000'000));
   cmd->add_option("--seed", cli.seed, "root seed, 0 to 2^63-1; a run's stream derives from (seed, experiment, agent, run)")
       ->type_name("UINT");
   cmd->add_option("--threads", cli.options.threads, "worker threads, 0 to 1024 (default 0: every core); results do "
                                                     "not depend on it")
-      ->check(CLI::Range(0, 1024));
+      ->check(integer_in(0, 1024));
   cmd->add_option("--out", cli.out, "output folder (written whole at the end, or not at all)");
   cmd->add_flag("--quiet,-q", cli.options.quiet, "no progress line on stderr");
   cmd->add_flag("--force", cli.options.force,
                 "replace --out even when it holds files soc did not write (they are deleted)");
+  cmd->add_flag("--strict", cli.options.strict,
+                "exit 1 when a claim of the paper fails (without it a completed run exits 0; the claims are in "
+                "claims.csv and on stderr either way)");
   cmd->add_flag("--yes", cli.options.yes, "run even when the estimated work is past the limits (docs/robustness.md)");
 }
 
@@ -79,7 +96,7 @@ void finish_options(CLI::App* cmd, Cli& cli) {
   }
 }
 
-int report(const soc::ExperimentResult& r) {
+int report(const soc::ExperimentResult& r, bool strict) {
   if (!r.printed_config.empty()) {
     fmt::print("{}", r.printed_config);
     return 0;
@@ -94,7 +111,7 @@ int report(const soc::ExperimentResult& r) {
   if (failed > 0) {
     fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv):\n{}", r.experiment, failed, r.claims.size(),
                r.out.string(), soc::format_failed_claims(r.claims));
-    return 1;
+    return strict ? 1 : 0;
   }
   return 0;
 }
@@ -141,7 +158,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version,-V", std::string("soc ") + soc::kVersion);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success, 1 a claim failed, 2 bad command line, configuration or input, 3 other failure.\n"
+      "Exit codes: 0 the run completed (a failed claim too, unless --strict), 1 with --strict a claim failed,\n"
+      "2 bad command line, configuration or input (nothing written), 3 other failure.\n"
       "Docs: README.md, docs/model.md (the model as implemented), docs/results.md (figures and claims).");
 
   // A run stopped by Ctrl-C or kill leaves no staging folder behind.
@@ -185,7 +203,7 @@ int main(int argc, char** argv) {
     for (auto& [cmd, def] : experiment_cmds) {
       if (cmd->parsed()) {
         finish_options(cmd, cli);
-        return report(def->run(cli.options));
+        return report(def->run(cli.options), cli.options.strict);
       }
     }
     if (replicate->parsed()) {

@@ -107,7 +107,7 @@ int replicate(const RunOptions& options) {
   if (failed > 0) {
     fmt::print(stderr, "replicate: failing claims:\n");
     for (const auto& r : results) fmt::print(stderr, "{}", format_failed_claims(r.claims, r.experiment + "/"));
-    return 1;
+    return options.strict ? 1 : 0;
   }
   return 0;
 }

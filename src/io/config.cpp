@@ -75,6 +75,21 @@ void merge(toml::table& into, const toml::table& from) {
   }
 }
 
+// merge(), moving the nodes of `from` so that they keep their source (file and line); a table
+// named in `replaced` (at the top level) replaces the one of `into` whole.
+void merge_moving(toml::table& into, toml::table& from, const std::vector<std::string>& replaced) {
+  for (auto&& [k, v] : from) {
+    const std::string key(k.str());
+    toml::node* existing = into.get(key);
+    const bool whole = std::find(replaced.begin(), replaced.end(), key) != replaced.end();
+    if (v.is_table() && existing != nullptr && existing->is_table() && !whole) {
+      merge_moving(*existing->as_table(), *v.as_table(), {});
+    } else {
+      v.visit([&](auto&& node) { into.insert_or_assign(key, std::move(node)); });
+    }
+  }
+}
+
 std::string quote_toml_string(std::string_view s) {
   std::string out = "\"";
   for (char c : s) {
@@ -132,6 +147,14 @@ Config Config::from_string(std::string_view text, const std::string& source) {
 
 Config Config::from_file(const std::filesystem::path& file) {
   return from_string(read_input_file(file, "the configuration file"), file.string());
+}
+
+void Config::layer_file(const std::filesystem::path& file, const std::vector<std::string>& replaced_whole) {
+  Config layer = from_file(file);
+  merge_moving(impl_->doc, layer.impl_->doc, replaced_whole);
+  impl_->file_doc = impl_->doc;
+  layers_.push_back(file_);
+  file_ = file;
 }
 
 void Config::set(std::string_view assignment) {
@@ -361,9 +384,12 @@ std::vector<std::int64_t> ConfigSection::integers(std::string_view key, const st
 
 namespace {
 std::filesystem::path resolve_against(bool from_set, const std::filesystem::path& config_file,
-                                      const std::string& text) {
-  // A path from the file is relative to the file's folder; one from --set to the working directory.
-  const std::filesystem::path base = from_set ? std::filesystem::path() : config_file.parent_path();
+                                      const std::string& text, const toml::node* node = nullptr) {
+  // A path from a file is relative to the folder of the file that set it (a layered --config over
+  // the default one: each its own); one from --set to the working directory.
+  std::filesystem::path file = config_file;
+  if (node != nullptr && node->source().path) file = *node->source().path;
+  const std::filesystem::path base = from_set ? std::filesystem::path() : file.parent_path();
   std::filesystem::path p(text);
   if (p.is_relative() && !base.empty()) p = base / p;
   return std::filesystem::absolute(p).lexically_normal();
@@ -377,7 +403,7 @@ std::filesystem::path ConfigSection::path(std::string_view key, std::string_view
     if (!n->is_string()) fail(key, fmt::format("expected a path string, got {}", type_name(*n)));
     text = n->as_string()->get();
   }
-  std::filesystem::path p = resolve_against(n != nullptr && config_->from_set(child_parts(path_, key)), config_->file_, text);
+  std::filesystem::path p = resolve_against(n != nullptr && config_->from_set(child_parts(path_, key)), config_->file_, text, n);
   record(key) = p.string();
   config_->inputs_.push_back(p);
   return p;
@@ -392,7 +418,7 @@ std::vector<std::filesystem::path> ConfigSection::paths(std::string_view key, co
     if (!n->is_array()) fail(key, fmt::format("expected an array of path strings, got {}", type_name(*n)));
     for (const toml::node& e : *n->as_array()) {
       if (!e.is_string()) fail(key, fmt::format("expected an array of path strings, got an element {}", type_name(e)));
-      out.push_back(resolve_against(config_->from_set(child_parts(path_, key)), config_->file_, e.as_string()->get()));
+      out.push_back(resolve_against(config_->from_set(child_parts(path_, key)), config_->file_, e.as_string()->get(), n));
     }
   }
   nlohmann::json& j = record(key);
@@ -476,6 +502,7 @@ std::string ConfigSection::colour(std::string_view key, std::string_view fallbac
 
 std::vector<std::filesystem::path> Config::input_files() const {
   std::vector<std::filesystem::path> out;
+  for (const auto& p : layers_) out.push_back(p);
   if (!file_.empty()) out.push_back(file_);
   for (const auto& p : inputs_) {
     if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);

@@ -153,10 +153,40 @@ cmp -s t1/steps.csv t2/steps.csv && cmp -s t1/summary.csv t2/summary.csv && cmp 
   && ok "same seed, 1 and 2 threads: identical bytes" || bad "same seed, 1 and 2 threads: identical bytes"
 "$soc" maze --runs 12 --seed 7 --quiet --out t3 >/dev/null 2>&1 || bad "maze with seed 7"
 if [ -s t3/steps.csv ] && ! cmp -s t1/steps.csv t3/steps.csv; then ok "another seed differs"; else bad "another seed differs"; fi
-# At 2 runs and another leak a claim may fail (exit 1, the run complete); either way the run is written.
+# A completed run exits 0 whatever its claims say; --strict exits 1 on a failed claim. An annealed
+# agent whose temperature never falls below 1 does not get stuck after the switch: M2 fails.
+expect "a failed claim: the run completed, exit 0" 0 "M2 +FAIL" -- maze --runs 2 --quiet --out tfail \
+  --set 'agents."annealed-0.001".floor=1'
+grep -q '^M2,.*,false$' tfail/claims.csv && ok "the failed claim is in claims.csv" \
+  || bad "the failed claim is in claims.csv" "$(cat tfail/claims.csv)"
+expect "--strict: a failed claim exits 1" 1 "1 of 7 claims failed" -- maze --runs 2 --quiet --out tfail --strict \
+  --set 'agents."annealed-0.001".floor=1'
+[ -s tfail/steps.csv ] && ok "--strict: the run is written all the same" || bad "--strict: the run is written all the same"
+expect "--strict with every claim passing exits 0" 0 "wrote" -- maze --runs 2 --quiet --out tfail --strict
+# --config is layered over the experiment's own configuration: [maze] alone keeps the paper's agents;
+# a file that names agents replaces them, and its relative paths are relative to the file.
+mkdir -p layer
+printf '[maze]\ncap = 3000\n' > layer/cap.toml
+expect "--config with [maze] alone" 0 "wrote" -- maze --config layer/cap.toml --runs 2 --quiet --out tlayer
+[ "$(cut -d, -f1 tlayer/summary.csv | sort -u | tr '\n' ' ')" = "agent annealed-0.001 annealed-0.05 constant-0.1 frustration " ] \
+  && grep -q '"cap": 3000' tlayer/manifest.json && ok "--config [maze] alone: the paper's agents, the file's cap" \
+  || bad "--config [maze] alone: the paper's agents, the file's cap" "$(cut -d, -f1 tlayer/summary.csv | sort -u)"
+grep -q 'configs/maze.toml' tlayer/manifest.json && grep -q 'layer/cap.toml' tlayer/manifest.json \
+  && ok "--config layered: both files hashed in the manifest" || bad "--config layered: both files hashed in the manifest"
+cp "$src/data/mazes/m1.txt" "$src/data/mazes/m2.txt" layer/
+printf '[maze]\nlayouts = ["m2.txt", "m1.txt"]\n[agents.mine]\ntemperature = "constant"\nvalue = 0.2\n' > layer/mine.toml
+expect "--config naming agents" 0 "wrote" -- maze --config layer/mine.toml --runs 2 --quiet --out tmine
+[ "$(cut -d, -f1 tmine/summary.csv | sort -u | tr '\n' ' ')" = "agent mine " ] \
+  && grep -q 'layer/m2.txt' tmine/manifest.json && ok "--config naming agents replaces them; paths relative to the file" \
+  || bad "--config naming agents replaces them; paths relative to the file" "$(cut -d, -f1 tmine/summary.csv | sort -u)"
+printf '[maze]\ncapp = 3\n' > layer/typo.toml
+expect "--config layered: a typo names its file and line" 2 "layer/typo.toml:2: unknown key maze.capp" \
+  -- maze --config layer/typo.toml --runs 2 --quiet --out ttypo
+expect "--runs names what it wants" 2 'expected an integer from 1 to 10000000, got "abc"' -- maze --runs abc
+expect "--runs past the range" 2 'expected an integer from 1 to 10000000, got "1e99"' -- maze --runs 1e99
 "$soc" maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5 >t4.log 2>&1
 code=$?
-{ [ "$code" -eq 0 ] || [ "$code" -eq 1 ]; } && grep -q "wrote t4" t4.log && ok "--set reaches the agents" \
+[ "$code" -eq 0 ] && grep -q "wrote t4" t4.log && ok "--set reaches the agents" \
   || bad "--set reaches the agents" "exit $code: $(cat t4.log)"
 grep -q '"leak": 0.5' t4/manifest.json && ok "--set value in the manifest" || bad "--set value in the manifest"
 expect "rerun replaces its own output" 0 "wrote" -- maze --runs 2 --quiet --out t4

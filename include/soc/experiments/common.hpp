@@ -32,6 +32,7 @@ struct RunOptions {
   bool sweep = false;                           ///< soc compare --sweep: the parameter sweep instead
   bool figures = true;                          ///< draw the figures (soc.run from Python turns them off)
   bool print_config = false;                    ///< --print-config: print the resolved TOML and run nothing
+  bool strict = false;                          ///< --strict: exit 1 when a tested claim fails (else 0)
   std::string command_line;                     ///< recorded in the manifest
 };
 

@@ -116,6 +116,12 @@ class Config {
   Config& operator=(Config&&) noexcept;
   ~Config();
 
+  /// Layers the TOML file `file` over this configuration (soc's --config over the experiment's
+  /// default): its values replace these key by key, tables merge, except that a top-level table
+  /// named in `replaced_whole` (the named entries: agents, mazes, ...) replaces this one whole when
+  /// the file has it. Every value keeps its file and line for errors, and a relative path is taken
+  /// relative to the folder of the file that set it. Both files count as inputs.
+  void layer_file(const std::filesystem::path& file, const std::vector<std::string>& replaced_whole);
   /// Applies one "key=value" override (value in TOML syntax; a bare word is a string).
   void set(std::string_view assignment);
   ConfigSection root() { return ConfigSection(this, {}); }
@@ -144,6 +150,7 @@ class Config {
   std::map<std::vector<std::string>, std::set<std::string>> requested_;
   std::set<std::vector<std::string>> overridden_;  // keys given with --set (and everything under them)
   std::vector<std::filesystem::path> inputs_;       // paths handed out by path() and paths()
+  std::vector<std::filesystem::path> layers_;       // the files under file_ (layer_file)
   /// "--set" when the key (or a table above it) came from --set.
   [[nodiscard]] bool from_set(const std::vector<std::string>& parts) const;
 };
