@@ -354,6 +354,7 @@ HWY_AFTER_NAMESPACE();
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -812,13 +813,23 @@ void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, 
   struct Task {
     std::size_t job, first, count;
   };
+  // The first task of every job goes first, then the rest job after job: the progress line then
+  // knows early what a run of each job costs. The order changes no result (each run has its slot).
   std::vector<Task> tasks;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    for (std::size_t first = 0; first < jobs[j].keys.size(); first += chunk) {
+    if (!jobs[j].keys.empty()) tasks.push_back({j, 0, std::min(chunk, jobs[j].keys.size())});
+  }
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    for (std::size_t first = chunk; first < jobs[j].keys.size(); first += chunk) {
       tasks.push_back({j, first, std::min(chunk, jobs[j].keys.size() - first)});
     }
   }
+  std::vector<std::size_t> groups(jobs.size(), Progress::kNoGroup);
+  if (progress != nullptr) {
+    for (std::size_t j = 0; j < jobs.size(); ++j) groups[j] = progress->add_group(jobs[j].keys.size());
+  }
   parallel_for(tasks.size(), options.threads, [&](std::size_t t) {
+    const auto started = std::chrono::steady_clock::now();
     const Task& task = tasks[t];
     const MazeJob& job = jobs[task.job];
     const auto keys = job.keys.subspan(task.first, task.count);
@@ -830,7 +841,15 @@ void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, 
         out[i] = run_maze_once(*job.schedule, job.cap, *job.rewards, job.epochs, *job.agent, Rng(keys[i]));
       }
     }
-    if (progress != nullptr) progress->advance(task.count);
+    if (progress != nullptr) {
+      double steps = 0.0;
+      for (const MazeRun& r : out) {
+        for (const int n : r.steps) steps += std::min(n, job.cap);
+      }
+      progress->advance(task.count, steps,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+                        groups[task.job]);
+    }
   });
 }
 

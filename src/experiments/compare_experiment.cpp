@@ -434,7 +434,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     std::vector<std::size_t> all(c.mazes.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     Progress progress("compare runs", c.mazes.size() * c.agents.size() * static_cast<std::size_t>(c.run.runs),
-                      !options.quiet);
+                      !options.quiet, options.monitor);
     const Grid g = run_grid(c, c.agents, all, c.run.runs, threads, &progress, "compare/");
     progress.finish();
     write_compare_tables(out.staging(), c, g, threads);
@@ -458,7 +458,8 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     }
   }
   if (variants.empty()) throw ConfigError(config.file().string() + ": --sweep: no [sweep.values] for any agent");
-  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(c.sweep_runs), !options.quiet);
+  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(c.sweep_runs), !options.quiet,
+                    options.monitor);
   const Grid g = run_grid(c, variants, {maze}, c.sweep_runs, threads, &progress, "compare-sweep/");
   progress.finish();
   CsvWriter t(out / "sweep.csv", {"maze", "agent", "parameter", "value", "relative_value", "post_mean_steps", "ci_low",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -30,14 +31,17 @@ void parallel_for(std::size_t tasks, int threads, const std::function<void(std::
       const std::size_t i = next.fetch_add(1);
       if (i >= tasks) return;
       try {
+        const auto started = std::chrono::steady_clock::now();
         task(i);
-      } catch (...) {
+        if (progress != nullptr) {
+          progress->advance(1, -1.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+        }
+      } catch (...) {  // a task's failure, or soc::Cancelled from the progress monitor
         std::lock_guard lock(error_mutex);
         if (!error) error = std::current_exception();
         failed = true;
         return;
       }
-      if (progress != nullptr) progress->advance();
     }
   };
   std::vector<std::thread> pool;

@@ -29,6 +29,7 @@
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/runner.hpp"
 #include "soc/io/config.hpp"
+#include "soc/io/progress.hpp"
 #include "tests/engine/hwy_targets.hpp"
 
 namespace soc::engine::test {
@@ -470,6 +471,30 @@ TEST(MazeEngine, JobsRunEachAgentWhereItBelongs) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     EXPECT_EQ(bytes(ref[i]), bytes(run_maze_once(fx.config.schedule, kCap, fx.config.rewards, kEpochs, frustration,
                                                  Rng(keys[i]))));
+  }
+  // The progress line counts runs and agent steps job by job, and a cancelled monitor stops the
+  // jobs with soc::Cancelled.
+  {
+    ProgressMonitor monitor;
+    Progress progress("jobs", 2 * keys.size(), false, &monitor);
+    std::vector<MazeRun> c(keys.size()), d(keys.size());
+    jobs[0].out = c;
+    jobs[1].out = d;
+    run_maze_jobs(jobs, options, &progress);
+    const ProgressState s = monitor.latest();
+    EXPECT_EQ(s.runs_done, 2 * keys.size());
+    double steps = 0.0;
+    for (const auto* runs : {&c, &d}) {
+      for (const MazeRun& r : *runs) {
+        for (int n : r.steps) steps += std::min(n, kCap);
+      }
+    }
+    EXPECT_DOUBLE_EQ(s.steps_done, steps);
+    for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_EQ(bytes(c[i]), bytes(a[i])) << i;
+    monitor.cancel();
+    Progress stopped("jobs", 2 * keys.size(), false, &monitor);
+    EXPECT_THROW(run_maze_jobs(jobs, options, &stopped), Cancelled);
+    EXPECT_LE(monitor.latest().runs_done, 2 * options.runs_per_task * 2);
   }
   // A bad second job: nothing of the first runs.
   const NamedAgent broken{"broken", EpsilonGreedySpec{.q = {}, .epsilon = 2.0}};

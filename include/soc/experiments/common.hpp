@@ -18,6 +18,8 @@
 
 namespace soc {
 
+class ProgressMonitor;
+
 struct RunOptions {
   std::optional<std::filesystem::path> config;  ///< --config; the experiment's default otherwise
   std::vector<std::string> sets;                ///< --set key=value, in order
@@ -34,6 +36,7 @@ struct RunOptions {
   bool print_config = false;                    ///< --print-config: print the resolved TOML and run nothing
   bool strict = false;                          ///< --strict: exit 1 when a tested claim fails (else 0)
   std::string command_line;                     ///< recorded in the manifest
+  ProgressMonitor* monitor = nullptr;           ///< watches the runs and can stop them (soc.run)
 };
 
 struct ExperimentResult {

@@ -71,7 +71,7 @@ ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, cons
   check_work(options, spec.work(setup));
   const int threads = resolve_threads(options.threads);
   OutputDir out = open_output(options, spec.name);
-  Progress progress(spec.progress_label, spec.tasks(setup), !options.quiet);
+  Progress progress(spec.progress_label, spec.tasks(setup), !options.quiet, options.monitor);
   const Results results = spec.run(setup, threads, &progress);
   progress.finish();
   spec.write(out.staging(), setup, results, threads);
