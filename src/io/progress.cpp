@@ -123,7 +123,9 @@ void Progress::print(const ProgressState& s) {
   std::string line = fmt::format("{}: {}/{}", s.label, s.runs_done, s.runs_total);
   if (s.steps_done > static_cast<double>(s.runs_done)) line += fmt::format(", {:.3g} agent steps", s.steps_done);
   line += fmt::format(" ({:.0f}%), {:.1f} s", 100.0 * s.fraction, s.elapsed_s);
-  if (!s.finished && std::isfinite(s.left_s)) line += fmt::format(s.left_s < 10.0 ? ", ~{:.1f} s left" : ", ~{:.0f} s left", s.left_s);
+  if (!s.finished && std::isfinite(s.left_s)) {
+    line += s.left_s < 10.0 ? fmt::format(", ~{:.1f} s left", s.left_s) : fmt::format(", ~{:.0f} s left", s.left_s);
+  }
   if (tty_) {
     std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), s.finished ? "\n" : "");
   } else {
