@@ -178,6 +178,7 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   }
   store_streams(du, *s.streams, i, position, spare);
   hn::StoreU(a, di, s.action + i);
+  if (s.tau != nullptr) hn::StoreU(tau, d, s.tau + i);
   if (c.kind == detail::kVdbe) hn::StoreU(epsilon, d, s.epsilon_at + i);
   return false;
   } else {
@@ -452,8 +453,9 @@ double q_initial(const MazeAgent& agent) {
 class LaneBatch {
  public:
   LaneBatch(const MazeTables& maze, std::size_t lanes, std::span<const std::uint64_t> keys,
-            std::span<MazeRun> out, const MazeAgent& agent)
-      : maze_(maze),
+            std::span<MazeRun> out, const MazeAgent& agent, std::vector<MazeTraceStep>* trace = nullptr)
+      : trace_(trace),
+        maze_(maze),
         keys_(keys),
         out_(out),
         lanes_(lanes),
@@ -541,7 +543,13 @@ class LaneBatch {
           .due = due_.data(),
           .action = action_.data(),
           .epsilon_at = epsilon_at_.data(),
+          .tau = nullptr,
           .streams = &streams_};
+    if (trace_ != nullptr) {
+      if (lanes != 1) throw std::invalid_argument("a traced batch has one lane");
+      tau_.assign(lanes, 0.0);
+      s_.tau = tau_.data();
+    }
   }
 
   void run() {
@@ -550,8 +558,10 @@ class LaneBatch {
       take(l);
     }
     while (active_ > 0) {
+      const std::int64_t state_row = row_[0] - base_[0];  // a traced batch's one lane, before the step
       const bool flagged = HWY_DYNAMIC_DISPATCH(softmax_step_target)(c_, s_);
       ++batch_steps_;
+      if (trace_ != nullptr && run_[0] != kIdle && run_[0] != kWaiting) record_step(state_row);
       if (!flagged && waiting_ == 0) continue;
       for (std::size_t l = 0; l < lanes_; ++l) {
         if (run_[l] == kIdle) continue;
@@ -656,6 +666,22 @@ class LaneBatch {
     }
   }
 
+  // The step lane 0 just took from the state whose Q row starts at `state_row`.
+  void record_step(std::int64_t state_row) {
+    const std::int64_t action = action_[0];
+    const auto code = maze_.codes()[static_cast<std::size_t>(tab_[0] + state_row + action)];
+    const bool frustration = c_.kind == detail::kFrustration;
+    trace_->push_back({.epoch = epoch_[0] + 1,
+                       .step = static_cast<int>(steps_[0]),
+                       .state = static_cast<int>(state_row / kMazeActions),
+                       .action = static_cast<int>(action),
+                       .event = static_cast<MazeEvent>(code & 3),
+                       .frustration = frustration ? level_[0] : std::numeric_limits<double>::quiet_NaN(),
+                       .temperature = c_.kind == detail::kEpsilonGreedy ? std::numeric_limits<double>::quiet_NaN()
+                                                                        : tau_[0],
+                       .regime = frustration ? static_cast<int>(regime_[0]) : -1});
+  }
+
   // A new perturbation s = noise * N(0, 1) for lane l, held for `hold` steps.
   void perturb(std::size_t l) {
     perturbation_[l] = noise_ * normal_draw(streams_, l);
@@ -709,6 +735,7 @@ class LaneBatch {
     return c_.alpha0 * (ef < 0.0 ? 0.0 : 1.0 < ef ? 1.0 : ef);
   }
 
+  std::vector<MazeTraceStep>* trace_;  // every step of the one lane, when traced
   const MazeTables& maze_;
   std::span<const std::uint64_t> keys_;
   std::span<MazeRun> out_;
@@ -722,7 +749,7 @@ class LaneBatch {
   detail::SoftmaxConstants c_;
   detail::SoftmaxLanes s_;
   std::vector<double> q_, level_, alpha_, f_sum_, previous_, epsilon_, b_, perturbation_, r_mid_, r_long_,
-      epsilon_at_;
+      epsilon_at_, tau_;
   std::vector<std::int64_t> base_, row_, tab_, steps_, done_, regime_, has_previous_, above_f_,
       above_h_, in_elation_, held_, due_, action_;
   std::array<std::vector<std::int64_t>, 4> counts_;
@@ -851,6 +878,21 @@ void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, 
                         groups[task.job]);
     }
   });
+}
+
+MazeRun trace_maze_run(const MazeJob& job, std::size_t run, const EngineOptions& options,
+                       std::vector<MazeTraceStep>& trace) {
+  if (job.schedule == nullptr || job.rewards == nullptr || job.agent == nullptr) {
+    throw std::invalid_argument("trace_maze_run: a job without its maze, rewards or agent");
+  }
+  if (run >= job.keys.size()) throw std::invalid_argument("trace_maze_run: the job has no such run");
+  if (stepper_of(job.agent->spec, options) == Stepper::kReference) {
+    return run_maze_once(*job.schedule, job.cap, *job.rewards, job.epochs, *job.agent, Rng(job.keys[run]), &trace);
+  }
+  const MazeTables tables(*job.schedule, job.cap, *job.rewards, job.epochs);
+  std::vector<MazeRun> out(1);
+  LaneBatch(tables, 1, job.keys.subspan(run, 1), out, *maze_agent(job.agent->spec), &trace).run();
+  return std::move(out[0]);
 }
 
 }  // namespace soc::engine

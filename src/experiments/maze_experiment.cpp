@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -64,6 +65,11 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   c.rewards.goal = rewards.number("goal", 10.0);
   c.agents = parse_agents(root.section("agents"), event_names(), paper_outcomes());
   c.reference = read_reference_engine(root.section("run"));
+  c.trace_runs = static_cast<int>(root.section("output").integer("trace_runs", 0, 0, 100));
+  if (c.trace_runs > c.run.runs) {
+    root.section("output").fail("trace_runs", fmt::format("traces {} runs of each agent, but it has only {} (run.runs)",
+                                                         c.trace_runs, c.run.runs));
+  }
   config.check_unknown();
   return c;
 }
@@ -75,7 +81,8 @@ bool read_reference_engine(ConfigSection run) {
 namespace {
 
 template <class AgentT>
-void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, int epochs, Rng& rng, MazeRun& out) {
+void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, int epochs, Rng& rng, MazeRun& out,
+                std::vector<MazeTraceStep>* trace) {
   out.steps.resize(static_cast<std::size_t>(epochs));
   if (ctl != nullptr) {
     out.frustration_mean.resize(static_cast<std::size_t>(epochs));
@@ -87,9 +94,16 @@ void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, i
     std::array<int, 4> in_regime{};
     bool reached = false;
     while (true) {
+      const double temperature = trace != nullptr ? agent.temperature() : 0.0;
       const int a = agent.act(s, rng);
       const MazeStep st = env.step(a);
       agent.observe({s, a, st.reward, st.observation, st.terminated, static_cast<int>(st.event)});
+      if (trace != nullptr) {
+        const std::optional<Regime> regime = agent.regime();
+        trace->push_back({.epoch = e + 1, .step = env.steps(), .state = s, .action = a, .event = st.event,
+                          .frustration = agent.frustration(), .temperature = temperature,
+                          .regime = regime ? static_cast<int>(*regime) : -1});
+      }
       if (ctl != nullptr) {
         f_sum += ctl->frustration();
         ++in_regime[static_cast<std::size_t>(ctl->regime())];
@@ -113,16 +127,16 @@ void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, i
 }  // namespace
 
 MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
-                      const NamedAgent& agent, Rng rng) {
+                      const NamedAgent& agent, Rng rng, std::vector<MazeTraceStep>* trace) {
   MazeEnv env(schedule, cap, rewards);
   MazeRun out;
   if (const auto* q = std::get_if<QSoftmaxSpec>(&agent.spec)) {
     // The paper's agents: the concrete type, so the step loop inlines.
     QSoftmaxAgent a(*q, env.states(), env.actions());
-    run_epochs(env, a, a.controller(), epochs, rng, out);
+    run_epochs(env, a, a.controller(), epochs, rng, out, trace);
   } else {
     const std::unique_ptr<Agent> a = make_agent(agent.spec, env.states(), env.actions());
-    run_epochs(env, *a, static_cast<const FrustrationController*>(nullptr), epochs, rng, out);
+    run_epochs(env, *a, static_cast<const FrustrationController*>(nullptr), epochs, rng, out, trace);
   }
   return out;
 }
@@ -139,7 +153,20 @@ MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* 
     jobs.push_back({.schedule = &config.schedule, .cap = config.cap, .rewards = &config.rewards, .epochs = config.epochs,
                     .agent = &config.agents[a], .keys = keys[a], .out = r.runs[a]});
   }
-  engine::run_maze_jobs(jobs, engine::experiment_engine_options(config.reference, threads), progress);
+  const engine::EngineOptions options = engine::experiment_engine_options(config.reference, threads);
+  engine::run_maze_jobs(jobs, options, progress);
+  // The traced runs, stepped again one lane at a time with every step recorded: the same runs.
+  const auto traced = static_cast<std::size_t>(config.trace_runs);
+  if (traced > 0) {
+    r.traces.assign(config.agents.size(), std::vector<std::vector<MazeTraceStep>>(traced));
+    parallel_for(config.agents.size() * traced, threads, [&](std::size_t t) {
+      const std::size_t a = t / traced, i = t % traced;
+      const MazeRun again = engine::trace_maze_run(jobs[a], i, options, r.traces[a][i]);
+      if (again.steps != r.runs[a][i].steps) {
+        throw std::logic_error(fmt::format("the trace of {} run {} is not the run it traces", config.agents[a].name, i));
+      }
+    });
+  }
   return r;
 }
 
@@ -283,9 +310,153 @@ void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const
     summary.row(c.agents[w.agent].name, w.epoch, w.mean, ci[i].low, ci[i].high, w.median, w.capped);
   }
   summary.close();
+
+  if (!r.traces.empty()) {
+    CsvWriter trace(dir / "trace.csv", {"agent", "run", "epoch", "step", "state", "action", "outcome", "frustration",
+                                        "temperature", "regime"});
+    for (std::size_t a = 0; a < c.agents.size(); ++a) {
+      for (std::size_t run = 0; run < r.traces[a].size(); ++run) {
+        for (const MazeTraceStep& t : r.traces[a][run]) {
+          trace.row(c.agents[a].name, run, t.epoch, t.step, t.state, t.action, to_string(t.event), t.frustration,
+                    t.temperature, t.regime < 0 ? std::string_view() : to_string(static_cast<Regime>(t.regime)));
+        }
+      }
+    }
+    trace.close();
+  }
 }
 
 namespace {
+
+// The Fig. 3-style figure of a traced run: each frustration agent's run 0, frustration over its
+// steps (all epochs end to end), the regimes shaded behind, the maze's change marked. trace.csv
+// is read a line at a time (a capped agent's run has 10^5 steps and more); a run of more than
+// 4000 steps is drawn in 4000 bins, each its mean frustration and its most frequent regime.
+bool draw_trace(const fs::path& dir, const std::vector<int>& switch_after) {
+  const fs::path file = dir / "trace.csv";
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(fmt::format("{}: cannot be read", file.string()));
+  struct Trace {
+    std::string agent;
+    std::vector<double> f;
+    std::vector<int> regime;
+    std::vector<int> switches;  // the global steps at which a switch epoch begins
+    int last_epoch = 0;
+  };
+  std::vector<Trace> traces;
+  std::string line;
+  std::getline(in, line);
+  if (line != "agent,run,epoch,step,state,action,outcome,frustration,temperature,regime") {
+    throw ConfigError(fmt::format("{}:1: not the header of a soc trace", file.string()));
+  }
+  const std::array<std::string_view, 4> regimes = {"control", "frustrated", "helpless", "elation"};
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    std::vector<std::string_view> cells;
+    for (std::size_t from = 0;;) {
+      const std::size_t comma = line.find(',', from);
+      cells.emplace_back(std::string_view(line).substr(from, comma == std::string::npos ? std::string::npos : comma - from));
+      if (comma == std::string::npos) break;
+      from = comma + 1;
+    }
+    if (cells.size() != 10) throw ConfigError(fmt::format("{}:{}: {} cells where the header has 10", file.string(), n, cells.size()));
+    if (cells[1] != "0" || cells[7].empty()) continue;  // run 0 of the agents with frustration
+    require_text(fmt::format("{}:{}", file.string(), n), "the agent", cells[0], TextKind::kName);
+    if (traces.empty() || traces.back().agent != cells[0]) traces.push_back({std::string(cells[0]), {}, {}, {}, 0});
+    Trace& t = traces.back();
+    double f = 0.0;
+    int epoch = 0;
+    const auto [fe, fc] = std::from_chars(cells[7].data(), cells[7].data() + cells[7].size(), f);
+    const auto [ee, ec] = std::from_chars(cells[2].data(), cells[2].data() + cells[2].size(), epoch);
+    const auto regime = std::find(regimes.begin(), regimes.end(), cells[9]);
+    if (fc != std::errc() || ec != std::errc() || !std::isfinite(f) || regime == regimes.end()) {
+      throw ConfigError(fmt::format("{}:{}: not a step of a soc trace", file.string(), n));
+    }
+    if (epoch != t.last_epoch) {
+      for (int s : switch_after) {
+        if (epoch == s + 1) t.switches.push_back(static_cast<int>(t.f.size()));
+      }
+      t.last_epoch = epoch;
+    }
+    t.f.push_back(f);
+    t.regime.push_back(static_cast<int>(regime - regimes.begin()));
+  }
+  if (traces.empty()) return true;  // no agent with frustration was traced
+
+  constexpr std::size_t kBins = 4000;
+  const std::array<const char*, 4> colours = {"#ffffff", "#f5b041", "#c0392b", "#58d68d"};
+  std::ofstream dat(dir / "trace.dat", std::ios::binary | std::ios::trunc);
+  dat << "# step frustration (bin mean), then the regime segments: from to regime, one pair of blocks per agent\n";
+  std::string body =
+      "set datafile commentschars '#'\n"
+      "set xlabel 'step (every epoch of run 0, end to end)'\n"
+      "set ylabel 'frustration f'\n"
+      "set grid ytics lc rgb '#dddddd'\n"
+      "set key outside right top box opaque\n"
+      "set style fill solid 0.35 noborder\n";
+  body += fmt::format("set multiplot layout {},1\n", traces.size());
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    const Trace& t = traces[i];
+    const std::size_t bin = std::max<std::size_t>(1, (t.f.size() + kBins - 1) / kBins);
+    dat << "# " << t.agent << " frustration\n";
+    std::vector<int> bin_regime;
+    double top = 0.0, bottom = 0.0;
+    for (std::size_t from = 0; from < t.f.size(); from += bin) {
+      const std::size_t to = std::min(t.f.size(), from + bin);
+      double sum = 0.0;
+      std::array<std::size_t, 4> counts{};
+      for (std::size_t k = from; k < to; ++k) {
+        sum += t.f[k];
+        ++counts[static_cast<std::size_t>(t.regime[k])];
+      }
+      const double mean_f = sum / static_cast<double>(to - from);
+      top = std::max(top, mean_f);
+      bottom = std::min(bottom, mean_f);
+      dat << from + 1 << ' ' << mean_f << '\n';
+      // A bin is shaded by the regime other than control it spent most steps in, if any: a
+      // spell of frustration shorter than a bin stays visible.
+      const auto most = std::max_element(counts.begin() + 1, counts.end());
+      bin_regime.push_back(*most > 0 ? static_cast<int>(most - counts.begin()) : 0);
+    }
+    dat << "\n\n# " << t.agent << " regimes: from to regime\n";
+    std::size_t segments = 0;
+    for (std::size_t b = 0; b < bin_regime.size();) {
+      std::size_t e = b;
+      while (e < bin_regime.size() && bin_regime[e] == bin_regime[b]) ++e;
+      if (bin_regime[b] != 0) {
+        dat << b * bin + 1 << ' ' << std::min(t.f.size(), e * bin) << ' ' << bin_regime[b] << '\n';
+        ++segments;
+      }
+      b = e;
+    }
+    if (segments == 0) dat << "0 0 0\n";  // a block gnuplot can read
+    dat << "\n\n";
+    body += "unset arrow\nunset label\n";
+    body += fmt::format("set title {}\n", gnuplot_quote(fmt::format("{}, run 0: {} steps{}", t.agent, t.f.size(),
+                                                                    bin > 1 ? fmt::format(" (bins of {})", bin) : "")));
+    const double height = (top > 0.0 ? top : 1.0) * 1.08;
+    const double low = bottom < 0.0 ? bottom * 1.08 : 0.0;
+    body += fmt::format("set xrange [1:{}]\nset yrange [{}:{}]\n", t.f.size(), low, height);
+    for (int s : t.switches) {
+      body += fmt::format(
+          "set arrow from {0}, graph 0 to {0}, graph 1 nohead dt 2 lw 1.5 lc rgb '#444444' front\n"
+          "set label 'maze changes' at {0}, graph 0.94 offset 0.8,0 font ',11' tc rgb '#444444' front\n",
+          s + 1);
+    }
+    // Each regime's segments as boxes the full height of the plot, behind the line.
+    std::string plot = "plot ";
+    for (std::size_t g = 1; g < 4; ++g) {
+      plot += fmt::format(
+          "'trace.dat' index {0} using (($1+$2)/2):($3=={1} ? {2} : NaN):(($2-$1)/2+0.5):({3}) "
+          "with boxxyerror lc rgb '{4}' title '{5}', ",
+          2 * i + 1, g, (height + low) / 2, (height - low) / 2, colours[g], regimes[g]);
+    }
+    plot += fmt::format("'trace.dat' index {} using 1:2 with lines lw 1.5 lc rgb '#1b2631' title 'frustration'\n", 2 * i);
+    body += plot;
+  }
+  body += "unset multiplot\n";
+  dat.close();
+  return run_gnuplot(dir, "trace", svg_and_png("trace", body, 1000, 300 + 260 * static_cast<int>(traces.size())));
+}
 
 struct PlotInputs {
   std::vector<std::string> agents;
@@ -366,14 +537,17 @@ bool plot_maze(const fs::path& dir) {
       p.shortest.push_back({std::stoi(row[first]), std::stoi(row[last]), std::stoi(row[shortest])});
     }
   }
-  return draw_fig5(dir, summary, p);
+  const bool fig5 = draw_fig5(dir, summary, p);
+  return (fs::exists(dir / "trace.csv") ? draw_trace(dir, p.switch_after) : true) && fig5;
 }
 
 namespace {
 WorkEstimate maze_work(const MazeExperimentConfig& c) {
   const double runs = static_cast<double>(c.agents.size()) * static_cast<double>(c.run.runs);
-  // Every epoch capped is the most a run can take; one CSV row (~64 bytes) per epoch.
-  return {runs * c.epochs * (c.cap + 1.0), runs * c.epochs * 64.0};
+  // Every epoch capped is the most a run can take; one CSV row (~64 bytes) per epoch, and per
+  // step of a traced run (~80 bytes, held in memory and written to trace.csv).
+  const double traced = static_cast<double>(c.agents.size()) * c.trace_runs * c.epochs * (c.cap + 1.0);
+  return {runs * c.epochs * (c.cap + 1.0) + traced, runs * c.epochs * 64.0 + traced * 80.0};
 }
 std::size_t maze_tasks(const MazeExperimentConfig& c) { return c.agents.size() * static_cast<std::size_t>(c.run.runs); }
 nlohmann::json maze_engine_record(const MazeExperimentConfig& c, int threads) {

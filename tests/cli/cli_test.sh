@@ -182,6 +182,24 @@ expect "--config naming agents" 0 "wrote" -- maze --config layer/mine.toml --run
 printf '[maze]\ncapp = 3\n' > layer/typo.toml
 expect "--config layered: a typo names its file and line" 2 "layer/typo.toml:2: unknown key maze.capp" \
   -- maze --config layer/typo.toml --runs 2 --quiet --out ttypo
+# Traces: every step of the first runs, the same runs as steps.csv, and the Fig. 3-style figure.
+expect "output.trace_runs writes trace.csv" 0 "wrote" -- maze --runs 3 --quiet --out ttrace --set output.trace_runs=1 \
+  --agents frustration,constant-0.1
+[ "$(head -1 ttrace/trace.csv)" = "agent,run,epoch,step,state,action,outcome,frustration,temperature,regime" ] \
+  && [ -s ttrace/trace.svg ] && [ -s ttrace/trace.png ] && ok "trace.csv and the trace figure" \
+  || bad "trace.csv and the trace figure" "$(ls ttrace; head -2 ttrace/trace.csv)"
+"$soc" maze --runs 3 --quiet --out tnotrace --agents frustration,constant-0.1 >/dev/null 2>&1
+cmp -s ttrace/steps.csv tnotrace/steps.csv && ok "tracing changes no run" || bad "tracing changes no run"
+# Each traced run's steps per epoch, counted from trace.csv, are steps.csv's (capped epochs: cap + 1).
+awk -F, 'NR > 1 { n[$1 "," $3]++ } END { for (k in n) print k "," n[k] }' ttrace/trace.csv | sort > trace_counts
+awk -F, 'NR > 1 && $2 == 0 { print $1 "," $3 "," ($5 ? $4 : $4 - 1) }' ttrace/steps.csv | sort > steps_counts
+cmp -s trace_counts steps_counts && ok "trace.csv has every step of the traced runs" \
+  || bad "trace.csv has every step of the traced runs" "$(diff trace_counts steps_counts | head -5)"
+expect "trace_runs past the runs" 2 "output.trace_runs: traces 5 runs" -- maze --runs 3 --quiet --out ttrace2 \
+  --set output.trace_runs=5
+rm ttrace/trace.svg
+expect "plot redraws the trace figure" 0 "redrew" -- plot ttrace
+[ -s ttrace/trace.svg ] && ok "plot redrew trace.svg" || bad "plot redrew trace.svg"
 expect "--runs names what it wants" 2 'expected an integer from 1 to 10000000, got "abc"' -- maze --runs abc
 expect "--runs past the range" 2 'expected an integer from 1 to 10000000, got "1e99"' -- maze --runs 1e99
 "$soc" maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5 >t4.log 2>&1

@@ -496,6 +496,45 @@ TEST(MazeEngine, JobsRunEachAgentWhereItBelongs) {
     EXPECT_THROW(run_maze_jobs(jobs, options, &stopped), Cancelled);
     EXPECT_LE(monitor.latest().runs_done, 2 * options.runs_per_task * 2);
   }
+  // A traced run is the run itself, step for step: for the lanes and for the reference stepper.
+  for (std::size_t j = 0; j < 2; ++j) {
+    std::vector<MazeTraceStep> trace;
+    const MazeRun again = trace_maze_run(jobs[j], 3, options, trace);
+    EXPECT_EQ(bytes(again), bytes(j == 0 ? a[3] : b[3])) << j;
+    std::size_t expected = 0;
+    for (int n : again.steps) expected += static_cast<std::size_t>(std::min(n, kCap));
+    ASSERT_EQ(trace.size(), expected) << j;
+    // Steps count 1, 2, ... within each epoch; an epoch's last step reached the goal, or it was capped.
+    for (std::size_t k = 0; k < trace.size(); ++k) {
+      const bool first = k == 0 || trace[k].epoch != trace[k - 1].epoch;
+      EXPECT_EQ(trace[k].step, first ? 1 : trace[k - 1].step + 1) << j << " " << k;
+      const bool last = k + 1 == trace.size() || trace[k + 1].epoch != trace[k].epoch;
+      if (last) {
+        const int n = again.steps[static_cast<std::size_t>(trace[k].epoch - 1)];
+        EXPECT_EQ(trace[k].event == MazeEvent::kGoal, n <= kCap) << j << " " << k;
+      }
+    }
+  }
+  {
+    // The frustration agent's trace is its controller's: the temperature before each step, the
+    // frustration and the regime after the step's outcome.
+    std::vector<MazeTraceStep> trace;
+    trace_maze_run(jobs[0], 1, options, trace);
+    const auto& spec = std::get<QSoftmaxSpec>(frustration.spec);
+    FrustrationController ctl(*spec.controller);
+    for (std::size_t k = 0; k < trace.size(); ++k) {
+      EXPECT_EQ(trace[k].temperature, ctl.temperature()) << k;
+      ctl.observe(spec.outcomes[static_cast<std::size_t>(trace[k].event)]);
+      EXPECT_EQ(trace[k].frustration, ctl.frustration()) << k;
+      EXPECT_EQ(trace[k].regime, static_cast<int>(ctl.regime())) << k;
+    }
+  }
+  EXPECT_THROW(
+      {
+        std::vector<MazeTraceStep> t;
+        trace_maze_run(jobs[0], keys.size(), options, t);
+      },
+      std::invalid_argument);
   // A bad second job: nothing of the first runs.
   const NamedAgent broken{"broken", EpsilonGreedySpec{.q = {}, .epsilon = 2.0}};
   std::vector<MazeRun> untouched(keys.size());

@@ -209,6 +209,12 @@ struct MazeJob {
 void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options,
                    Progress* progress = nullptr);
 
+/// Run `run` of `job` again, stepped as run_maze_jobs steps it (so the result is the same run,
+/// byte for byte), with every step appended to `trace`: the lanes in a batch of one lane, the
+/// reference stepper through soc::run_maze_once.
+MazeRun trace_maze_run(const MazeJob& job, std::size_t run, const EngineOptions& options,
+                       std::vector<MazeTraceStep>& trace);
+
 /// The manifest's record of what stepped the runs: {"stepper": {agent: "lanes" | "reference"},
 /// "target": the Highway target (dispatch_target_name), "width": lanes per batch}. Results do
 /// not depend on the target or the width; they are recorded for the speed.

@@ -75,6 +75,7 @@ struct SoftmaxLanes {
   // Between the step's two phases (maze_engine.cpp): the action, and VDBE's epsilon(s).
   std::int64_t* action = nullptr;
   double* epsilon_at = nullptr;
+  double* tau = nullptr;  // when not null (a traced batch): each lane's temperature of the step
   PhiloxBatch* streams = nullptr;
 };
 

@@ -34,6 +34,7 @@ struct MazeExperimentConfig {
   std::vector<NamedAgent> agents;
   RunSettings run{};
   bool reference = false;  ///< [run] engine = "reference": the one-step loop steps every run
+  int trace_runs = 0;      ///< [output] trace_runs: every step of runs 0..N-1 of each agent (trace.csv)
 };
 
 /// [run] engine of the maze and compare configurations: "lanes" (the engine, the default) or
@@ -52,14 +53,31 @@ struct MazeRun {
   std::vector<Regime> regime;            ///< empty for agents without frustration
 };
 
+/// One step of a traced run (trace.csv): the agent in `state` took `action` at `temperature`
+/// (NaN for epsilon-greedy), the move's outcome was `event`, after which the agent's frustration
+/// was `frustration` and its regime `regime` (NaN and -1 for agents without frustration).
+/// `epoch` counts from 1, `step` from 1 within the epoch; a state is row * cols + col.
+struct MazeTraceStep {
+  int epoch = 0;
+  int step = 0;
+  int state = 0;
+  int action = 0;
+  MazeEvent event = MazeEvent::kMove;
+  double frustration = 0.0;
+  double temperature = 0.0;
+  int regime = -1;
+};
+
 /// One run of any agent on a schedule with the given stream, stepped by the one-step API
 /// (soc::MazeEnv and the agent's act/observe): the engine's reference, and what it runs for the
 /// agents it has no lanes for (soc::engine::run_maze_jobs).
+/// With `trace`, every step is appended to it.
 MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
-                      const NamedAgent& agent, Rng rng);
+                      const NamedAgent& agent, Rng rng, std::vector<MazeTraceStep>* trace = nullptr);
 
 struct MazeResults {
   std::vector<std::vector<MazeRun>> runs;  ///< [agent][run]
+  std::vector<std::vector<std::vector<MazeTraceStep>>> traces;  ///< [agent][run < trace_runs][step]
 };
 
 MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* progress = nullptr);
