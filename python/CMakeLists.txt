@@ -15,7 +15,7 @@ endif()
 set_target_properties(_soc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/soc)
 # The package's Python files beside the module; configure_file copies them again whenever they
 # change (the build re-runs CMake), so the tests never see a stale copy.
-foreach(file __init__.py gym.py)
+foreach(file __init__.py envs.py gym.py)
   configure_file(soc/${file} ${PROJECT_BINARY_DIR}/python/soc/${file} COPYONLY)
 endforeach()
 
@@ -36,6 +36,6 @@ endif()
 # (or -DSOC_PYTHON_DIR=...), with the configurations and mazes it runs.
 set(SOC_PYTHON_DIR "${Python_SITEARCH}" CACHE PATH "Where `cmake --install --component python` puts the soc package")
 install(TARGETS _soc LIBRARY DESTINATION ${SOC_PYTHON_DIR}/soc COMPONENT python EXCLUDE_FROM_ALL)
-install(FILES soc/__init__.py soc/gym.py DESTINATION ${SOC_PYTHON_DIR}/soc COMPONENT python EXCLUDE_FROM_ALL)
+install(FILES soc/__init__.py soc/envs.py soc/gym.py DESTINATION ${SOC_PYTHON_DIR}/soc COMPONENT python EXCLUDE_FROM_ALL)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs ${PROJECT_SOURCE_DIR}/data DESTINATION ${SOC_PYTHON_DIR}/soc/share
         COMPONENT python EXCLUDE_FROM_ALL)

@@ -5,6 +5,19 @@ and reaching environments in the Gymnasium convention, and every experiment of t
 The API reference is docs/python.md (generated from these docstrings).
 """
 import os as _os
+import sys as _sys
+
+for _name in ("numpy", "pandas"):
+    try:
+        __import__(_name)
+    except ImportError as _e:
+        raise ImportError(
+            f"soc needs {_name}, and this Python ({_sys.executable}) has no module named {_name!r}. On Debian: "
+            "apt install python3-numpy python3-pandas, and use that Python (/usr/bin/python3), or a virtual "
+            "environment made with --system-site-packages"
+        ) from _e
+
+import pandas as _pd  # noqa: E402
 
 _here = _os.path.dirname(__file__)
 if "SOC_DATA_DIR" not in _os.environ and _os.path.isdir(_os.path.join(_here, "share", "configs")):
@@ -13,10 +26,7 @@ if "SOC_DATA_DIR" not in _os.environ and _os.path.isdir(_os.path.join(_here, "sh
 from ._soc import (  # noqa: E402
     Agent,
     ConfigError,
-    Discrete,
     Frustration,
-    MazeEnv,
-    ReachingEnv,
     Rng,
     Temperature,
     __version__,
@@ -28,6 +38,7 @@ from ._soc import (  # noqa: E402
     softmax_probabilities,
     softmax_sample,
 )
+from .envs import Discrete, MazeEnv, ReachingEnv  # noqa: E402
 from . import gym  # noqa: E402,F401
 
 
@@ -43,30 +54,113 @@ def _toml(value):
     raise ConfigError(f"override value {value!r}: expected a number, a bool, a string or a list")
 
 
-def run(name, runs=None, seed=0, threads=0, overrides=None, with_claims=False, sweep=False, **keys):
-    """Runs the experiment `name` ('maze', 'reaching', 'infants', 'helplessness', 'compare') as the soc
-    command does, with its default configuration, and returns its summary table.
+# What soc.run returns for each experiment: its summary table and its table of runs (CSV names).
+_SUMMARY = {"maze": "summary", "reaching": "summary", "infants": "summary", "helplessness": "summary",
+            "compare": "curves"}
+_PER_RUN = {"maze": "steps", "reaching": "sessions", "infants": "trials", "helplessness": "epochs",
+            "compare": "runs"}
 
-    `runs` (default: the configuration's), `seed` and `threads` (0: every core) are the command's
-    --runs, --seed and --threads; `sweep=True` runs compare's parameter sweep (compare only).
-    `overrides` is a dict of configuration keys (dotted, as for --set) to values; keyword arguments
-    are more overrides with '__' for the dots: agents__frustration__leak=0.5. The C++ run releases
-    the GIL. Returns the experiment's summary.csv (compare: curves.csv; the sweep: sweep.csv) as a
-    pandas DataFrame when pandas is installed, else a dict of NumPy arrays; with `with_claims=True`,
-    a pair (summary, claims), claims a list of dicts with the keys id, description, value,
-    comparison, threshold and verdict ('PASS', 'FAIL' or 'SKIP').
-    """
-    sets = []
-    for key, value in dict(overrides or {}, **{k.replace("__", "."): v for k, v in keys.items()}).items():
-        sets.append(f"{key}={_toml(value)}")
-    summary, claims = _soc._run(name, runs, seed, threads, sets, sweep)
+
+def _in_notebook():
     try:
-        import pandas  # noqa: F401
+        from IPython import get_ipython  # noqa: PLC0415
 
-        summary = pandas.DataFrame(summary)
+        shell = get_ipython()
+        return shell is not None and "IPKernelApp" in getattr(shell, "config", {})
     except ImportError:
-        pass
-    return (summary, claims) if with_claims else summary
+        return False
+
+
+def _tqdm_progress(name):
+    """A callback drawing a tqdm bar of the estimated share of the work (soc's own estimate, from the cost
+    of the finished runs), or None when tqdm is not installed."""
+    try:
+        from tqdm.auto import tqdm  # noqa: PLC0415
+    except ImportError:
+        return None
+    bar = {}
+
+    def update(state):
+        if "bar" not in bar:
+            bar["bar"] = tqdm(total=1000, desc=f"soc {name}", bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix}",
+                              leave=True)
+        b = bar["bar"]
+        b.n = 1000 if state["finished"] else int(state["fraction"] * 1000)
+        text = f"{state['runs_done']}/{state['runs_total']} runs"
+        if state["steps_done"] > state["runs_done"]:
+            text += f", {state['steps_done']:.3g} agent steps"
+        if not state["finished"] and state["left_s"] == state["left_s"]:
+            text += f", ~{state['left_s']:.1f} s left"
+        b.set_postfix_str(text, refresh=False)
+        b.refresh()
+        if state["finished"]:
+            b.close()
+
+    update.close = lambda: bar["bar"].close() if "bar" in bar else None
+    return update
+
+
+def run(name, runs=None, seed=0, threads=0, config=None, set=None, per_run=False, trace=0,  # noqa: A002
+        with_claims=False, sweep=False, progress=None, overrides=None, **keys):
+    """Runs the experiment `name` ('maze', 'reaching', 'infants', 'helplessness', 'compare') as the soc
+    command does and returns its tables as pandas DataFrames.
+
+    `config` is a TOML file layered over the experiment's own configuration, as the command's --config
+    (a file with only [maze] keeps the paper's agents). `set` is a dict of configuration keys (dotted, as
+    for --set) to values, applied after it: set={"agents.frustration.leak": 0.5}; keyword arguments are
+    more of them with '__' for the dots (agents__frustration__leak=0.5), and `overrides` is the old name
+    of `set`. `runs` (default: the configuration's), `seed` and `threads` (0: every core) are the
+    command's --runs, --seed and --threads; `sweep=True` runs compare's parameter sweep.
+
+    Returns the summary table (summary.csv; compare: curves.csv; the sweep: sweep.csv), integer columns
+    as int64. With `per_run=True`, `trace=N` (maze: every step of runs 0..N-1 of each agent,
+    output.trace_runs) or `with_claims=True`, a tuple instead: the summary, then each requested table in
+    that order (per run: maze steps.csv, reaching sessions.csv, infants trials.csv, helplessness
+    epochs.csv, compare runs.csv; the trace: trace.csv; the claims: id, description, value, comparison,
+    threshold, verdict).
+
+    `progress`: None shows a tqdm bar in a notebook or a terminal (when tqdm is installed), False shows
+    nothing, a callable is called on this thread with a dict (label, runs_done, runs_total, steps_done,
+    fraction, elapsed_s, left_s, finished) as runs finish. The C++ run releases the GIL; Ctrl-C stops it
+    within a fraction of a second and raises KeyboardInterrupt. Errors in the configuration raise
+    soc.ConfigError naming the key.
+    """
+    values = dict(overrides or {})
+    values.update(set or {})
+    values.update({k.replace("__", "."): v for k, v in keys.items()})
+    if trace:
+        if name != "maze":
+            raise ConfigError(f"soc.run: trace= is for 'maze' only, not {name!r}")
+        values["output.trace_runs"] = int(trace)
+    sets = [f"{key}={_toml(value)}" for key, value in values.items()]
+    summary_table = "sweep" if sweep else _SUMMARY.get(name, "summary")
+    tables = [summary_table]
+    if per_run:
+        if sweep:
+            raise ConfigError("soc.run: per_run=True is not for the sweep (its table is one row per variant)")
+        tables.append(_PER_RUN.get(name, "runs"))
+    if trace:
+        tables.append("trace")
+    callback = progress
+    if progress is None:
+        callback = _tqdm_progress(name) if (_sys.stderr.isatty() or _in_notebook()) else None
+    elif progress is True:
+        callback = _tqdm_progress(name)
+    elif progress is False:
+        callback = None
+    elif not callable(progress):
+        raise TypeError("progress: expected None, True, False or a callable")
+    try:
+        found, claims = _soc._run(name, runs, seed, threads, None if config is None else _os.fspath(config), sets,
+                                  sweep, tables, callback)
+    finally:
+        if callback is not None and hasattr(callback, "close"):
+            callback.close()
+    frames = [_pd.DataFrame(found.get(t, {})) for t in tables]
+    if with_claims:
+        frames.append(_pd.DataFrame(claims, columns=["id", "description", "value", "comparison", "threshold",
+                                                     "verdict"]))
+    return frames[0] if len(frames) == 1 else tuple(frames)
 
 
 from . import _soc  # noqa: E402

@@ -154,7 +154,21 @@ void init_envs(py::module_& m) {
           "shortest_path", [](const PyMazeEnv& e) { return e.env().layout().shortest_path(); },
           "Moves on a shortest path of the current layout.")
       .def_property_readonly(
-          "epoch", [](const PyMazeEnv& e) { return e.env().epoch(); }, "The current epoch (1 for the first).");
+          "epoch", [](const PyMazeEnv& e) { return e.env().epoch(); }, "The current epoch (1 for the first).")
+      .def_property_readonly(
+          "position", [](const PyMazeEnv& e) { return e.env().position(); }, "The agent's cell, row * cols + col.")
+      .def_property_readonly(
+          "steps", [](const PyMazeEnv& e) { return e.env().steps(); }, "Steps taken in the current epoch.")
+      .def_property_readonly(
+          "cap", [](const PyMazeEnv& e) { return e.env().cap(); }, "Steps after which an epoch is truncated.")
+      .def_property_readonly(
+          "layout_text", [](const PyMazeEnv& e) { return e.env().layout().to_text(); },
+          "The current layout as maze text ('#' wall, '.' free, 'S' start, 'G' goal).")
+      .def_property_readonly(
+          "layouts", [](const PyMazeEnv& e) { return e.env().schedule().layouts.size(); }, "The number of layouts.")
+      .def(
+          "layout_at", [](const PyMazeEnv& e, int epoch) { return e.env().schedule().layout_at(epoch); },
+          py::arg("epoch"), "The index of the layout in force at `epoch` (from 1).");
 
   py::class_<PyReachingEnv>(m, "ReachingEnv",
                             "The reaching task: an episode is a session of trials with objects at `distances` (cm), "
@@ -172,7 +186,13 @@ void init_envs(py::module_& m) {
       .def_property_readonly("action_space", &PyReachingEnv::action_space, "Discrete(2): 0 do not reach, 1 reach.")
       .def(
           "reachable", [](const PyReachingEnv& e, int obs) { return e.env().reachable(obs); }, py::arg("observation"),
-          "Whether the body reaches the distance of an observation.");
+          "Whether the body reaches the distance of an observation.")
+      .def_property_readonly(
+          "trial", [](const PyReachingEnv& e) { return e.env().trial(); }, "Trials done in the session.")
+      .def_property_readonly(
+          "trials", [](const PyReachingEnv& e) { return e.env().trials(); }, "Trials in a session.")
+      .def_property_readonly(
+          "distances", [](const PyReachingEnv& e) { return e.env().params().distances; }, "The distances (cm).");
 }
 
 }  // namespace soc::python

@@ -3,8 +3,15 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <condition_variable>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -13,6 +20,7 @@
 #include "soc/experiments/common.hpp"
 #include "soc/experiments/registry.hpp"
 #include "soc/io/csv.hpp"
+#include "soc/io/progress.hpp"
 
 namespace py = pybind11;
 
@@ -20,24 +28,37 @@ namespace soc::python {
 
 namespace {
 
-// A CSV table as a dict of NumPy arrays: float64 where every cell is a number, else str.
+// A CSV table as a dict of NumPy arrays: int64 where every cell is an integer, float64 where
+// every cell is a number or empty (NaN), else str.
 py::dict columns_of(const CsvTable& t) {
   py::dict out;
   for (std::size_t c = 0; c < t.header.size(); ++c) {
     std::vector<double> numbers;
+    std::vector<std::int64_t> integers;
     bool numeric = true;
+    bool integral = !t.rows.empty();
     for (const auto& row : t.rows) {
+      const std::string& cell = row[c];
+      std::int64_t i = 0;
+      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), i);
+      if (integral && !cell.empty() && ec == std::errc() && end == cell.data() + cell.size()) {
+        integers.push_back(i);
+      } else {
+        integral = false;
+      }
       try {
         std::size_t used = 0;
-        const double v = row[c].empty() ? std::nan("") : std::stod(row[c], &used);
-        if (!row[c].empty() && used != row[c].size()) throw std::invalid_argument("not a number");
+        const double v = cell.empty() ? std::nan("") : std::stod(cell, &used);
+        if (!cell.empty() && used != cell.size()) throw std::invalid_argument("not a number");
         numbers.push_back(v);
       } catch (const std::exception&) {
         numeric = false;
         break;
       }
     }
-    if (numeric) {
+    if (numeric && integral) {
+      out[py::str(t.header[c])] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(integers.size()), integers.data());
+    } else if (numeric) {
       out[py::str(t.header[c])] = py::array_t<double>(static_cast<py::ssize_t>(numbers.size()), numbers.data());
     } else {
       py::list cells;
@@ -65,18 +86,27 @@ void init_experiments(py::module_& m) {
   m.def(
       "_run",
       [](const std::string& name, std::optional<std::int64_t> runs, std::optional<std::int64_t> seed, int threads,
-         const std::vector<std::string>& overrides, bool sweep) {
+         std::optional<std::string> config, const std::vector<std::string>& overrides, bool sweep,
+         const std::vector<std::string>& tables, const py::object& progress) {
         const ExperimentDef& e = find_experiment(name);
         if (sweep && name != "compare") throw ConfigError("soc.run: sweep=True is for \"compare\" only");
         RunOptions o;
         o.runs = runs;
         o.seed = seed;
         o.threads = threads;
+        if (config) {
+          if (!std::filesystem::is_regular_file(*config)) {
+            throw ConfigError(fmt::format("soc.run: config={}: no such file", *config));
+          }
+          o.config = *config;
+        }
         o.sets = overrides;
         o.quiet = true;
         o.figures = false;
         o.sweep = sweep;
         o.command_line = fmt::format("soc.run(\"{}\")", name);
+        ProgressMonitor monitor;
+        o.monitor = &monitor;
         // A folder of this call's own (concurrent calls from several threads do not collide),
         // removed whatever happens.
         std::string pattern = (std::filesystem::temp_directory_path() / "soc-python-XXXXXX").string();
@@ -90,15 +120,77 @@ void init_experiments(py::module_& m) {
           }
         } cleanup{dir};
         o.out = dir / "out";
+        // The experiment runs on a thread of its own; this one, the caller's, watches it: every
+        // 50 ms it lets Python handle signals (Ctrl-C cancels the run, which stops at the end of
+        // the tasks under way) and hands the progress to the callback, on the caller's thread.
         ExperimentResult r;
-        {
-          py::gil_scoped_release release;  // other Python threads run while the experiment does
-          r = e.run(o);
+        std::exception_ptr error;
+        std::atomic<bool> done{false};
+        std::mutex m;
+        std::condition_variable cv;
+        std::thread worker([&] {
+          try {
+            r = e.run(o);
+          } catch (...) {
+            error = std::current_exception();
+          }
+          {
+            std::lock_guard lock(m);
+            done = true;
+          }
+          cv.notify_all();
+        });
+        std::size_t seen = 0;
+        bool interrupted = false;
+        std::optional<py::error_already_set> callback_error;
+        while (true) {
+          bool finished = false;
+          {
+            py::gil_scoped_release release;  // other Python threads run while the experiment does
+            std::unique_lock lock(m);
+            finished = cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return done.load(); });
+          }
+          if (!interrupted && !callback_error) {
+            if (PyErr_CheckSignals() != 0) {  // Ctrl-C (KeyboardInterrupt) or another signal's exception
+              interrupted = true;
+              monitor.cancel();
+            } else if (!progress.is_none()) {
+              std::size_t version = 0;
+              const ProgressState st = monitor.latest(&version);
+              if (version != seen) {
+                seen = version;
+                py::dict d;
+                d["label"] = st.label;
+                d["runs_done"] = st.runs_done;
+                d["runs_total"] = st.runs_total;
+                d["steps_done"] = st.steps_done;
+                d["fraction"] = st.fraction;
+                d["elapsed_s"] = st.elapsed_s;
+                d["left_s"] = st.left_s;
+                d["finished"] = st.finished;
+                try {
+                  progress(d);
+                } catch (py::error_already_set& err) {  // the callback failed: stop the run, report it
+                  callback_error.emplace(std::move(err));
+                  monitor.cancel();
+                }
+              }
+            }
+          }
+          if (finished) break;
         }
-        const std::filesystem::path table = std::filesystem::exists(r.out / "summary.csv") ? r.out / "summary.csv"
-                                            : std::filesystem::exists(r.out / "sweep.csv") ? r.out / "sweep.csv"
-                                                                                             : r.out / "curves.csv";
-        py::dict summary = columns_of(read_csv(table));
+        {
+          py::gil_scoped_release release;
+          worker.join();
+        }
+        if (callback_error) throw std::move(*callback_error);
+        if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
+        if (error) std::rethrow_exception(error);
+        py::dict out;
+        for (const std::string& t : tables) {
+          const std::filesystem::path file = r.out / (t + ".csv");
+          if (std::filesystem::exists(file)) out[py::str(t)] = columns_of(read_csv(file));
+        }
         py::list claims;
         for (const Claim& c : r.claims) {
           py::dict d;
@@ -110,12 +202,14 @@ void init_experiments(py::module_& m) {
           d["verdict"] = std::string(c.verdict());
           claims.append(d);
         }
-        return py::make_tuple(summary, claims);
+        return py::make_tuple(out, claims);
       },
       py::arg("name"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
-      py::arg("overrides") = std::vector<std::string>{}, py::arg("sweep") = false,
-      "Runs a registered experiment with its default configuration and `overrides` ('key=value' strings, as "
-      "--set); returns (summary columns as NumPy arrays, claims). Use soc.run.");
+      py::arg("config") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("sweep") = false,
+      py::arg("tables") = std::vector<std::string>{"summary"}, py::arg("progress") = py::none(),
+      "Runs a registered experiment: its configuration (or `config` layered over it) with `overrides` ('key=value' "
+      "strings, as --set); returns ({table: columns as NumPy arrays} for each of `tables` the run wrote, claims). `progress(state)` is called on this thread as runs finish. Ctrl-C stops the run (KeyboardInterrupt). "
+      "Use soc.run.");
 }
 
 }  // namespace soc::python

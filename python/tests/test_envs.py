@@ -79,6 +79,12 @@ def _fake_gymnasium():
         def __init__(self, n):
             self.n = n
 
+        def contains(self, x):
+            return isinstance(x, int) and 0 <= x < self.n
+
+        def seed(self, seed=None):
+            return [seed]
+
     class Env:
         def reset(self, *, seed=None, options=None):
             self.seeded = seed

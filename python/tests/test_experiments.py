@@ -1,11 +1,13 @@
 import csv
 import os
 import subprocess
+import sys
 import tempfile
 import threading
 import time
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import soc
@@ -51,19 +53,93 @@ def test_python_loop_reproduces_soc_maze_step_for_step():
                 assert recorded == want[(name, run, epoch)], (name, run, epoch)
 
 
-def test_run_returns_the_summary_as_arrays_and_the_claims():
-    summary, claims = soc.run("maze", runs=4, seed=0, with_claims=True)
-    assert "mean" in summary and len(summary["mean"]) == 4 * 140
-    assert isinstance(np.asarray(summary["mean"]), np.ndarray)
-    assert {c["id"] for c in claims} >= {"M2", "M3", "M4"}
-    again = soc.run("maze", runs=4, seed=0)
-    assert np.array_equal(np.asarray(summary["mean"]), np.asarray(again["mean"]))
-    leak = soc.run("maze", runs=2, agents__frustration__leak=0.5)
-    assert len(leak["mean"]) == 4 * 140
+def test_run_returns_the_summary_and_the_claims_as_data_frames():
+    summary, claims = soc.run("maze", runs=4, seed=0, with_claims=True, progress=False)
+    assert isinstance(summary, pd.DataFrame) and isinstance(claims, pd.DataFrame)
+    assert list(summary.columns) == ["agent", "epoch", "mean", "ci_low", "ci_high", "median", "capped_fraction"]
+    assert len(summary) == 4 * 140
+    assert summary["epoch"].dtype == np.int64 and summary["mean"].dtype == np.float64
+    assert set(claims["id"]) >= {"M2", "M3", "M4"}
+    assert set(claims["verdict"]) <= {"PASS", "FAIL", "SKIP"}
+    again = soc.run("maze", runs=4, seed=0, progress=False)
+    assert summary.equals(again)
+    leak = soc.run("maze", runs=2, agents__frustration__leak=0.5, progress=False)
+    assert len(leak) == 4 * 140
     with pytest.raises(soc.ConfigError, match="laek"):
-        soc.run("maze", runs=2, overrides={"agents.frustration.laek": 0.5})
+        soc.run("maze", runs=2, set={"agents.frustration.laek": 0.5})
     with pytest.raises(soc.ConfigError, match="unknown experiment"):
         soc.run("mazes")
+
+
+def test_run_takes_a_config_file_layered_over_the_defaults_and_sets(tmp_path):
+    mine = tmp_path / "mine.toml"
+    mine.write_text("[maze]\ncap = 3000\nepochs = 100\n[run]\nruns = 3\n")
+    summary, runs = soc.run("maze", config=mine, set={"maze.switch_after": [50]}, per_run=True, progress=False)
+    assert sorted(summary["agent"].unique()) == ["annealed-0.001", "annealed-0.05", "constant-0.1", "frustration"]
+    assert summary["epoch"].max() == 100
+    assert list(runs.columns) == ["agent", "run", "epoch", "steps", "reached", "frustration_mean", "regime"]
+    assert len(runs) == 4 * 3 * 100 and runs["steps"].dtype == np.int64 and runs["steps"].max() <= 3001
+    # The per-run table is the summary's data: its mean per agent and epoch.
+    means = runs.groupby(["agent", "epoch"])["steps"].mean().reset_index()
+    assert np.allclose(means["steps"], summary.sort_values(["agent", "epoch"])["mean"])
+    with pytest.raises(soc.ConfigError, match="no such file"):
+        soc.run("maze", config=tmp_path / "none.toml")
+
+
+def test_run_traces_the_first_runs():
+    _, runs, trace = soc.run("maze", runs=2, trace=1, per_run=True, set={"maze.epochs": 90}, progress=False)
+    assert list(trace.columns) == ["agent", "run", "epoch", "step", "state", "action", "outcome", "frustration",
+                                   "temperature", "regime"]
+    f = trace[trace["agent"] == "frustration"]
+    steps = runs[(runs["agent"] == "frustration") & (runs["run"] == 0)]
+    assert len(f) == int(np.minimum(steps["steps"], 5000).sum())
+    assert set(f["regime"]) <= {"control", "frustrated", "helpless", "elation"}
+    assert trace[trace["agent"] == "constant-0.1"]["frustration"].isna().all()
+    with pytest.raises(soc.ConfigError, match="maze"):
+        soc.run("reaching", trace=1)
+
+
+def test_run_reports_progress_on_the_calling_thread():
+    seen = []
+    caller = threading.get_ident()
+
+    def progress(state):
+        assert threading.get_ident() == caller
+        seen.append(dict(state))
+
+    soc.run("maze", runs=40, threads=1, progress=progress)
+    assert seen and seen[-1]["finished"] and seen[-1]["fraction"] == 1.0
+    assert seen[-1]["runs_done"] == seen[-1]["runs_total"] == 160
+    assert seen[-1]["steps_done"] > 160  # agent steps, not runs
+    assert all(0.0 <= s["fraction"] <= 1.0 for s in seen)
+
+    def failing(state):
+        raise ValueError("stop here")
+
+    with pytest.raises(ValueError, match="stop here"):
+        soc.run("maze", runs=40, threads=1, progress=failing)
+
+
+def test_ctrl_c_stops_a_run_within_half_a_second():
+    """SIGINT while soc.run computes: KeyboardInterrupt, well before the run would have ended."""
+    import signal
+
+    timer = threading.Timer(0.5, lambda: signal.pthread_kill(threading.main_thread().ident, signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        soc.run("maze", runs=2000, threads=1, progress=False)  # about a minute on one core
+    stopped = time.perf_counter() - start - 0.5
+    timer.cancel()
+    assert stopped < 0.5, f"stopped {stopped:.2f} s after Ctrl-C"
+
+
+def test_import_names_a_missing_dependency():
+    code = "import sys; sys.modules['pandas'] = None; import soc"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    assert r.returncode != 0
+    assert "soc needs pandas" in r.stderr and "python3-pandas" in r.stderr
 
 
 def test_the_gil_is_released_during_run():
@@ -95,7 +171,7 @@ def test_concurrent_runs_do_not_collide():
 
     def one():
         try:
-            results.append(np.asarray(soc.run("maze", runs=3, seed=1, threads=1)["mean"]))
+            results.append(np.asarray(soc.run("maze", runs=3, seed=1, threads=1, progress=False)["mean"]))
         except Exception as e:  # noqa: BLE001 - the test reports any failure
             errors.append(e)
 
