@@ -23,6 +23,10 @@ if(SOC_BUILD_TESTS)
   add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SOC_BIN=$<TARGET_FILE:soc>;SOC_SOURCE=${PROJECT_SOURCE_DIR}")
+  # pip install . into a virtual environment (pyproject.toml, setup.py), then import soc from elsewhere.
+  add_test(NAME python_pip COMMAND ${CMAKE_COMMAND} -E env SOC_BUILD=${PROJECT_BINARY_DIR}
+           SOC_SOURCE=${PROJECT_SOURCE_DIR} bash ${PROJECT_SOURCE_DIR}/tests/install/pip_test.sh)
+  set_tests_properties(python_pip PROPERTIES TIMEOUT 300 RESOURCE_LOCK soc_build_folder)
   # The examples are tests too: they run and check what they print.
   add_test(NAME python_example_bandit COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/bandit.py)
   add_test(NAME python_example_maze

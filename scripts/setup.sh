@@ -10,7 +10,9 @@ packages=(
   libgtest-dev libbenchmark-dev             # tests and benchmarks
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev libhwy-dev libssl-dev
   gnuplot-nox fonts-dejavu-core             # figures
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python module
+  python3-dev pybind11-dev python3-numpy python3-pandas python3-pytest python3-matplotlib  # the Python module
+  python3-tqdm python3-venv python3-setuptools python3-wheel               # its progress bar, pip install .
+  python3-nbclient python3-nbformat python3-ipykernel                      # the notebook, run by the tests
 )
 source scripts/packages.sh
 install_missing setup "${packages[@]}"
