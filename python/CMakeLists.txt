@@ -27,6 +27,11 @@ if(SOC_BUILD_TESTS)
   add_test(NAME python_pip COMMAND ${CMAKE_COMMAND} -E env SOC_BUILD=${PROJECT_BINARY_DIR}
            SOC_SOURCE=${PROJECT_SOURCE_DIR} bash ${PROJECT_SOURCE_DIR}/tests/install/pip_test.sh)
   set_tests_properties(python_pip PROPERTIES TIMEOUT 300 RESOURCE_LOCK soc_build_folder)
+  # The notebook, executed cell by cell with nbclient in a fresh kernel.
+  add_test(NAME python_notebook COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/install/notebook_test.py
+           ${PROJECT_SOURCE_DIR}/examples/python/tour.ipynb)
+  set_tests_properties(python_notebook PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SOC_DATA_DIR=${PROJECT_SOURCE_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1")
   # The examples are tests too: they run and check what they print.
   add_test(NAME python_example_bandit COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/bandit.py)
   add_test(NAME python_example_maze

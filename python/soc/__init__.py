@@ -100,8 +100,8 @@ def _tqdm_progress(name):
     return update
 
 
-def run(name, runs=None, seed=0, threads=0, config=None, set=None, per_run=False, trace=0,  # noqa: A002
-        with_claims=False, sweep=False, progress=None, overrides=None, **keys):
+def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, per_run=False,  # noqa: A002
+        trace=0, with_claims=False, sweep=False, progress=None, overrides=None, **keys):
     """Runs the experiment `name` ('maze', 'reaching', 'infants', 'helplessness', 'compare') as the soc
     command does and returns its tables as pandas DataFrames.
 
@@ -109,7 +109,8 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, per_run=False
     (a file with only [maze] keeps the paper's agents). `set` is a dict of configuration keys (dotted, as
     for --set) to values, applied after it: set={"agents.frustration.leak": 0.5}; keyword arguments are
     more of them with '__' for the dots (agents__frustration__leak=0.5), and `overrides` is the old name
-    of `set`. `runs` (default: the configuration's), `seed` and `threads` (0: every core) are the
+    of `set`. `agents` (a list of names) runs only those agents of the configuration, as --agents.
+    `runs` (default: the configuration's), `seed` and `threads` (0: every core) are the
     command's --runs, --seed and --threads; `sweep=True` runs compare's parameter sweep.
 
     Returns the summary table (summary.csv; compare: curves.csv; the sweep: sweep.csv), integer columns
@@ -125,6 +126,8 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, per_run=False
     within a fraction of a second and raises KeyboardInterrupt. Errors in the configuration raise
     soc.ConfigError naming the key.
     """
+    if isinstance(agents, str):
+        agents = [agents]
     values = dict(overrides or {})
     values.update(set or {})
     values.update({k.replace("__", "."): v for k, v in keys.items()})
@@ -152,7 +155,7 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, per_run=False
         raise TypeError("progress: expected None, True, False or a callable")
     try:
         found, claims = _soc._run(name, runs, seed, threads, None if config is None else _os.fspath(config), sets,
-                                  sweep, tables, callback)
+                                  sweep, tables, callback, list(agents or []))
     finally:
         if callback is not None and hasattr(callback, "close"):
             callback.close()

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -87,7 +88,7 @@ void init_experiments(py::module_& m) {
       "_run",
       [](const std::string& name, std::optional<std::int64_t> runs, std::optional<std::int64_t> seed, int threads,
          std::optional<std::string> config, const std::vector<std::string>& overrides, bool sweep,
-         const std::vector<std::string>& tables, const py::object& progress) {
+         const std::vector<std::string>& tables, const py::object& progress, const std::vector<std::string>& agents) {
         const ExperimentDef& e = find_experiment(name);
         if (sweep && name != "compare") throw ConfigError("soc.run: sweep=True is for \"compare\" only");
         RunOptions o;
@@ -101,6 +102,7 @@ void init_experiments(py::module_& m) {
           o.config = *config;
         }
         o.sets = overrides;
+        o.agents = agents;
         o.quiet = true;
         o.figures = false;
         o.sweep = sweep;
@@ -189,7 +191,11 @@ void init_experiments(py::module_& m) {
         py::dict out;
         for (const std::string& t : tables) {
           const std::filesystem::path file = r.out / (t + ".csv");
-          if (std::filesystem::exists(file)) out[py::str(t)] = columns_of(read_csv(file));
+          // The run's own tables, in this call's private folder: read whatever their size (a trace of a
+          // capped agent has 10^5 rows a run and more; the work limits bound it).
+          if (std::filesystem::exists(file)) {
+            out[py::str(t)] = columns_of(read_csv(file, std::numeric_limits<std::size_t>::max()));
+          }
         }
         py::list claims;
         for (const Claim& c : r.claims) {
@@ -207,8 +213,9 @@ void init_experiments(py::module_& m) {
       py::arg("name"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
       py::arg("config") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("sweep") = false,
       py::arg("tables") = std::vector<std::string>{"summary"}, py::arg("progress") = py::none(),
+      py::arg("agents") = std::vector<std::string>{},
       "Runs a registered experiment: its configuration (or `config` layered over it) with `overrides` ('key=value' "
-      "strings, as --set); returns ({table: columns as NumPy arrays} for each of `tables` the run wrote, claims). `progress(state)` is called on this thread as runs finish. Ctrl-C stops the run (KeyboardInterrupt). "
+      "strings, as --set), only `agents` when given (--agents); returns ({table: columns as NumPy arrays} for each of `tables` the run wrote, claims). `progress(state)` is called on this thread as runs finish. Ctrl-C stops the run (KeyboardInterrupt). "
       "Use soc.run.");
 }
 

@@ -117,8 +117,8 @@ CsvTable parse_csv(std::string_view text, std::string source) {
   return t;
 }
 
-CsvTable read_csv(const std::filesystem::path& file) {
-  return parse_csv(read_input_file(file, "the CSV file"), file.string());
+CsvTable read_csv(const std::filesystem::path& file, std::size_t limit) {
+  return parse_csv(read_input_file(file, "the CSV file", limit), file.string());
 }
 
 }  // namespace soc

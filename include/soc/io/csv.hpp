@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "soc/io/files.hpp"
+
 namespace soc {
 
 /// One cell as CsvWriter writes it: quoted (inner quotes doubled) when it holds a comma, a quote
@@ -63,7 +65,8 @@ struct CsvTable {
 /// Reads CSV text; `source` names it in errors (soc::ConfigError "source:line: ..."). A quoted cell
 /// may hold commas, doubled quotes and newlines; blank lines between rows are skipped.
 CsvTable parse_csv(std::string_view text, std::string source);
-/// Reads and parses a CSV file.
-CsvTable read_csv(const std::filesystem::path& file);
+/// Reads and parses a CSV file of at most `limit` bytes (io/files.hpp; soc.run raises it for the tables
+/// a run of its own wrote, a trace among them).
+CsvTable read_csv(const std::filesystem::path& file, std::size_t limit = kMaxInputBytes);
 
 }  // namespace soc
