@@ -9,7 +9,7 @@ unset SOC_DATA_DIR PYTHONPATH  # the installed package must find its module and 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 /usr/bin/python3 -m venv --system-site-packages "$work/v"
-(cd "$src" && SOC_BUILD_DIR="$build" "$work/v/bin/pip" install --no-build-isolation --no-index --quiet .) \
+(cd "$src" && SOC_BUILD_DIR="$build" "$work/v/bin/pip" install --no-build-isolation --no-index --no-cache-dir --quiet .) \
   >"$work/pip.log" 2>&1 || { cat "$work/pip.log"; echo "FAIL pip install"; exit 1; }
 echo "ok   pip install --no-build-isolation . into a virtual environment"
 mkdir "$work/elsewhere"
