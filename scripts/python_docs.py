@@ -11,7 +11,7 @@ INTRO = """# soc from Python
 
 The C++ core of soc as the Python module `soc` (pybind11): one source of truth, the C++ code, at
 C++ speed, with NumPy arrays. `soc.run` runs the command's experiments, through the same lockstep
-engine, and gives its results for the same seed. A Python loop over `MazeEnv` with the stream
+engine, and gives its tables as pandas DataFrames for the same seed. A Python loop over `MazeEnv` with the stream
 `soc.Rng.stream(seed, "maze", agent, run)` is the one-step API: it reproduces, step for step,
 `soc maze --set 'run.engine="reference"'` (tested for the frustration and annealed agents), whose
 runs are other runs than the engine's of the same distribution (docs/model.md, 6.1).
@@ -21,14 +21,15 @@ metrics and rankings are in the command's output folder.
 
 ## Install
 
-`./test.sh` (or `scripts/setup.sh`) builds the module into `build/python/soc`, for Debian's Python
-(`/usr/bin/python3`, with `python3-numpy`; no PyPI needed). Use it from there,
+    python3 -m venv --system-site-packages v && v/bin/pip install --no-build-isolation .
 
-    PYTHONPATH=build/python python3 -c "import soc; print(soc.__version__)"
+works offline on Debian 12: pip builds the module with CMake (`setup.py`; `SOC_BUILD_DIR=build`
+reuses the folder `./test.sh` built) and installs the package, its configurations and mazes. It needs
+Debian's `python3-numpy` and `python3-pandas` (`import soc` says so when one is missing), and
+`python3-tqdm` for the progress bar. Without installing, `./test.sh` (or `scripts/setup.sh`) builds
+the module into `build/python/soc`, for Debian's Python (`/usr/bin/python3`):
 
-or install it into the interpreter's site-packages, with the configurations and mazes it runs:
-
-    cmake --install build --component python          # -DSOC_PYTHON_DIR=... to choose the folder
+    PYTHONPATH=build/python /usr/bin/python3 -c "import soc; print(soc.__version__)"
 
 ## A first session
 
@@ -46,14 +47,26 @@ a = agent.act(s, rng)
 s2, r, terminated, truncated, info = env.step(a)
 agent.observe(s, a, r, s2, terminated, info["event"])
 
-summary = soc.run("maze", runs=100, agents__frustration__leak=0.5)   # a DataFrame if pandas is there
+summary = soc.run("maze", runs=100, set={"agents.frustration.leak": 0.5})   # a pandas DataFrame
+summary, runs, trace = soc.run("maze", runs=20, config="mine.toml", per_run=True, trace=1)
 ```
+
+`soc.run` shows a tqdm bar in a terminal or a notebook (progress=False: none; a callable gets the
+state), and Ctrl-C stops the run within a fraction of a second (KeyboardInterrupt).
+`examples/python/tour.ipynb` is a tour in a notebook (run by the tests with nbclient).
+
+`MazeEnv` and `ReachingEnv` keep Gymnasium's contract (checked by `python/tests/test_gym_conformance.py`,
+env_checker's list one by one): `reset(seed=None, options=None)`, where a seed restarts the maze's
+schedule and `options={"epoch": k}` or `{"layout": j}` choose where it restarts; `render_mode`
+"ansi" or "rgb_array" with `render()`; spaces with `sample()`, `contains()` and `seed()`; a step after
+the end of an episode raises. `soc.gym.make("soc/Maze-v0")` makes the registered environments
+without gymnasium.
 
 Examples: `examples/python/bandit.py` (the frustration module in a hand-written bandit) and
 `examples/python/maze_steps.py` (the maze step by step, plotted with matplotlib). Errors of
 configuration or parameters raise `soc.ConfigError` (a `ValueError`) with the core's message, which
 names the parameter. With `gymnasium` installed, `soc.gym.register()` registers `soc/Maze-v0` and
-`soc/Reaching-v0`.
+`soc/Reaching-v0` with it.
 
 ## API
 """
@@ -87,6 +100,8 @@ def main():
         out.append("")
     out.append("### `soc.gym.register()`\n")
     out.append(doc_of(soc.gym.register) + "\n")
+    out.append("### `soc.gym.make(env_id, **kwargs)`\n")
+    out.append(doc_of(soc.gym.make) + " The ids: " + ", ".join(f"`{k}`" for k in soc.gym.ENVIRONMENTS) + ".\n")
     print("\n".join(out))
 
 

@@ -170,6 +170,8 @@ class MazeEnv(_Env):
         return int(obs), info
 
     def step(self, action):
+        """(observation, reward, terminated, truncated, info): terminated at the goal, truncated at the cap;
+        info['event'] is 'move', 'bump' or 'goal'. RuntimeError after the end of the epoch (reset first)."""
         obs, reward, terminated, truncated, info = self._env.step(self._check_step(action))
         self._ended = bool(terminated or truncated)
         return int(obs), float(reward), bool(terminated), bool(truncated), info
@@ -243,6 +245,8 @@ class ReachingEnv(_Env):
         return int(obs), info
 
     def step(self, action):
+        """(observation, reward, terminated, truncated, info): terminated after the session's last trial.
+        RuntimeError after the end of the session (reset first)."""
         obs, reward, terminated, truncated, info = self._env.step(self._check_step(action))
         self._ended = bool(terminated or truncated)
         self._obs = int(obs)
