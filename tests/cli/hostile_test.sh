@@ -51,6 +51,16 @@ open(sys.argv[1], "w").write("\n".join(lines))
 PY
 expect "soc plot: an agent name injected into a CSV" 2 "summary.csv: column agent: .* is not allowed" -- plot mz
 [ -e mz/pwned4 ] || [ -e pwned4 ] && bad "soc plot ran a command (CSV)" || ok "soc plot ran no command (CSV)"
+# The trace figure reads trace.csv a line at a time, with the same checks.
+"$soc" maze --runs 1 --quiet --out mzt --agents frustration --set output.trace_runs=1 --set maze.epochs=3 \
+  --set 'maze.switch_after=[1]' >/dev/null 2>&1 || true
+sed -i '2s/^frustration,/x'"'"' . system("touch pwned5") . '"'"',/' mzt/trace.csv
+expect "soc plot: an agent name injected into trace.csv" 2 "trace.csv:2: the agent .* is not allowed" -- plot mzt
+[ -e mzt/pwned5 ] || [ -e pwned5 ] && bad "soc plot ran a command (trace)" || ok "soc plot ran no command (trace)"
+"$soc" maze --runs 1 --quiet --out mzt --agents frustration --set output.trace_runs=1 --set maze.epochs=3 \
+  --set 'maze.switch_after=[1]' >/dev/null 2>&1 || true
+sed -i '3s/,control$/,calm/' mzt/trace.csv
+expect "soc plot: a malformed trace line names its line" 2 "trace.csv:3: not a step of a soc trace" -- plot mzt
 
 # soc plot never writes through a symlink or outside its folder.
 "$soc" maze --runs 2 --quiet --out mz2 >/dev/null 2>&1 || true
@@ -121,7 +131,7 @@ expect "reaching: sessions x repeats past int" 2 "sessions.count x sessions.repe
 expect "helplessness: epochs x attempts past int" 2 "task.epochs x task.attempts = 10000000000 attempts per run; at most 100000000" \
   -- helplessness --runs 2 --quiet --out out --set task.epochs=100000 --set task.attempts=100000
 expect "10^7 runs need --yes" 2 "this run would take up to 2.8e\\+13 agent steps.*pass --yes" -- maze --runs 10000000 --out out
-expect "--runs 0 names its range" 2 "--runs: Value 0 not in range 1 to 10000000" -- maze --runs 0
+expect "--runs 0 names its range" 2 "--runs: expected an integer from 1 to 10000000, got \"0\"" -- maze --runs 0
 nothing_left "refused inputs"
 
 # --- every number written is finite; a value that would not be is refused
