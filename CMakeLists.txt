@@ -97,8 +97,28 @@ configure_file(include/soc/version.hpp.in ${PROJECT_BINARY_DIR}/include/soc/vers
 # The data the command line finds when it is run from the build tree or the source tree.
 target_compile_definitions(soc_core PRIVATE SOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# soc sweep: the sweep files, the SQLite store (Debian's libsqlite3-dev) and, optionally, the MPI
+# driver (Open MPI, libopenmpi-dev; -DSOC_MPI=OFF builds without it).
+find_package(SQLite3 REQUIRED)
+option(SOC_MPI "Build soc sweep's MPI driver (Open MPI)" ON)
+add_library(soc_sweep STATIC src/sweep/sweep_file.cpp src/sweep/store.cpp src/sweep/sweep_run.cpp
+            src/sweep/sweep_mpi.cpp src/sweep/sweep_report.cpp)
+target_link_libraries(soc_sweep PUBLIC soc::core PRIVATE SQLite::SQLite3 tomlplusplus::tomlplusplus)
+target_compile_options(soc_sweep PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+  $<$<BOOL:${SOC_WARNINGS_AS_ERRORS}>:-Werror>)
+if(SOC_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(soc_sweep PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(soc_sweep PRIVATE SOC_HAVE_MPI)
+  else()
+    message(STATUS "soc: no MPI found; soc sweep runs in one process (install libopenmpi-dev for the cluster mode)")
+  endif()
+endif()
+set(SOC_WITH_MPI ${MPI_CXX_FOUND})
+
 add_executable(soc apps/soc/main.cpp)
-target_link_libraries(soc PRIVATE soc::core CLI11::CLI11)
+target_link_libraries(soc PRIVATE soc::core soc_sweep CLI11::CLI11)
 target_compile_options(soc PRIVATE -Wall -Wextra -Wpedantic)
 
 if(PROJECT_IS_TOP_LEVEL AND SOC_BUILD_TESTS)

@@ -9,6 +9,7 @@ packages=(
   g++ make cmake ninja-build pkg-config     # the toolchain (make runs the parallel LTO link)
   libgtest-dev libbenchmark-dev             # tests and benchmarks
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev libhwy-dev libssl-dev
+  libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin  # soc sweep: its store, its cluster mode
   gnuplot-nox fonts-dejavu-core             # figures
   python3-dev pybind11-dev python3-numpy python3-pandas python3-pytest python3-matplotlib  # the Python module
   python3-tqdm python3-venv python3-setuptools python3-wheel               # its progress bar, pip install .

@@ -20,6 +20,7 @@
 #include "soc/experiments/replicate.hpp"
 #include "soc/io/names.hpp"
 #include "soc/io/output_dir.hpp"
+#include "soc/sweep/sweep.hpp"
 #include "soc/version.hpp"
 
 namespace {
@@ -183,6 +184,23 @@ int main(int argc, char** argv) {
   }
   CLI::App* replicate = app.add_subcommand("replicate", "every experiment of the paper, its figures and report.md");
   add_run_options(replicate, cli, false);
+  CLI::App* sweep = app.add_subcommand("sweep", "a grid of configurations over many seeds, into a resumable SQLite "
+                                                "store (docs/sweep.md); --report STORE draws it");
+  std::string sweep_file, sweep_store, sweep_report, sweep_out, sweep_seed;
+  bool store_epochs = false;
+  sweep->add_option("file", sweep_file, "the sweep file (TOML; configs/sweeps/ has examples)")->check(CLI::ExistingFile);
+  sweep->add_option("--store", sweep_store, "the SQLite store (default: results/sweeps/<file name>.sqlite); a store "
+                                            "of the same sweep is resumed");
+  sweep->add_option("--seed", sweep_seed, "root seed, moving every cell's streams (default: the file's seed)")
+      ->type_name("UINT");
+  sweep->add_option("--threads", cli.options.threads, "worker threads, 0 to 1024 (default 0: every core)")
+      ->check(integer_in(0, 1024));
+  sweep->add_flag("--store-epochs", store_epochs, "also store the per-epoch rows (maze steps.csv, reaching trials.csv)");
+  sweep->add_option("--report", sweep_report, "instead: write the CSV exports and figures of this store")
+      ->check(CLI::ExistingFile);
+  sweep->add_option("--out", sweep_out, "with --report: the output folder (default: results/sweeps/<store name>)");
+  sweep->add_flag("--quiet,-q", cli.options.quiet, "no progress line on stderr");
+  sweep->add_flag("--yes", cli.options.yes, "run even when the estimated work is past 10^13 agent steps");
   CLI::App* plot = app.add_subcommand("plot", "redraw the figures of an output folder from its CSV files");
   plot->add_option("dir", cli.plot_dir, "an output folder of soc")->required()->check(CLI::ExistingDirectory);
 
@@ -209,6 +227,35 @@ int main(int argc, char** argv) {
     if (replicate->parsed()) {
       finish_options(replicate, cli);
       return soc::replicate(cli.options);
+    }
+    if (sweep->parsed()) {
+      if (!sweep_report.empty()) {
+        const std::filesystem::path store(sweep_report);
+        const std::filesystem::path out = sweep_out.empty() ? std::filesystem::path("results/sweeps") / store.stem() : std::filesystem::path(sweep_out);
+        soc::report_sweep(store, out, cli.options.quiet);
+        return 0;
+      }
+      if (sweep_file.empty()) throw soc::ConfigError("soc sweep: give a sweep file, or --report STORE");
+      soc::SweepOptions so;
+      const soc::Sweep sw = soc::read_sweep(sweep_file);
+      so.store = sweep_store.empty() ? std::filesystem::path("results/sweeps") / (std::filesystem::path(sweep_file).stem().string() + ".sqlite")
+                                     : std::filesystem::path(sweep_store);
+      if (!sweep_seed.empty()) {
+        std::int64_t seed = -1;
+        const auto [end, ec] = std::from_chars(sweep_seed.data(), sweep_seed.data() + sweep_seed.size(), seed);
+        if (ec != std::errc() || end != sweep_seed.data() + sweep_seed.size() || seed < 0) {
+          throw soc::ConfigError(fmt::format("--seed {}: must be an integer from 0 to {}", sweep_seed,
+                                             std::numeric_limits<std::int64_t>::max()));
+        }
+        so.seed = static_cast<std::uint64_t>(seed);
+      }
+      so.threads = cli.options.threads;
+      so.quiet = cli.options.quiet;
+      so.store_epochs = store_epochs;
+      so.yes = cli.options.yes;
+      const std::size_t ran = soc::run_sweep(sw, so);
+      if (!so.quiet || ran > 0) fmt::print("sweep: ran {} of {} cells into {}\n", ran, sw.cells.size(), so.store.string());
+      return 0;
     }
     if (plot->parsed()) {
       if (!soc::redraw_figures(cli.plot_dir)) return 3;

@@ -405,7 +405,6 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     config.set(fmt::format("sweep.runs={}", *options.runs));
   }
   CompareConfig c = parse_compare_config(config);
-  if (options.print_config) return printed_config_result(std::string(kExperiment), config);
   {
     // Every epoch capped is the most a run can take; Dyna-Q+ adds its planning backups.
     // One CSV row (~64 bytes) per epoch.
@@ -425,6 +424,11 @@ ExperimentResult compare_experiment(const RunOptions& options) {
       for (const CompareMaze& m : c.mazes) {
         for (const NamedAgent& a : c.agents) add(m, a, static_cast<double>(c.run.runs));
       }
+    }
+    if (options.print_config) {
+      ExperimentResult printed = printed_config_result(std::string(kExperiment), config);
+      printed.work = work.steps;
+      return printed;
     }
     check_work(options, work);
   }

@@ -10,6 +10,7 @@
 #include "soc/core/error.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/engine/maze_engine.hpp"
+#include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/experiment.hpp"
 #include "soc/experiments/runner.hpp"
@@ -280,6 +281,32 @@ void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const
     }
   }
   steps.close();
+
+  // Per run, what the sweeps compare (as soc compare's runs.csv): the mean steps over the 20 epochs
+  // before the first switch (all of them when fewer), after it, the share of capped epochs after
+  // it, and the epochs it took to recover (compare.hpp; empty when the run never recovered).
+  CsvWriter per_run(dir / "runs.csv", {"agent", "run", "pre_mean_steps", "post_mean_steps", "capped_fraction_after",
+                                       "recovery_epochs"});
+  const int sw = c.schedule.switch_after.empty() ? c.epochs : std::min(c.schedule.switch_after.front(), c.epochs);
+  const double shortest = c.schedule.layouts[std::min<std::size_t>(1, c.schedule.layouts.size() - 1)].shortest_path();
+  for (std::size_t a = 0; a < c.agents.size(); ++a) {
+    for (std::size_t run = 0; run < r.runs[a].size(); ++run) {
+      const std::vector<int>& st = r.runs[a][run].steps;
+      double pre = 0.0, post = 0.0, capped = 0.0;
+      const int from = std::max(0, sw - 20);
+      for (int e = from; e < sw; ++e) pre += st[static_cast<std::size_t>(e)];
+      for (int e = sw; e < c.epochs; ++e) {
+        post += st[static_cast<std::size_t>(e)];
+        capped += st[static_cast<std::size_t>(e)] > c.cap ? 1.0 : 0.0;
+      }
+      const int after = c.epochs - sw;
+      const double nan = std::nan("");
+      const std::optional<int> rec = after > 0 ? recovery_epochs(st, sw, shortest) : std::nullopt;
+      per_run.row(c.agents[a].name, run, sw > from ? pre / (sw - from) : nan, after > 0 ? post / after : nan,
+                  after > 0 ? capped / after : nan, rec ? static_cast<double>(*rec) : nan);
+    }
+  }
+  per_run.close();
 
   // Summary statistics per agent and epoch; every (agent, epoch) has its own bootstrap stream.
   struct Row {

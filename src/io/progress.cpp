@@ -32,9 +32,9 @@ Progress::Progress(std::string label, std::size_t total, bool enabled, ProgressM
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
-std::size_t Progress::add_group(std::size_t runs) {
+std::size_t Progress::add_group(std::size_t runs, double prior) {
   std::lock_guard lock(mutex_);
-  groups_.insert(groups_.end() - 1, Tally{runs, 0, 0.0, 0.0});
+  groups_.insert(groups_.end() - 1, Tally{runs, 0, 0.0, 0.0, prior > 0.0 ? prior : 0.0});
   return groups_.size() - 2;
 }
 
@@ -60,6 +60,20 @@ ProgressState Progress::state_locked(bool final) const {
     return s;
   }
   if (all.runs == 0) return s;
+  // The finished part of the groups with a prior: what it cost per unit of prior.
+  double prior_done = 0.0, steps_per_prior = 0.0, seconds_per_prior = 0.0;
+  for (const Tally& g : groups_) {
+    if (g.prior > 0.0 && g.runs > 0) {
+      const double share = static_cast<double>(std::min(g.runs, g.planned)) / static_cast<double>(g.planned);
+      prior_done += g.prior * share;
+      steps_per_prior += g.steps;
+      seconds_per_prior += g.seconds;
+    }
+  }
+  if (prior_done > 0.0) {
+    steps_per_prior /= prior_done;
+    seconds_per_prior /= prior_done;
+  }
   // What the unfinished runs will cost, group by group, in steps and in thread seconds.
   double steps_left = 0.0;
   double seconds_left = 0.0;
@@ -68,6 +82,13 @@ ProgressState Progress::state_locked(bool final) const {
     const bool ungrouped = i + 1 == groups_.size();
     const std::size_t planned_here = ungrouped ? (total_ > planned ? total_ - planned : 0) : g.planned;
     const std::size_t left = planned_here > g.runs ? planned_here - g.runs : 0;
+    if (left == 0) continue;
+    if (g.runs == 0 && g.prior > 0.0 && prior_done > 0.0) {
+      const double prior_left = g.prior * static_cast<double>(left) / static_cast<double>(g.planned);
+      steps_left += prior_left * steps_per_prior;
+      seconds_left += prior_left * seconds_per_prior;
+      continue;
+    }
     const Tally& basis = g.runs > 0 ? g : all;
     steps_left += static_cast<double>(left) * basis.steps / static_cast<double>(basis.runs);
     seconds_left += static_cast<double>(left) * basis.seconds / static_cast<double>(basis.runs);

@@ -39,6 +39,19 @@ TEST(Progress, AGroupWithNothingFinishedCostsTheMeanSoFar) {
   EXPECT_DOUBLE_EQ(p.state().fraction, 30.0 / 120.0);
 }
 
+TEST(Progress, AGroupWithNothingFinishedCostsItsPriorScaled) {
+  // Three cells of one run each with priors 100, 100, 1000 (upper bounds of their steps).
+  Progress p("cells", 3, false);
+  const std::size_t a = p.add_group(1, 100.0);
+  p.add_group(1, 100.0);
+  p.add_group(1, 1000.0);
+  p.advance(1, 50.0, 2.0, a);  // half its prior, 2 s
+  // Left: 100 x 0.5 + 1000 x 0.5 = 550 steps; 100 x 0.02 + 1000 x 0.02 = 22 s.
+  const ProgressState s = p.state();
+  EXPECT_DOUBLE_EQ(s.fraction, 50.0 / 600.0);
+  EXPECT_NEAR(s.left_s, s.elapsed_s / 2.0 * 22.0, 1e-12);
+}
+
 TEST(Progress, RunsWithoutStepsCountOneEach) {
   Progress p("test", 4, false);
   p.advance();

@@ -42,6 +42,7 @@ struct RunOptions {
 struct ExperimentResult {
   std::string experiment;
   std::string printed_config;  ///< --print-config: the resolved configuration; nothing was run or written
+  double work = 0.0;           ///< with --print-config: the run's estimated agent steps (an upper bound)
   std::filesystem::path out;
   std::vector<Claim> claims;
   std::vector<std::string> figures;  ///< file names of the figures drawn (SVG)

@@ -67,7 +67,11 @@ ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, cons
   const auto start = std::chrono::steady_clock::now();
   Config config = load_config(options, spec.default_config);
   const Setup setup = spec.parse(config);
-  if (options.print_config) return printed_config_result(spec.name, config);
+  if (options.print_config) {
+    ExperimentResult printed = printed_config_result(spec.name, config);
+    printed.work = spec.work(setup).steps;
+    return printed;
+  }
   check_work(options, spec.work(setup));
   const int threads = resolve_threads(options.threads);
   OutputDir out = open_output(options, spec.name);

@@ -63,7 +63,10 @@ class Progress {
  public:
   Progress(std::string label, std::size_t total, bool enabled, ProgressMonitor* monitor = nullptr);
   /// A group of `runs` runs of similar cost; returns its id for advance(). Call before they start.
-  std::size_t add_group(std::size_t runs);
+  /// `prior` (optional, > 0) is what the group's runs are expected to cost together, in any unit (an
+  /// upper bound of their agent steps): a group with nothing finished is then expected to cost its
+  /// prior times the ratio of cost to prior of the finished groups that had one.
+  std::size_t add_group(std::size_t runs, double prior = 0.0);
   static constexpr std::size_t kNoGroup = std::numeric_limits<std::size_t>::max();
   /// `runs` runs finished, which took `steps` agent steps (negative: not counted; each run then
   /// counts as one step) and `thread_seconds` of one thread's time (negative: not measured).
@@ -78,7 +81,7 @@ class Progress {
  private:
   struct Tally {
     std::size_t planned = 0, runs = 0;
-    double steps = 0.0, seconds = 0.0;
+    double steps = 0.0, seconds = 0.0, prior = 0.0;
   };
   ProgressState state_locked(bool final) const;
   void print(const ProgressState& s);

@@ -1,0 +1,89 @@
+#pragma once
+// soc sweep: a grid of configurations of one experiment, over many seeds, into one SQLite store.
+//
+// A sweep file (TOML) names the experiment, an optional base configuration (layered over the
+// experiment's own, as --config), the runs per cell, the seed, fixed keys ([set]) and the axes:
+//
+//   experiment = "maze"
+//   runs = 1000
+//   agents = ["frustration"]            # optional, as --agents
+//   [set]                               # optional: keys every cell shares
+//   "maze.cap" = 5000
+//   [[axis]]
+//   key = "agents.frustration.leak"
+//   values = [0.25, 0.5, 1.0]           # or linspace = [from, to, count], logspace = [from, to, count]
+//   [[axis]]
+//   key = "agents.frustration.floor"
+//   logspace = [0.0001, 0.1, 4]
+//   zip = "b"                           # axes with the same zip name vary together (equal lengths)
+//
+// The cells are the full grid over the axes (a zip group counts as one axis), the first axis
+// varying slowest. A cell is the experiment run with the cell's keys set (as --set, after [set]);
+// its run i has the same stream key in every cell (the experiment's (seed, experiment, agent, run)),
+// so cells differ by their keys alone (common random numbers). The store's schema, resuming, the
+// report and the cluster mode are in docs/sweep.md.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace soc {
+
+struct SweepAxis {
+  std::string key;                  ///< a configuration key, dotted as for --set
+  std::vector<nlohmann::json> values;
+  std::string zip;                  ///< empty: an axis of its own
+  int line = 0;                     ///< of its [[axis]] table in the sweep file
+};
+
+struct SweepCell {
+  std::size_t index = 0;                        ///< in the grid's order, from 0
+  std::vector<nlohmann::json> values;           ///< one per axis
+  std::vector<std::string> sets;                ///< the --set assignments: [set], then the axes
+  std::string config;                           ///< the resolved configuration (TOML), filled by validation
+  std::string hash;                             ///< SHA-256 of config
+  double work = 0.0;                            ///< agent steps, an upper bound (the experiment's estimate)
+};
+
+struct Sweep {
+  std::filesystem::path file;
+  std::string experiment;
+  std::optional<std::filesystem::path> config;  ///< the base configuration, if any
+  std::int64_t runs = 100;
+  std::uint64_t seed = 0;
+  std::vector<std::string> agents;
+  std::vector<std::string> fixed;               ///< [set], as assignments
+  std::vector<SweepAxis> axes;
+  std::vector<SweepCell> cells;
+};
+
+/// Reads a sweep file and builds its grid; soc::ConfigError naming file:line for a bad file.
+Sweep read_sweep(const std::filesystem::path& file);
+
+/// A TOML value as it goes into an assignment (key=value) and into the store (JSON).
+std::string toml_value(const nlohmann::json& v);
+
+struct SweepOptions {
+  std::filesystem::path store;      ///< the SQLite file
+  std::optional<std::uint64_t> seed;  ///< --seed: moves every cell's streams
+  int threads = 0;
+  bool quiet = false;
+  bool store_epochs = false;        ///< maze and compare: the per-epoch rows too (epochs table)
+  bool yes = false;                 ///< past the work limits
+};
+
+/// Validates every cell (its configuration, as the experiment reads it; soc::ConfigError naming the
+/// sweep file's line and the cell), opens or creates the store (refusing one whose shared cells
+/// differ), and runs the cells the store does not have yet, one transaction per cell. Returns the
+/// number of cells run. With MPI (a launcher started the process and soc was built with it), rank 0
+/// schedules and writes and the other ranks compute (sweep_mpi.cpp).
+std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options);
+
+/// soc sweep --report STORE: CSV exports of every table and the figures, into `out`.
+void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out, bool quiet);
+
+}  // namespace soc

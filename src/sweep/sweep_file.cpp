@@ -1,0 +1,265 @@
+// The sweep file: experiment, base configuration, runs, seed, fixed keys and axes, and the grid.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "soc/core/error.hpp"
+#include "soc/experiments/registry.hpp"
+#include "soc/io/files.hpp"
+#include "soc/io/names.hpp"
+#include "soc/sweep/sweep.hpp"
+
+namespace soc {
+
+namespace {
+
+std::string where(const std::filesystem::path& file, const toml::node& n) {
+  return n.source().begin.line > 0 ? fmt::format("{}:{}", file.string(), n.source().begin.line) : file.string();
+}
+
+nlohmann::json to_json(const std::filesystem::path& file, const toml::node& n) {
+  if (const auto* v = n.as_integer()) return v->get();
+  if (const auto* v = n.as_floating_point()) {
+    if (!std::isfinite(v->get())) throw ConfigError(fmt::format("{}: a value must be finite", where(file, n)));
+    return v->get();
+  }
+  if (const auto* v = n.as_boolean()) return v->get();
+  if (const auto* v = n.as_string()) return v->get();
+  if (const auto* a = n.as_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const toml::node& e : *a) out.push_back(to_json(file, e));
+    return out;
+  }
+  throw ConfigError(fmt::format("{}: expected a number, a bool, a string or an array (a table is not a value)",
+                                where(file, n)));
+}
+
+// linspace or logspace = [from, to, count].
+std::vector<nlohmann::json> spaced(const std::filesystem::path& file, const toml::node& n, bool logarithmic) {
+  const char* name = logarithmic ? "logspace" : "linspace";
+  const toml::array* a = n.as_array();
+  if (a == nullptr || a->size() != 3 || !(*a)[0].is_number() || !(*a)[1].is_number() || !(*a)[2].is_integer()) {
+    throw ConfigError(fmt::format("{}: {} must be [from, to, count] (count an integer)", where(file, n), name));
+  }
+  const double from = (*a)[0].value<double>().value();
+  const double to = (*a)[1].value<double>().value();
+  const std::int64_t count = (*a)[2].value<std::int64_t>().value();
+  if (count < 1 || count > 100'000) {
+    throw ConfigError(fmt::format("{}: {}: count {} must be in [1, 100000]", where(file, n), name, count));
+  }
+  if (!std::isfinite(from) || !std::isfinite(to) || (logarithmic && (from <= 0.0 || to <= 0.0))) {
+    throw ConfigError(fmt::format("{}: {}: the ends must be finite{}", where(file, n), name,
+                                  logarithmic ? " and positive" : ""));
+  }
+  std::vector<nlohmann::json> out;
+  for (std::int64_t i = 0; i < count; ++i) {
+    const double t = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
+    double v = logarithmic ? std::exp(std::log(from) + t * (std::log(to) - std::log(from))) : from + t * (to - from);
+    if (i == count - 1) v = to;  // the end exactly
+    // Twelve significant digits: 0.1 stays 0.1, not 0.10000000000000002, in the store and the cell keys.
+    out.emplace_back(std::stod(fmt::format("{:.12g}", v)));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string toml_value(const nlohmann::json& v) {
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
+  if (v.is_number_float()) {
+    std::string s = fmt::format("{}", v.get<double>());
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+    return s;
+  }
+  if (v.is_string()) {
+    std::string out = "\"";
+    for (char c : v.get<std::string>()) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  }
+  if (v.is_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + toml_value(v[i]);
+    return out + "]";
+  }
+  throw std::invalid_argument("toml_value: not a TOML value");
+}
+
+Sweep read_sweep(const std::filesystem::path& file) {
+  Sweep s;
+  s.file = file;
+  toml::table doc;
+  try {
+    doc = toml::parse(read_input_file(file, "the sweep file"), file.string());
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(fmt::format("{}:{}: {}", file.string(), e.source().begin.line, e.description()));
+  }
+  const std::set<std::string> known = {"experiment", "config", "runs", "seed", "agents", "set", "axis"};
+  for (auto&& [k, v] : doc) {
+    if (known.count(std::string(k.str())) == 0) {
+      const std::string near = closest_name(std::string(k.str()), std::vector<std::string>(known.begin(), known.end()));
+      throw ConfigError(fmt::format("{}: unknown key {}; valid keys: agents, axis, config, experiment, runs, seed, set{}",
+                                    where(file, v), k.str(),
+                                    near.empty() ? std::string() : fmt::format("; did you mean \"{}\"?", near)));
+    }
+  }
+  const toml::node* exp = doc.get("experiment");
+  if (exp == nullptr || !exp->is_string()) {
+    throw ConfigError(fmt::format("{}: experiment = \"maze\" (or compare, reaching, infants, helplessness) is needed",
+                                  file.string()));
+  }
+  s.experiment = exp->as_string()->get();
+  try {
+    find_experiment(s.experiment);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {}", where(file, *exp), e.what()));
+  }
+  if (const toml::node* c = doc.get("config")) {
+    if (!c->is_string()) throw ConfigError(fmt::format("{}: config must be a path string", where(file, *c)));
+    std::filesystem::path p(c->as_string()->get());
+    if (p.is_relative()) p = file.parent_path() / p;
+    if (!std::filesystem::is_regular_file(p)) {
+      throw ConfigError(fmt::format("{}: config {}: no such file", where(file, *c), p.string()));
+    }
+    s.config = p;
+  }
+  if (const toml::node* r = doc.get("runs")) {
+    if (!r->is_integer() || r->as_integer()->get() < 1 || r->as_integer()->get() > 10'000'000) {
+      throw ConfigError(fmt::format("{}: runs must be an integer from 1 to 10000000", where(file, *r)));
+    }
+    s.runs = r->as_integer()->get();
+  } else {
+    throw ConfigError(fmt::format("{}: runs = N (runs per cell) is needed", file.string()));
+  }
+  if (const toml::node* r = doc.get("seed")) {
+    if (!r->is_integer() || r->as_integer()->get() < 0) {
+      throw ConfigError(fmt::format("{}: seed must be an integer from 0 to 2^63-1", where(file, *r)));
+    }
+    s.seed = static_cast<std::uint64_t>(r->as_integer()->get());
+  }
+  if (const toml::node* a = doc.get("agents")) {
+    const toml::array* arr = a->as_array();
+    if (arr == nullptr) throw ConfigError(fmt::format("{}: agents must be an array of agent names", where(file, *a)));
+    for (const toml::node& e : *arr) {
+      if (!e.is_string()) throw ConfigError(fmt::format("{}: agents must be an array of agent names", where(file, e)));
+      s.agents.push_back(e.as_string()->get());
+    }
+  }
+  if (const toml::node* fixed = doc.get("set")) {
+    const toml::table* t = fixed->as_table();
+    if (t == nullptr) throw ConfigError(fmt::format("{}: [set] must be a table of keys", where(file, *fixed)));
+    for (auto&& [k, v] : *t) s.fixed.push_back(fmt::format("{}={}", k.str(), toml_value(to_json(file, v))));
+  }
+  const toml::node* axes = doc.get("axis");
+  if (axes != nullptr) {
+    const toml::array* arr = axes->as_array();
+    if (arr == nullptr || !arr->is_array_of_tables()) {
+      throw ConfigError(fmt::format("{}: the axes are [[axis]] tables", where(file, *axes)));
+    }
+    for (const toml::node& n : *arr) {
+      const toml::table& t = *n.as_table();
+      SweepAxis axis;
+      axis.line = static_cast<int>(t.source().begin.line);
+      for (auto&& [k, v] : t) {
+        const std::string key(k.str());
+        if (key != "key" && key != "values" && key != "linspace" && key != "logspace" && key != "zip") {
+          throw ConfigError(fmt::format("{}: unknown key {} in [[axis]]; valid keys: key, values, linspace, logspace, zip",
+                                        where(file, v), key));
+        }
+      }
+      const toml::node* key = t.get("key");
+      if (key == nullptr || !key->is_string() || key->as_string()->get().empty()) {
+        throw ConfigError(fmt::format("{}:{}: an [[axis]] needs key = \"a.configuration.key\"", file.string(), axis.line));
+      }
+      axis.key = key->as_string()->get();
+      int given = 0;
+      if (const toml::node* v = t.get("values")) {
+        ++given;
+        const toml::array* va = v->as_array();
+        if (va == nullptr || va->empty()) {
+          throw ConfigError(fmt::format("{}: values must be a non-empty array", where(file, *v)));
+        }
+        for (const toml::node& e : *va) axis.values.push_back(to_json(file, e));
+      }
+      if (const toml::node* v = t.get("linspace")) {
+        ++given;
+        axis.values = spaced(file, *v, false);
+      }
+      if (const toml::node* v = t.get("logspace")) {
+        ++given;
+        axis.values = spaced(file, *v, true);
+      }
+      if (given != 1) {
+        throw ConfigError(fmt::format("{}:{}: axis {}: give exactly one of values, linspace, logspace", file.string(),
+                                      axis.line, axis.key));
+      }
+      if (const toml::node* z = t.get("zip")) {
+        if (!z->is_string() || z->as_string()->get().empty()) {
+          throw ConfigError(fmt::format("{}: zip must be a group name", where(file, *z)));
+        }
+        axis.zip = z->as_string()->get();
+      }
+      for (const SweepAxis& other : s.axes) {
+        if (other.key == axis.key) {
+          throw ConfigError(fmt::format("{}:{}: axis {} is already an axis (line {})", file.string(), axis.line,
+                                        axis.key, other.line));
+        }
+      }
+      s.axes.push_back(std::move(axis));
+    }
+  }
+  // The groups: each axis alone, or the axes of one zip, in order of first appearance.
+  std::vector<std::vector<std::size_t>> groups;
+  std::map<std::string, std::size_t> zip_group;
+  for (std::size_t i = 0; i < s.axes.size(); ++i) {
+    const SweepAxis& a = s.axes[i];
+    if (a.zip.empty()) {
+      groups.push_back({i});
+      continue;
+    }
+    const auto [it, fresh] = zip_group.emplace(a.zip, groups.size());
+    if (fresh) {
+      groups.push_back({i});
+    } else {
+      const SweepAxis& first = s.axes[groups[it->second].front()];
+      if (first.values.size() != a.values.size()) {
+        throw ConfigError(fmt::format("{}:{}: axis {} has {} values, but {} (line {}) in zip \"{}\" has {}",
+                                      file.string(), a.line, a.key, a.values.size(), first.key, first.line, a.zip,
+                                      first.values.size()));
+      }
+      groups[it->second].push_back(i);
+    }
+  }
+  double cells = 1.0;
+  for (const auto& g : groups) cells *= static_cast<double>(s.axes[g.front()].values.size());
+  if (cells > 1'000'000) throw ConfigError(fmt::format("{}: the grid has {:.0f} cells; at most 10^6", file.string(), cells));
+  // The grid, the first group varying slowest.
+  std::vector<std::size_t> at(groups.size(), 0);
+  for (std::size_t index = 0; index < static_cast<std::size_t>(cells); ++index) {
+    SweepCell cell;
+    cell.index = index;
+    cell.values.resize(s.axes.size());
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      for (std::size_t a : groups[g]) cell.values[a] = s.axes[a].values[at[g]];
+    }
+    cell.sets = s.fixed;
+    for (std::size_t a = 0; a < s.axes.size(); ++a) {
+      cell.sets.push_back(fmt::format("{}={}", s.axes[a].key, toml_value(cell.values[a])));
+    }
+    s.cells.push_back(std::move(cell));
+    for (std::size_t g = groups.size(); g-- > 0;) {
+      if (++at[g] < s.axes[groups[g].front()].values.size()) break;
+      at[g] = 0;
+    }
+  }
+  return s;
+}
+
+}  // namespace soc

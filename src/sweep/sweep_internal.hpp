@@ -1,0 +1,46 @@
+#pragma once
+// Shared by the parts of soc sweep (src/sweep): running one cell, and the MPI driver.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "soc/experiments/common.hpp"
+#include "soc/sweep/sweep.hpp"
+#include "store.hpp"
+
+namespace soc {
+class Progress;
+}
+
+namespace soc::sweep {
+
+/// The CSV files of an experiment's output that go into the store's runs, summary and epochs tables.
+struct TableNames {
+  std::string runs, summary, epochs;  ///< epochs empty: the experiment has no per-epoch rows
+};
+TableNames tables_of(const std::string& experiment);
+
+RunOptions cell_options(const Sweep& s, const SweepCell& c, const SweepOptions& o);
+/// "key=value, key=value" of a cell's axes.
+std::string describe(const Sweep& s, const SweepCell& c);
+/// Runs one cell (the experiment, into a temporary folder) and returns its tables for the store;
+/// the result's cell is c.index, the store's id.
+CellResult run_cell(const Sweep& s, const SweepCell& c, const SweepOptions& o);
+
+/// Whether an MPI launcher (mpirun, srun) started this process with more than one rank, in a build
+/// with MPI; the first call initialises MPI (and registers its finalisation at exit). Without a
+/// launcher MPI is never initialised (an Open MPI singleton costs ~0.4 s).
+bool mpi_launched();
+int mpi_rank();
+/// Rank 0: hands out the cells `todo` (indices into s.cells) to the other ranks as they ask, and
+/// commits each result to `db`, advancing `progress` (group groups[k] for todo[k]).
+void mpi_scheduler(const Sweep& s, const std::vector<std::size_t>& todo, Store& db, Progress& progress,
+                   const std::vector<std::size_t>& groups);
+/// Any other rank: asks rank 0 for cells, runs them, sends their results back; returns the cells run.
+std::size_t mpi_worker(const Sweep& s, const SweepOptions& o);
+
+/// A cell's result as bytes (for MPI) and back.
+std::string serialize(const CellResult& r);
+CellResult deserialize(const std::string& bytes);
+
+}  // namespace soc::sweep

@@ -1,0 +1,244 @@
+// soc sweep --report STORE: every table as CSV, the chosen metric per cell and agent with 95%
+// intervals (metric.csv), and its figures: against the axis (one axis), or heatmaps over the
+// first two axes (one per agent, and per value of the other axes).
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/core/random.hpp"
+#include "soc/core/stats.hpp"
+#include "soc/experiments/common.hpp"
+#include "soc/io/csv.hpp"
+#include "soc/io/names.hpp"
+#include "soc/io/output_dir.hpp"
+#include "soc/io/plot.hpp"
+#include "soc/sweep/sweep.hpp"
+#include "store.hpp"
+
+namespace soc {
+
+namespace {
+
+using sweep::quoted;
+using sweep::Store;
+
+std::string cell_text(const nlohmann::json& v) {
+  if (v.is_null()) return {};
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
+  if (v.is_number_float()) return fmt::format("{}", v.get<double>());
+  return v.dump();
+}
+
+void export_table(Store& db, const std::string& table, const std::filesystem::path& file) {
+  const std::vector<std::string> cols = db.columns(table);
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  for (std::size_t c = 0; c < cols.size(); ++c) out << (c ? "," : "") << csv_escape(cols[c]);
+  out << '\n';
+  const std::string order = table == "cells" ? "cell" : table == "meta" ? "key" : "cell, row";
+  for (const auto& row : db.query(fmt::format("SELECT * FROM {} ORDER BY {}", quoted(table), order))) {
+    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_escape(cell_text(row[c]));
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", file.string()));
+}
+
+struct MetricSpec {
+  std::string metric, group, facet;  // facet empty: none
+};
+MetricSpec metric_of(const std::string& experiment) {
+  if (experiment == "maze") return {"post_mean_steps", "agent", ""};
+  if (experiment == "compare") return {"post_mean_steps", "agent", "maze"};
+  if (experiment == "reaching") return {"failures_to_give_up", "stage", ""};
+  if (experiment == "infants") return {"reached", "group", ""};
+  return {"successes", "agent", ""};  // helplessness
+}
+
+bool log_scale(const std::vector<double>& xs) {
+  const auto [lo, hi] = std::minmax_element(xs.begin(), xs.end());
+  return *lo > 0.0 && *hi / *lo >= 20.0;
+}
+
+}  // namespace
+
+void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet) {
+  if (!std::filesystem::is_regular_file(store)) throw ConfigError(fmt::format("--report {}: no such store", store.string()));
+  Store db(store);
+  if (!db.has_table("meta") || !db.has_table("cells")) {
+    throw ConfigError(fmt::format("--report {}: not a soc sweep store (no meta and cells tables)", store.string()));
+  }
+  std::map<std::string, std::string> meta;
+  for (const auto& row : db.query("SELECT key, value FROM meta")) meta[row[0].get<std::string>()] = row[1].get<std::string>();
+  const std::string experiment = meta["experiment"];
+  const std::vector<std::string> axes = nlohmann::json::parse(meta["axes"]).get<std::vector<std::string>>();
+  OutputDir out(out_dir, false);
+  const std::filesystem::path dir = out.staging();
+  for (const char* table : {"meta", "cells", "runs", "summary", "claims", "epochs"}) {
+    if (db.has_table(table)) export_table(db, table, dir / fmt::format("{}.csv", table));
+  }
+  const MetricSpec m = metric_of(experiment);
+  // The metric per (cell, facet, group): its runs' values.
+  struct Key {
+    std::int64_t cell;
+    std::string facet, group;
+    bool operator<(const Key& o) const { return std::tie(cell, facet, group) < std::tie(o.cell, o.facet, o.group); }
+  };
+  std::map<Key, std::vector<double>> samples;
+  std::map<std::int64_t, std::vector<nlohmann::json>> axis_values;
+  std::string axis_cols;
+  for (const std::string& a : axes) axis_cols += ", " + quoted(a);
+  for (const auto& row : db.query(fmt::format("SELECT cell{} FROM cells WHERE done = 1 ORDER BY cell", axis_cols))) {
+    axis_values[row[0].get<std::int64_t>()] = std::vector<nlohmann::json>(row.begin() + 1, row.end());
+  }
+  if (db.has_table("runs")) {
+    const std::vector<std::string> cols = db.columns("runs");
+    auto has = [&](const std::string& c) { return std::find(cols.begin(), cols.end(), c) != cols.end(); };
+    if (!has(m.metric)) throw ConfigError(fmt::format("{}: the runs table has no column {}", store.string(), m.metric));
+    const std::string group = has(m.group) ? quoted(m.group) : "''";
+    const std::string facet = !m.facet.empty() && has(m.facet) ? quoted(m.facet) : "''";
+    for (const auto& row : db.query(fmt::format("SELECT cell, {}, {}, {} FROM runs ORDER BY cell, row", facet, group,
+                                                quoted(m.metric)))) {
+      if (!row[3].is_number()) continue;  // no value (a run that never recovered)
+      samples[{row[0].get<std::int64_t>(), cell_text(row[1]), cell_text(row[2])}].push_back(row[3].get<double>());
+    }
+  }
+  // metric.csv
+  std::vector<std::string> header = {"cell"};
+  header.insert(header.end(), axes.begin(), axes.end());
+  for (const std::string& h : {std::string("facet"), std::string("group"), std::string("n"), std::string("mean"),
+                               std::string("ci_low"), std::string("ci_high")}) {
+    header.push_back(h);
+  }
+  struct Point {
+    Key key;
+    double mean, low, high;
+    std::size_t n;
+  };
+  std::vector<Point> points;
+  {
+    std::ofstream f(dir / "metric.csv", std::ios::binary | std::ios::trunc);
+    for (std::size_t c = 0; c < header.size(); ++c) f << (c ? "," : "") << csv_escape(header[c]);
+    f << "\n";
+    for (const auto& [key, xs] : samples) {
+      Rng rng = make_stream(0, "sweep/report", key.facet + "/" + key.group, static_cast<std::uint64_t>(key.cell));
+      const Interval ci = bootstrap_mean_ci(xs, 1000, 0.95, rng);
+      points.push_back({key, mean(xs), ci.low, ci.high, xs.size()});
+      f << key.cell;
+      for (const auto& v : axis_values[key.cell]) f << ',' << csv_escape(cell_text(v));
+      f << ',' << csv_escape(key.facet) << ',' << csv_escape(key.group) << ',' << xs.size() << ',' << points.back().mean
+        << ',' << ci.low << ',' << ci.high << '\n';
+    }
+  }
+  // The figures.
+  std::vector<std::string> drawn;
+  std::set<std::string> facets, groups;
+  for (const Point& p : points) {
+    facets.insert(p.key.facet);
+    groups.insert(p.key.group);
+  }
+  auto numeric_axis = [&](std::size_t a) {
+    std::vector<double> xs;
+    for (const auto& [cell, vals] : axis_values) {
+      if (!vals[a].is_number()) return std::vector<double>{};
+      xs.push_back(vals[a].get<double>());
+    }
+    return xs;
+  };
+  const std::string ylabel = fmt::format("{} (mean over runs, 95% CI)", m.metric);
+  int figure = 0;
+  for (const std::string& facet : facets) {
+    const std::string suffix = facet.empty() ? "" : "_" + facet;
+    if (!facet.empty()) require_text("the runs table", "a maze name", facet, TextKind::kName);
+    if (axes.size() == 1) {
+      const std::vector<double> xs = numeric_axis(0);
+      std::ofstream dat(dir / fmt::format("sweep{}.dat", suffix), std::ios::binary | std::ios::trunc);
+      std::string plots;
+      std::size_t i = 0;
+      for (const std::string& g : groups) {
+        dat << "# " << g << "\n";
+        std::size_t k = 0;
+        for (const Point& p : points) {
+          if (p.key.facet != facet || p.key.group != g) continue;
+          const nlohmann::json& v = axis_values[p.key.cell][0];
+          dat << (xs.empty() ? static_cast<double>(k) : v.get<double>()) << ' ' << p.mean << ' ' << p.low << ' '
+              << p.high << '\n';
+          ++k;
+        }
+        dat << "\n\n";
+        const char* col = series_colour(i);
+        plots += fmt::format("'sweep{0}.dat' index {1} using 1:3:4 with filledcurves lc rgb '{2}' notitle, "
+                             "'sweep{0}.dat' index {1} using 1:2 with linespoints pt 7 lw 2 lc rgb '{2}' title {3}, ",
+                             suffix, i, col, gnuplot_quote(g.empty() ? m.metric : g));
+        ++i;
+      }
+      dat.close();
+      if (plots.size() >= 2) plots.resize(plots.size() - 2);
+      std::string body = fmt::format("set termoption noenhanced\nset xlabel {}\nset ylabel {}\nset key outside right top box\nset grid\n"
+                                     "set style fill transparent solid 0.2 noborder\n",
+                                     gnuplot_quote(axes[0]), gnuplot_quote(ylabel));
+      if (!xs.empty() && log_scale(xs)) body += "set logscale x\n";
+      if (!facet.empty()) body += fmt::format("set title {}\n", gnuplot_quote(facet));
+      body += "plot " + plots + "\n";
+      const std::string name = fmt::format("sweep{}", suffix);
+      if (run_gnuplot(dir, name, svg_and_png(name, body))) drawn.push_back(name + ".svg");
+      continue;
+    }
+    if (axes.empty()) continue;
+    // Heatmaps over the first two axes, one per group and per value of the other axes.
+    std::map<std::string, std::vector<const Point*>> by_rest;
+    for (const Point& p : points) {
+      if (p.key.facet != facet) continue;
+      std::string rest;
+      for (std::size_t a = 2; a < axes.size(); ++a) rest += fmt::format("{}={} ", axes[a], cell_text(axis_values[p.key.cell][a]));
+      by_rest[p.key.group + "|" + rest].push_back(&p);
+    }
+    for (const auto& [label, pts] : by_rest) {
+      std::vector<std::string> xv, yv;
+      for (const Point* p : pts) {
+        const std::string x = cell_text(axis_values[p->key.cell][0]), y = cell_text(axis_values[p->key.cell][1]);
+        if (std::find(xv.begin(), xv.end(), x) == xv.end()) xv.push_back(x);
+        if (std::find(yv.begin(), yv.end(), y) == yv.end()) yv.push_back(y);
+      }
+      const std::string name = fmt::format("sweep{}_{}", suffix, ++figure);
+      std::ofstream dat(dir / (name + ".dat"), std::ios::binary | std::ios::trunc);
+      dat << "# x-index y-index mean (" << label << ")\n";
+      for (const Point* p : pts) {
+        const auto xi = std::find(xv.begin(), xv.end(), cell_text(axis_values[p->key.cell][0])) - xv.begin();
+        const auto yi = std::find(yv.begin(), yv.end(), cell_text(axis_values[p->key.cell][1])) - yv.begin();
+        dat << xi << ' ' << yi << ' ' << p->mean << '\n';
+      }
+      dat.close();
+      std::string xt, yt;
+      for (std::size_t i = 0; i < xv.size(); ++i) xt += fmt::format("{}{} {}", i ? ", " : "", gnuplot_quote(xv[i]), i);
+      for (std::size_t i = 0; i < yv.size(); ++i) yt += fmt::format("{}{} {}", i ? ", " : "", gnuplot_quote(yv[i]), i);
+      std::string title = label;
+      std::replace(title.begin(), title.end(), '|', ' ');
+      std::string body = fmt::format(
+          "set termoption noenhanced\nset xlabel {}\nset ylabel {}\nset cblabel {}\nset title {}\nset xtics ({}) rotate by -30\nset ytics ({})\n"
+          "set xrange [-0.5:{}]\nset yrange [-0.5:{}]\nset palette defined (0 '#fff5eb', 0.5 '#fd8d3c', 1 '#7f2704')\n"
+          "plot '{}.dat' using 1:2:3 with image notitle, '{}.dat' using 1:2:(sprintf('%.3g', $3)) with labels notitle\n",
+          gnuplot_quote(axes[0]), gnuplot_quote(axes[1]), gnuplot_quote(m.metric), gnuplot_quote(title), xt, yt,
+          xv.size() - 0.5, yv.size() - 0.5, name, name);
+      if (run_gnuplot(dir, name, svg_and_png(name, body))) drawn.push_back(name + ".svg");
+    }
+  }
+  nlohmann::json manifest = {{"experiment", "sweep-report"}, {"store", std::filesystem::absolute(store).string()},
+                              {"swept", experiment}, {"axes", axes}, {"metric", m.metric}, {"figures", drawn}};
+  record_output(manifest, dir);
+  {
+    std::ofstream mf(dir / "manifest.json", std::ios::binary | std::ios::trunc);
+    mf << manifest.dump(2) << '\n';
+  }
+  out.commit();
+  if (!quiet) {
+    fmt::print("sweep report: wrote {} ({} cells done; tables as CSV, metric.csv; figures: {})\n", out_dir.string(),
+               axis_values.size(), drawn.empty() ? std::string("none") : fmt::format("{}", fmt::join(drawn, ", ")));
+  }
+}
+
+}  // namespace soc

@@ -1,0 +1,238 @@
+// soc sweep: validation of every cell, the store's cells, and the cells run one after the other
+// (each on every thread), or by the ranks of an MPI job (sweep_mpi.cpp).
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "soc/core/error.hpp"
+#include "soc/experiments/common.hpp"
+#include "soc/experiments/registry.hpp"
+#include "soc/io/files.hpp"
+#include "soc/io/progress.hpp"
+#include "soc/sweep/sweep.hpp"
+#include "store.hpp"
+#include "sweep_internal.hpp"
+
+namespace soc {
+
+namespace sweep {
+
+TableNames tables_of(const std::string& experiment) {
+  if (experiment == "maze") return {"runs.csv", "summary.csv", "steps.csv"};
+  if (experiment == "compare") return {"runs.csv", "curves.csv", ""};
+  if (experiment == "reaching") return {"sessions.csv", "summary.csv", "trials.csv"};
+  if (experiment == "infants") return {"trials.csv", "summary.csv", ""};
+  return {"epochs.csv", "summary.csv", ""};  // helplessness
+}
+
+RunOptions cell_options(const Sweep& s, const SweepCell& c, const SweepOptions& o) {
+  RunOptions r;
+  r.config = s.config;
+  r.sets = c.sets;
+  r.agents = s.agents;
+  r.runs = s.runs;
+  r.seed = static_cast<std::int64_t>(o.seed.value_or(s.seed));
+  r.threads = o.threads;
+  r.quiet = true;
+  r.figures = false;
+  r.yes = true;  // the sweep checks its total work itself
+  r.force = true;
+  r.command_line = fmt::format("soc sweep {} (cell {})", s.file.string(), c.index);
+  return r;
+}
+
+std::string describe(const Sweep& s, const SweepCell& c) {
+  std::string out;
+  for (std::size_t a = 0; a < s.axes.size(); ++a) {
+    out += (a ? ", " : "") + s.axes[a].key + "=" + toml_value(c.values[a]);
+  }
+  return out.empty() ? "the one cell" : out;
+}
+
+CellResult run_cell(const Sweep& s, const SweepCell& c, const SweepOptions& o) {
+  const ExperimentDef& def = find_experiment(s.experiment);
+  std::string pattern = (std::filesystem::temp_directory_path() / "soc-sweep-XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("soc sweep: cannot create a temporary folder");
+  struct Cleanup {
+    std::filesystem::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  } cleanup{pattern};
+  RunOptions r = cell_options(s, c, o);
+  r.out = cleanup.dir / "cell";
+  ProgressMonitor monitor;
+  r.monitor = &monitor;
+  const ExperimentResult result = def.run(r);
+  CellResult out;
+  out.cell = c.index;
+  out.steps = monitor.latest().steps_done;
+  const TableNames names = tables_of(s.experiment);
+  auto add = [&](const char* store_name, const std::string& file) {
+    if (file.empty() || !std::filesystem::exists(result.out / file)) return;
+    std::ifstream in(result.out / file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    out.tables.push_back({store_name, text.str()});
+  };
+  add("runs", names.runs);
+  add("summary", names.summary);
+  add("claims", "claims.csv");
+  if (o.store_epochs) add("epochs", names.epochs);
+  return out;
+}
+
+}  // namespace sweep
+
+namespace {
+
+using sweep::Store;
+
+// Every cell's configuration, as the experiment reads it: a bad key or value is the sweep file's
+// error, at the line of the axis (or [set]) that gave it.
+void validate(Sweep& s, const SweepOptions& o) {
+  const ExperimentDef& def = find_experiment(s.experiment);
+  double work = 0.0;
+  for (SweepCell& c : s.cells) {
+    RunOptions r = sweep::cell_options(s, c, o);
+    r.print_config = true;
+    try {
+      const ExperimentResult printed = def.run(r);
+      c.config = printed.printed_config;
+      c.hash = sha256_hex(c.config);
+      c.work = printed.work;
+      work += printed.work;
+    } catch (const ConfigError& e) {
+      const std::string message = e.what();
+      int line = 0;
+      for (const SweepAxis& a : s.axes) {
+        if (message.find(a.key) != std::string::npos) line = a.line;
+      }
+      throw ConfigError(fmt::format("{}{}: cell {} ({}): {}", s.file.string(), line > 0 ? fmt::format(":{}", line) : "",
+                                    c.index, sweep::describe(s, c), message));
+    }
+  }
+  if (work > 1e13 && !o.yes) {
+    throw ConfigError(fmt::format("{}: the sweep would take up to {:.3g} agent steps ({} cells); pass --yes to run it",
+                                  s.file.string(), work, s.cells.size()));
+  }
+}
+
+// The store's tables for this sweep; refuses a store of another sweep or with changed shared cells.
+// Returns the cells to run (store ids in Sweep::cells[i].index, renumbered to the store's).
+std::vector<std::size_t> prepare_store(Store& db, Sweep& s) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (const SweepAxis& a : s.axes) axes.push_back(a.key);
+  if (!db.has_table("meta")) {
+    db.exec("BEGIN IMMEDIATE");
+    db.exec("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
+    db.run("INSERT INTO meta VALUES ('format', '1'), ('experiment', ?1), ('axes', ?2)", sweep::params(s.experiment, axes.dump()));
+    std::string cols = "cell INTEGER PRIMARY KEY";
+    for (const SweepAxis& a : s.axes) cols += ", " + sweep::quoted(a.key);
+    cols += ", identity TEXT NOT NULL UNIQUE, config TEXT NOT NULL, hash TEXT NOT NULL, done INTEGER NOT NULL";
+    db.exec(fmt::format("CREATE TABLE cells ({})", cols));
+    db.exec("COMMIT");
+  }
+  std::map<std::string, std::string> meta;
+  for (const auto& row : db.query("SELECT key, value FROM meta")) meta[row[0].get<std::string>()] = row[1].get<std::string>();
+  if (meta["experiment"] != s.experiment || meta["axes"] != axes.dump()) {
+    throw ConfigError(fmt::format("{}: the store holds a sweep of {} over the axes {}; {} sweeps {} over {}. Use "
+                                  "another --store, or the sweep file that made it",
+                                  db.file().string(), meta["experiment"], meta["axes"], s.file.string(), s.experiment,
+                                  axes.dump()));
+  }
+  std::int64_t next = 0;
+  for (const auto& row : db.query("SELECT COALESCE(MAX(cell) + 1, 0) FROM cells")) next = row[0].get<std::int64_t>();
+  std::vector<std::size_t> todo;
+  std::vector<std::size_t> fresh;
+  std::vector<std::string> changed;
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    SweepCell& c = s.cells[i];
+    const std::string identity = nlohmann::json(c.values).dump();
+    const auto found = db.query("SELECT cell, hash, done FROM cells WHERE identity = ?1", sweep::params(identity));
+    if (found.empty()) {
+      fresh.push_back(i);
+      continue;
+    }
+    const auto& row = found.front();
+    if (row[1].get<std::string>() != c.hash) {
+      changed.push_back(fmt::format("cell {} ({}): config hash {} here, {} in the store",
+                                    row[0].get<std::int64_t>(), sweep::describe(s, c), c.hash.substr(0, 12),
+                                    row[1].get<std::string>().substr(0, 12)));
+      continue;
+    }
+    c.index = static_cast<std::size_t>(row[0].get<std::int64_t>());
+    if (row[2].get<std::int64_t>() == 0) todo.push_back(i);
+  }
+  if (!changed.empty()) {
+    throw ConfigError(fmt::format(
+        "{}: {} of the cells this sweep shares with the store have another configuration (the base configuration, "
+        "[set], runs, seed or soc's defaults changed), so the store would mix two sweeps; use another --store:\n  {}",
+        db.file().string(), changed.size(), fmt::join(changed.begin(), changed.begin() + std::min<std::size_t>(5, changed.size()), "\n  ")));
+  }
+  if (!fresh.empty()) {
+    db.exec("BEGIN IMMEDIATE");
+    std::string sql = "INSERT INTO cells VALUES (?1";
+    for (std::size_t a = 0; a < s.axes.size(); ++a) sql += fmt::format(", ?{}", a + 2);
+    sql += fmt::format(", ?{}, ?{}, ?{}, 0)", s.axes.size() + 2, s.axes.size() + 3, s.axes.size() + 4);
+    for (std::size_t i : fresh) {
+      SweepCell& c = s.cells[i];
+      c.index = static_cast<std::size_t>(next++);
+      std::vector<nlohmann::json> params = {static_cast<std::int64_t>(c.index)};
+      for (const auto& v : c.values) params.push_back(v.is_array() ? nlohmann::json(v.dump()) : v);
+      params.push_back(nlohmann::json(c.values).dump());
+      params.push_back(c.config);
+      params.push_back(c.hash);
+      db.run(sql, params);
+      todo.push_back(i);
+    }
+    db.exec("COMMIT");
+  }
+  std::sort(todo.begin(), todo.end(), [&](std::size_t a, std::size_t b) { return s.cells[a].index < s.cells[b].index; });
+  return todo;
+}
+
+}  // namespace
+
+std::size_t run_sweep(const Sweep& file_sweep, const SweepOptions& options) {
+  Sweep s = file_sweep;
+  const bool mpi = sweep::mpi_launched();
+  if (mpi && sweep::mpi_rank() != 0) {
+    // A worker: the cells come from rank 0; it validated them (so does this rank, to know them).
+    validate(s, options);
+    return sweep::mpi_worker(s, options);
+  }
+  validate(s, options);
+  if (!options.store.parent_path().empty()) std::filesystem::create_directories(options.store.parent_path());
+  Store db(options.store);
+  const std::vector<std::size_t> todo = prepare_store(db, s);
+  if (!options.quiet) {
+    fmt::print(stderr, "sweep: {} cells, {} to run ({} runs each) into {}\n", s.cells.size(), todo.size(), s.runs,
+               options.store.string());
+  }
+  Progress progress("sweep cells", todo.size(), !options.quiet);
+  std::vector<std::size_t> groups;
+  for (std::size_t i : todo) groups.push_back(progress.add_group(1, s.cells[i].work));
+  if (mpi) {
+    sweep::mpi_scheduler(s, todo, db, progress, groups);
+  } else {
+    for (std::size_t k = 0; k < todo.size(); ++k) {
+      const auto started = std::chrono::steady_clock::now();
+      const sweep::CellResult r = sweep::run_cell(s, s.cells[todo[k]], options);
+      db.commit_cell(r);
+      progress.advance(1, r.steps, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+                       groups[k]);
+    }
+  }
+  progress.finish();
+  return todo.size();
+}
+
+}  // namespace soc
