@@ -41,6 +41,16 @@ add_test(NAME cli_hostile COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh)
 set_tests_properties(cli_hostile PROPERTIES TIMEOUT 900)
 
+# soc sweep: the grid, the store, kill -9 and resume, a changed sweep file, the report, MPI.
+if(SOC_WITH_MPI)
+  set(soc_mpi_test ON)
+else()
+  set(soc_mpi_test OFF)
+endif()
+add_test(NAME cli_sweep COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc> SOC_SOURCE=${PROJECT_SOURCE_DIR}
+         SOC_MPI=${soc_mpi_test} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh)
+set_tests_properties(cli_sweep PROPERTIES TIMEOUT 900)
+
 # The installed package: soc::core from find_package(soc) in a project of its own, and the
 # installed command with its installed data.
 add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env SOC_BUILD=${PROJECT_BINARY_DIR} SOC_SOURCE=${PROJECT_SOURCE_DIR}

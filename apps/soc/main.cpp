@@ -254,7 +254,7 @@ int main(int argc, char** argv) {
       so.store_epochs = store_epochs;
       so.yes = cli.options.yes;
       const std::size_t ran = soc::run_sweep(sw, so);
-      if (!so.quiet || ran > 0) fmt::print("sweep: ran {} of {} cells into {}\n", ran, sw.cells.size(), so.store.string());
+      if (!soc::sweep_is_worker()) fmt::print("sweep: ran {} of {} cells into {}\n", ran, sw.cells.size(), so.store.string());
       return 0;
     }
     if (plot->parsed()) {

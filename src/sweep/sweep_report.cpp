@@ -68,6 +68,14 @@ bool log_scale(const std::vector<double>& xs) {
 
 void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet) {
   if (!std::filesystem::is_regular_file(store)) throw ConfigError(fmt::format("--report {}: no such store", store.string()));
+  {
+    std::ifstream in(store, std::ios::binary);
+    char magic[16] = {};
+    in.read(magic, sizeof magic);
+    if (std::string(magic, sizeof magic) != std::string("SQLite format 3\0", 16)) {
+      throw ConfigError(fmt::format("--report {}: not a soc sweep store (not an SQLite file)", store.string()));
+    }
+  }
   Store db(store);
   if (!db.has_table("meta") || !db.has_table("cells")) {
     throw ConfigError(fmt::format("--report {}: not a soc sweep store (no meta and cells tables)", store.string()));

@@ -201,6 +201,8 @@ std::vector<std::size_t> prepare_store(Store& db, Sweep& s) {
 
 }  // namespace
 
+bool sweep_is_worker() { return sweep::mpi_launched() && sweep::mpi_rank() != 0; }
+
 std::size_t run_sweep(const Sweep& file_sweep, const SweepOptions& options) {
   Sweep s = file_sweep;
   const bool mpi = sweep::mpi_launched();

@@ -83,6 +83,9 @@ struct SweepOptions {
 /// schedules and writes and the other ranks compute (sweep_mpi.cpp).
 std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options);
 
+/// True in the ranks of an MPI job that compute (not rank 0): they print nothing of the result.
+bool sweep_is_worker();
+
 /// soc sweep --report STORE: CSV exports of every table and the figures, into `out`.
 void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out, bool quiet);
 

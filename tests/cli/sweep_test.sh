@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# soc sweep: the grid, bad sweep files, the store, resuming after kill -9, a changed sweep file,
+# the report, and (when built with MPI) mpirun -n 3 against one process. Run by ctest with SOC_BIN,
+# SOC_SOURCE and SOC_MPI (ON or OFF) set.
+source "$(dirname "$0")/lib.sh"
+cd "$work"
+dump() { sqlite3 "$1" .dump | sort; }
+cells_done() { sqlite3 "$1" "SELECT count(*) FROM cells WHERE done = 1" 2>/dev/null || echo 0; }
+
+cat > grid.toml <<'TOML'
+experiment = "maze"
+runs = 12
+agents = ["frustration", "constant-0.1"]
+[set]
+"maze.epochs" = 60
+"maze.switch_after" = [30]
+[[axis]]
+key = "agents.frustration.leak"
+values = [0.5, 1.0, 2.0]
+[[axis]]
+key = "maze.cap"
+values = [1000, 2000]
+[[axis]]
+key = "agents.frustration.floor"
+logspace = [0.001, 0.1, 3]
+zip = "temperature"
+[[axis]]
+key = 'agents."constant-0.1".value'
+linspace = [0.05, 0.25, 3]
+zip = "temperature"
+TOML
+expect "a sweep runs its grid" 0 "ran 18 of 18 cells" -- sweep grid.toml --store a.sqlite --quiet
+[ "$(sqlite3 a.sqlite 'SELECT count(*) FROM cells WHERE done = 1')" = 18 ] \
+  && [ "$(sqlite3 a.sqlite 'SELECT count(*) FROM runs')" = $((18 * 2 * 12)) ] \
+  && [ "$(sqlite3 a.sqlite 'SELECT count(*) FROM summary')" = $((18 * 2 * 60)) ] \
+  && ok "the store: 18 cells, their runs and summaries" || bad "the store: 18 cells, their runs and summaries" \
+  "$(sqlite3 a.sqlite 'SELECT count(*) FROM cells; SELECT count(*) FROM runs; SELECT count(*) FROM summary')"
+# The grid: the first axis slowest, a zip group varying together.
+[ "$(sqlite3 a.sqlite 'SELECT "agents.frustration.leak", "maze.cap", "agents.frustration.floor", "agents.""constant-0.1"".value" FROM cells WHERE cell IN (0, 1, 3, 17) ORDER BY cell' | tr '\n' ' ')" \
+  = "0.5|1000|0.001|0.05 0.5|1000|0.01|0.15 0.5|2000|0.001|0.05 2.0|2000|0.1|0.25 " ] \
+  && ok "the grid's order and the zip group" || bad "the grid's order and the zip group" \
+  "$(sqlite3 a.sqlite 'SELECT * FROM cells LIMIT 4' | cut -c1-80)"
+# Common random numbers: a cell's runs are those of soc maze with the cell's keys.
+"$soc" maze --runs 12 --quiet --out m3 --agents frustration,constant-0.1 --set maze.epochs=60 --set 'maze.switch_after=[30]' \
+  --set agents.frustration.leak=0.5 --set maze.cap=2000 --set agents.frustration.floor=0.001 \
+  --set 'agents."constant-0.1".value=0.05' >/dev/null 2>&1
+[ "$(tail -n +2 m3/runs.csv | awk -F, '{ printf "%s,%s,%.9g\n", $1, $2, $4 }' | sort)" \
+  = "$(sqlite3 -csv a.sqlite "SELECT agent, run, printf('%.9g', post_mean_steps) FROM runs WHERE cell = 3" | tr -d '"' | sort)" ] \
+  && ok "a cell is soc maze with its keys" || bad "a cell is soc maze with its keys"
+expect "run again: nothing to do" 0 "ran 0 of 18 cells" -- sweep grid.toml --store a.sqlite --quiet
+
+# kill -9 in the middle, then the same command: the store equals the uninterrupted one.
+"$soc" sweep grid.toml --store b.sqlite --quiet >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do [ "$(cells_done b.sqlite)" -ge 3 ] && break; sleep 0.02; done
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+partial=$(cells_done b.sqlite)
+{ [ "$partial" -ge 3 ] && [ "$partial" -lt 18 ]; } && ok "killed with $partial of 18 cells done" \
+  || bad "killed in the middle (done: $partial)"
+expect "the same command resumes" 0 "ran $((18 - partial)) of 18 cells" -- sweep grid.toml --store b.sqlite --quiet
+[ "$(dump a.sqlite)" = "$(dump b.sqlite)" ] && ok "killed and resumed: the same store, table for table" \
+  || bad "killed and resumed: the same store, table for table" "$(diff <(dump a.sqlite) <(dump b.sqlite) | head -5)"
+
+# A changed sweep file: new cells only when the shared ones are unchanged, otherwise refused.
+sed 's/values = \[0.5, 1.0, 2.0\]/values = [0.5, 1.0, 2.0, 4.0]/' grid.toml > more.toml
+expect "a longer axis runs only the new cells" 0 "ran 6 of 24 cells" -- sweep more.toml --store b.sqlite --quiet
+sed 's/runs = 12/runs = 13/' grid.toml > other.toml
+expect "changed shared cells are refused" 2 "18 of the cells this sweep shares with the store have another configuration" \
+  -- sweep other.toml --store b.sqlite --quiet
+sed 's/key = "maze.cap"/key = "maze.epochs"/' grid.toml > axes.toml
+expect "other axes are refused" 2 "the store holds a sweep of maze over the axes" -- sweep axes.toml --store b.sqlite --quiet
+
+# Bad sweep files: exit 2, the file's line, nothing written.
+printf 'experiment = "maze"\nruns = 2\n[[axis]]\nkey = "agents.frustration.laek"\nvalues = [1.0]\n' > typo.toml
+expect "a misspelt axis key names its line and cell" 2 "typo.toml:3: cell 0 \(agents.frustration.laek=1.0\): .*unknown key agents.frustration.laek" \
+  -- sweep typo.toml --store typo.sqlite --quiet
+printf 'experiment = "maze"\nruns = 2\n[[axis]]\nkey = "agents.frustration.leak"\nvalues = [1.0, -1.0]\n' > range.toml
+expect "an out-of-range value names its cell" 2 "range.toml:3: cell 1 \(agents.frustration.leak=-1.0\)" \
+  -- sweep range.toml --store range.sqlite --quiet
+printf 'experiment = "maze"\nruns = 2\n[[axis]]\nkey = "maze.cap"\nvalues = [10]\nzip = "z"\n[[axis]]\nkey = "maze.epochs"\nvalues = [10, 20]\nzip = "z"\n' > zip.toml
+expect "a zip of unequal axes" 2 "zip.toml:7: axis maze.epochs has 2 values, but maze.cap \(line 3\)" -- sweep zip.toml --store zip.sqlite
+printf 'experiment = "mazes"\nruns = 2\n' > exp.toml
+expect "an unknown experiment" 2 "exp.toml:1: .*unknown experiment" -- sweep exp.toml --store exp.sqlite
+printf 'experiment = "maze"\nrun = 2\n' > key.toml
+expect "an unknown key of the sweep file" 2 'key.toml:2: unknown key run; .*did you mean "runs"' -- sweep key.toml --store key.sqlite
+printf 'experiment = "maze"\nruns = 2\n[[axis]]\nkey = "maze.cap"\nlogspace = [0, 10, 3]\n' > log.toml
+expect "logspace from zero" 2 "log.toml:5: logspace: the ends must be finite and positive" -- sweep log.toml --store log.sqlite
+ls typo.sqlite range.sqlite zip.sqlite exp.sqlite key.sqlite log.sqlite >/dev/null 2>&1 \
+  && bad "a bad sweep file wrote a store" || ok "a bad sweep file writes nothing"
+
+# The report: CSV exports and the figures.
+expect "the report" 0 "sweep report: wrote rep" -- sweep --report a.sqlite --out rep
+for f in cells.csv runs.csv summary.csv claims.csv metric.csv manifest.json; do
+  [ -s "rep/$f" ] || bad "report: $f"
+done
+[ "$(ls rep/sweep_*.svg | wc -l)" -ge 6 ] && ok "the report's heatmaps" || bad "the report's heatmaps" "$(ls rep)"
+printf 'experiment = "maze"\nruns = 8\nagents = ["frustration"]\n[set]\n"maze.epochs" = 40\n"maze.switch_after" = [20]\n[[axis]]\nkey = "agents.frustration.leak"\nlogspace = [0.1, 10, 3]\n' > one.toml
+"$soc" sweep one.toml --store one.sqlite --quiet >/dev/null 2>&1
+expect "the report of one axis" 0 "figures: sweep.svg" -- sweep --report one.sqlite --out rep1
+expect "the report replaces its own folder" 0 "figures: sweep.svg" -- sweep --report one.sqlite --out rep1
+expect "a report of a non-store" 2 "not a soc sweep store" -- sweep --report grid.toml --out rep2
+
+# MPI: rank 0 schedules and writes, ranks 1 and 2 compute; the same store as one process.
+if [ "${SOC_MPI:-OFF}" = ON ] && command -v mpirun >/dev/null; then
+  mpirun --allow-run-as-root --oversubscribe -n 3 "$soc" sweep grid.toml --store mpi.sqlite --quiet --threads 1 \
+    >mpi.log 2>&1 && ok "mpirun -n 3 soc sweep" || bad "mpirun -n 3 soc sweep" "$(cat mpi.log)"
+  [ "$(dump a.sqlite)" = "$(dump mpi.sqlite)" ] && ok "mpirun -n 3: the same store as one process" \
+    || bad "mpirun -n 3: the same store as one process" "$(diff <(dump a.sqlite) <(dump mpi.sqlite) | head -5)"
+fi
+finish
