@@ -166,10 +166,75 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     return frames[0] if len(frames) == 1 else tuple(frames)
 
 
+class Sweep:
+    """A sweep's store (soc sweep), opened read-only: `cells` (one row per cell: its axes, config,
+    hash, done), `runs` (per run: the experiment's per-run metrics), `summary` (per cell and epoch or
+    session, with 95% intervals), `claims` (per cell) and, when stored, `epochs`, each a pandas
+    DataFrame read on first use; `axes` are the swept keys, `experiment` the experiment's name.
+    `runs_with_axes()` is the runs table with each cell's axis values as columns."""
+
+    def __init__(self, path):
+        import json
+        import sqlite3
+
+        if not _os.path.isfile(path):
+            raise FileNotFoundError(f"soc.open_sweep: no store {path!r}")
+        self.path = _os.fspath(path)
+        self._db = sqlite3.connect(f"file:{self.path}?mode=ro", uri=True)
+        try:
+            meta = dict(self._db.execute("SELECT key, value FROM meta"))
+        except sqlite3.DatabaseError as e:
+            raise ConfigError(f"soc.open_sweep: {path!r} is not a soc sweep store ({e})") from e
+        self.experiment = meta["experiment"]
+        self.axes = json.loads(meta["axes"])
+        self._tables = {name for (name,) in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        self._frames = {}
+
+    def table(self, name):
+        """The store's table `name` as a DataFrame, ordered by cell (and row)."""
+        if name not in self._tables:
+            raise KeyError(f"the store has no table {name!r}; it has: {', '.join(sorted(self._tables))}")
+        if name not in self._frames:
+            order = "cell" if name == "cells" else "key" if name == "meta" else "cell, row"
+            self._frames[name] = _pd.read_sql_query(f'SELECT * FROM "{name}" ORDER BY {order}', self._db)
+        return self._frames[name]
+
+    cells = property(lambda self: self.table("cells"))
+    runs = property(lambda self: self.table("runs"))
+    summary = property(lambda self: self.table("summary"))
+    claims = property(lambda self: self.table("claims"))
+    epochs = property(lambda self: self.table("epochs"))
+
+    def runs_with_axes(self):
+        """The runs table joined with each cell's axis values."""
+        return self.runs.merge(self.cells[["cell", *self.axes]], on="cell")
+
+    def close(self):
+        self._db.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+    def __repr__(self):
+        done = int(self.cells["done"].sum())
+        return f"Sweep({self.path!r}: {self.experiment} over {', '.join(self.axes)}; {done} of {len(self.cells)} cells done)"
+
+
+def open_sweep(path):
+    """Opens the store of a sweep (`soc sweep FILE --store PATH`) for reading: a soc.Sweep, whose tables
+    are pandas DataFrames (docs/sweep.md has the schema)."""
+    return Sweep(path)
+
+
 from . import _soc  # noqa: E402
 
 __all__ = [
     "Agent", "ConfigError", "Discrete", "Frustration", "MazeEnv", "ReachingEnv", "Rng", "Temperature",
-    "__version__", "data_file", "error_factor", "experiments", "gym", "make_agent", "run", "softmax_entropy",
+    "Sweep", "__version__", "data_file", "error_factor", "experiments", "gym", "make_agent", "open_sweep", "run",
+    "softmax_entropy",
     "softmax_probabilities", "softmax_sample",
 ]

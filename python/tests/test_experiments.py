@@ -187,3 +187,23 @@ def test_concurrent_runs_do_not_collide():
 def test_sweep_is_for_compare_only():
     with pytest.raises(soc.ConfigError, match="compare"):
         soc.run("maze", runs=1, sweep=True)
+
+
+def test_open_sweep_gives_the_store_as_data_frames(tmp_path):
+    sweep = tmp_path / "s.toml"
+    sweep.write_text('experiment = "maze"\nruns = 4\nagents = ["frustration"]\n[set]\n"maze.epochs" = 30\n'
+                     '"maze.switch_after" = [15]\n[[axis]]\nkey = "agents.frustration.leak"\nvalues = [0.5, 1.0]\n')
+    store = tmp_path / "s.sqlite"
+    subprocess.run([SOC_BIN, "sweep", str(sweep), "--store", str(store), "--quiet"], check=True, stdout=subprocess.DEVNULL)
+    with soc.open_sweep(store) as s:
+        assert s.experiment == "maze" and s.axes == ["agents.frustration.leak"]
+        assert list(s.cells["agents.frustration.leak"]) == [0.5, 1.0] and s.cells["done"].tolist() == [1, 1]
+        runs = s.runs_with_axes()
+        assert len(runs) == 2 * 4 and set(runs["agents.frustration.leak"]) == {0.5, 1.0}
+        assert runs["run"].dtype == np.int64 and runs["post_mean_steps"].dtype == np.float64
+        assert len(s.summary) == 2 * 30 and len(s.claims) > 0 and set(s.claims["cell"]) == {0, 1}
+        assert "2 of 2 cells done" in repr(s)
+        with pytest.raises(KeyError, match="epochs"):
+            s.epochs
+    with pytest.raises(FileNotFoundError):
+        soc.open_sweep(tmp_path / "none.sqlite")
