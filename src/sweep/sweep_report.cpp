@@ -229,7 +229,7 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
       std::string body = fmt::format(
           "set termoption noenhanced\nset xlabel {}\nset ylabel {}\nset cblabel {}\nset title {}\nset xtics ({}) rotate by -30\nset ytics ({})\n"
           "set xrange [-0.5:{}]\nset yrange [-0.5:{}]\nset palette defined (0 '#fff5eb', 0.5 '#fd8d3c', 1 '#7f2704')\n"
-          "plot '{}.dat' using 1:2:3 with image notitle, '{}.dat' using 1:2:(sprintf('%.3g', $3)) with labels notitle\n",
+          "plot '{}.dat' using 1:2:3 with image notitle, '{}.dat' using 1:2:(sprintf('%.4g', $3)) with labels notitle\n",
           gnuplot_quote(axes[0]), gnuplot_quote(axes[1]), gnuplot_quote(m.metric), gnuplot_quote(title), xt, yt,
           xv.size() - 0.5, yv.size() - 0.5, name, name);
       if (run_gnuplot(dir, name, svg_and_png(name, body))) drawn.push_back(name + ".svg");
