@@ -12,3 +12,7 @@ target_include_directories(soc_engine_bench SYSTEM PRIVATE ${PCG_INCLUDE_DIR})
 # The lockstep maze engine (maze_engine.hpp) against the scalar soc::run_maze_once.
 add_executable(soc_maze_engine_bench maze_engine_bench.cpp)
 target_link_libraries(soc_maze_engine_bench PRIVATE soc::core benchmark::benchmark)
+
+# soc sweep: a cell against the store's transaction for it.
+add_executable(soc_sweep_bench sweep_bench.cpp)
+target_link_libraries(soc_sweep_bench PRIVATE soc_sweep SQLite::SQLite3 benchmark::benchmark)
