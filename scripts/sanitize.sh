@@ -13,6 +13,9 @@
 #   the install test    it checks packaging (find_package, installed data) by building a
 #                       separate project with the plain compiler; nothing it runs is not run
 #                       here already.
+#   soc sweep's MPI     Open MPI is not built with ASan and keeps memory until exit, which
+#                       LeakSanitizer would report as soc's; the sweep runs here in one process
+#                       (-DSOC_MPI=OFF), and its MPI test in the plain build.
 #
 # Usage: scripts/sanitize.sh [CTEST ARGS]   CTEST ARGS (e.g. -R cli) replace the selection below
 # and run in one pass with every check. SANITIZE_BUILD_DIR changes the folder.
@@ -28,7 +31,7 @@ sanitizers="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recov
 flags="-O2 -g -fno-omit-frame-pointer $sanitizers"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" "-DCMAKE_EXE_LINKER_FLAGS=$sanitizers" \
-  -DSOC_BUILD_BENCH=OFF -DSOC_BUILD_PYTHON=OFF -DSOC_FUZZ=OFF >/dev/null
+  -DSOC_BUILD_BENCH=OFF -DSOC_BUILD_PYTHON=OFF -DSOC_FUZZ=OFF -DSOC_MPI=OFF >/dev/null
 cmake --build "$build" --parallel
 
 # A report aborts (exit status 134), whichever sanitizer makes it: the default exit status, 1,
