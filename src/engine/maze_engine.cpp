@@ -552,6 +552,8 @@ class LaneBatch {
     }
   }
 
+  void set_stop(const std::atomic<bool>* stop) noexcept { stop_ = stop; }
+
   void run() {
     for (std::size_t l = 0; l < lanes_; ++l) {
       ++active_;
@@ -562,6 +564,7 @@ class LaneBatch {
       const bool flagged = HWY_DYNAMIC_DISPATCH(softmax_step_target)(c_, s_);
       ++batch_steps_;
       if (trace_ != nullptr && run_[0] != kIdle && run_[0] != kWaiting) record_step(state_row);
+      if (stop_ != nullptr && (batch_steps_ & 4095) == 0 && stop_->load(std::memory_order_relaxed)) throw Cancelled();
       if (!flagged && waiting_ == 0) continue;
       for (std::size_t l = 0; l < lanes_; ++l) {
         if (run_[l] == kIdle) continue;
@@ -736,6 +739,7 @@ class LaneBatch {
   }
 
   std::vector<MazeTraceStep>* trace_;  // every step of the one lane, when traced
+  const std::atomic<bool>* stop_ = nullptr;  // set: stop with soc::Cancelled
   const MazeTables& maze_;
   std::span<const std::uint64_t> keys_;
   std::span<MazeRun> out_;
@@ -768,7 +772,7 @@ class LaneBatch {
 
 void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
                     std::span<const std::uint64_t> keys, std::size_t width,
-                    std::span<MazeRun> out) {
+                    std::span<MazeRun> out, const std::atomic<bool>* stop) {
   if (width == 0) throw std::invalid_argument("the engine's batch width must be >= 1");
   if (out.size() != keys.size()) {
     throw std::invalid_argument("run_maze_lanes: one output slot per stream key is needed");
@@ -781,7 +785,9 @@ void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
     const AgentSpec spec = std::visit([](const auto& a) { return AgentSpec{a}; }, agent);
     const std::unique_ptr<Agent> check = make_agent(spec, maze.states(), kMazeActions);
   }
-  LaneBatch(maze, lanes, keys, out, agent).run();
+  LaneBatch batch(maze, lanes, keys, out, agent);
+  batch.set_stop(stop);
+  batch.run();
 }
 
 std::vector<MazeRun> run_maze_engine(const MazeTables& maze, const MazeAgent& agent,
@@ -862,7 +868,8 @@ void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, 
     const auto keys = job.keys.subspan(task.first, task.count);
     const auto out = job.out.subspan(task.first, task.count);
     if (agents[task.job]) {
-      run_maze_lanes(*tables[task.job], *agents[task.job], keys, options.width, out);
+      run_maze_lanes(*tables[task.job], *agents[task.job], keys, options.width, out,
+                     progress != nullptr ? progress->cancel_flag() : nullptr);
     } else {
       for (std::size_t i = 0; i < keys.size(); ++i) {
         out[i] = run_maze_once(*job.schedule, job.cap, *job.rewards, job.epochs, *job.agent, Rng(keys[i]));

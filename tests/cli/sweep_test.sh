@@ -88,6 +88,15 @@ expect "logspace from zero" 2 "log.toml:5: logspace: the ends must be finite and
 ls typo.sqlite range.sqlite zip.sqlite exp.sqlite key.sqlite log.sqlite >/dev/null 2>&1 \
   && bad "a bad sweep file wrote a store" || ok "a bad sweep file writes nothing"
 
+# --store-epochs: the raw per-epoch rows too.
+printf 'experiment = "maze"\nruns = 3\nagents = ["frustration"]\n[set]\n"maze.epochs" = 20\n"maze.switch_after" = [10]\n[[axis]]\nkey = "maze.cap"\nvalues = [500, 800]\n' > ep.toml
+"$soc" sweep ep.toml --store ep.sqlite --quiet --store-epochs >/dev/null 2>&1
+[ "$(sqlite3 ep.sqlite 'SELECT count(*) FROM epochs')" = $((2 * 3 * 20)) ] && ok "--store-epochs: the per-epoch rows" \
+  || bad "--store-epochs: the per-epoch rows" "$(sqlite3 ep.sqlite '.tables')"
+"$soc" sweep ep.toml --store ep2.sqlite --quiet >/dev/null 2>&1
+[ -z "$(sqlite3 ep2.sqlite "SELECT name FROM sqlite_master WHERE name = 'epochs'")" ] && ok "no epochs table without --store-epochs" \
+  || bad "no epochs table without --store-epochs"
+
 # The report: CSV exports and the figures.
 expect "the report" 0 "sweep report: wrote rep" -- sweep --report a.sqlite --out rep
 for f in cells.csv runs.csv summary.csv claims.csv metric.csv manifest.json; do

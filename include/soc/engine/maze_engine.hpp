@@ -93,6 +93,7 @@
 // PCG64's 1.9 ns: bench/README.md), slower than the one-step loop. run_maze_jobs steps it with
 // soc::run_maze_once (Stepper::kReference); its runs depend on (seed, experiment, agent, run)
 // alone as well.
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -223,8 +224,11 @@ nlohmann::json engine_record(std::span<const NamedAgent> agents, const EngineOpt
 /// The runs with these stream keys in one batch of `width` lanes, on the calling thread:
 /// out[i] is the run of keys[i] (out.size() == keys.size()). Throws std::invalid_argument for
 /// an invalid agent or width 0.
+/// With `stop`, the batch checks it every 4096 steps and throws soc::Cancelled once it is set (soc.run's
+/// Ctrl-C: a batch of capped runs takes a second and more).
 void run_maze_lanes(const MazeTables& maze, const MazeAgent& agent,
-                    std::span<const std::uint64_t> keys, std::size_t width, std::span<MazeRun> out);
+                    std::span<const std::uint64_t> keys, std::size_t width, std::span<MazeRun> out,
+                    const std::atomic<bool>* stop = nullptr);
 
 /// Runs `runs` (run indices) of one agent on a thread pool, each task a batch of
 /// options.runs_per_task consecutive runs written to their own slots: result[i] is run

@@ -48,6 +48,8 @@ class ProgressMonitor {
  public:
   void cancel() noexcept { cancelled_.store(true); }
   [[nodiscard]] bool cancelled() const noexcept { return cancelled_.load(); }
+  /// The flag itself, for loops that check it between advances (the maze engine's batches).
+  [[nodiscard]] const std::atomic<bool>* flag() const noexcept { return &cancelled_; }
   /// The last state published; `version` counts publications (0: none yet).
   [[nodiscard]] ProgressState latest(std::size_t* version = nullptr) const;
   void publish(const ProgressState& state);
@@ -75,6 +77,10 @@ class Progress {
                std::size_t group = kNoGroup);
   /// Prints the final line (if enabled) and publishes the final state.
   void finish();
+  /// The monitor's cancellation flag, or nullptr without a monitor.
+  [[nodiscard]] const std::atomic<bool>* cancel_flag() const noexcept {
+    return monitor_ != nullptr ? monitor_->flag() : nullptr;
+  }
   /// The estimate now (what the line prints).
   [[nodiscard]] ProgressState state() const;
 
