@@ -32,6 +32,8 @@ CellResult run_cell(const Sweep& s, const SweepCell& c, const SweepOptions& o);
 /// launcher MPI is never initialised (an Open MPI singleton costs ~0.4 s).
 bool mpi_launched();
 int mpi_rank();
+/// Ends every rank of the job with `code` (MPI_Abort).
+[[noreturn]] void mpi_abort(int code);
 /// Rank 0: hands out the cells `todo` (indices into s.cells) to the other ranks as they ask, and
 /// commits each result to `db`, advancing `progress` (group groups[k] for todo[k]).
 void mpi_scheduler(const Sweep& s, const std::vector<std::size_t>& todo, Store& db, Progress& progress,

@@ -4,6 +4,7 @@
 // process.
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -127,6 +128,12 @@ int mpi_rank() {
   return rank;
 }
 
+void mpi_abort(int code) {
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::abort();  // MPI_Abort does not return
+}
+
 void mpi_scheduler(const Sweep& s, const std::vector<std::size_t>& todo, Store& db, Progress& progress,
                    const std::vector<std::size_t>& groups) {
   std::size_t next = 0;
@@ -191,6 +198,7 @@ std::size_t mpi_worker(const Sweep& s, const SweepOptions& o) {
 
 bool mpi_launched() { return false; }
 int mpi_rank() { return 0; }
+void mpi_abort(int code) { std::exit(code); }
 void mpi_scheduler(const Sweep&, const std::vector<std::size_t>&, Store&, Progress&, const std::vector<std::size_t>&) {
   throw std::logic_error("soc was built without MPI");
 }

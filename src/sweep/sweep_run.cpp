@@ -201,6 +201,10 @@ std::vector<std::size_t> prepare_store(Store& db, Sweep& s) {
 
 }  // namespace
 
+namespace {
+std::size_t run_store(Sweep& s, const SweepOptions& options, bool mpi);
+}  // namespace
+
 bool sweep_is_worker() { return sweep::mpi_launched() && sweep::mpi_rank() != 0; }
 
 std::size_t run_sweep(const Sweep& file_sweep, const SweepOptions& options) {
@@ -212,6 +216,23 @@ std::size_t run_sweep(const Sweep& file_sweep, const SweepOptions& options) {
     return sweep::mpi_worker(s, options);
   }
   validate(s, options);
+  if (mpi) {
+    // The workers wait for cells: an error here must end the whole job, not only rank 0.
+    try {
+      return run_store(s, options, true);
+    } catch (const ConfigError& e) {
+      fmt::print(stderr, "soc: error: {}\n", e.what());
+      sweep::mpi_abort(2);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "soc: failed: {}\n", e.what());
+      sweep::mpi_abort(3);
+    }
+  }
+  return run_store(s, options, false);
+}
+
+namespace {
+std::size_t run_store(Sweep& s, const SweepOptions& options, bool mpi) {
   if (!options.store.parent_path().empty()) std::filesystem::create_directories(options.store.parent_path());
   Store db(options.store);
   const std::vector<std::size_t> todo = prepare_store(db, s);
@@ -236,5 +257,6 @@ std::size_t run_sweep(const Sweep& file_sweep, const SweepOptions& options) {
   progress.finish();
   return todo.size();
 }
+}  // namespace
 
 }  // namespace soc

@@ -115,5 +115,11 @@ if [ "${SOC_MPI:-OFF}" = ON ] && command -v mpirun >/dev/null; then
     >mpi.log 2>&1 && ok "mpirun -n 3 soc sweep" || bad "mpirun -n 3 soc sweep" "$(cat mpi.log)"
   [ "$(dump a.sqlite)" = "$(dump mpi.sqlite)" ] && ok "mpirun -n 3: the same store as one process" \
     || bad "mpirun -n 3: the same store as one process" "$(diff <(dump a.sqlite) <(dump mpi.sqlite) | head -5)"
+  # An error on rank 0 after the workers started (a refused store) ends the whole job, exit 2.
+  timeout 120 mpirun --allow-run-as-root --oversubscribe -n 3 "$soc" sweep other.toml --store mpi.sqlite --quiet \
+    >mpi2.log 2>&1
+  code=$?
+  [ "$code" -eq 2 ] && grep -q "have another configuration" mpi2.log && ok "mpirun: a refused store ends every rank" \
+    || bad "mpirun: a refused store ends every rank (exit $code)" "$(head -5 mpi2.log)"
 fi
 finish
