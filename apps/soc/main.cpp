@@ -108,10 +108,12 @@ int report(const soc::ExperimentResult& r, bool strict) {
   } else {
     fmt::print("claims:\n{}", soc::format_claims(r.claims));
   }
+  const soc::ClaimCounts counts = soc::count_claims(r.claims);
+  if (!r.claims.empty()) fmt::print("{}: {}\n", r.experiment, soc::claims_headline(counts));
   const std::size_t failed = r.failed_claims();
   if (failed > 0) {
-    fmt::print(stderr, "{}: {} of {} claims failed (see {}/claims.csv):\n{}", r.experiment, failed, r.claims.size(),
-               r.out.string(), soc::format_failed_claims(r.claims));
+    fmt::print(stderr, "{}: not reproduced here ({} of {} claims; see {}/claims.csv):\n{}", r.experiment, failed,
+               r.claims.size(), r.out.string(), soc::format_failed_claims(r.claims));
     return strict ? 1 : 0;
   }
   return 0;

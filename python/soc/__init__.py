@@ -117,8 +117,9 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     as int64. With `per_run=True`, `trace=N` (maze: every step of runs 0..N-1 of each agent,
     output.trace_runs) or `with_claims=True`, a tuple instead: the summary, then each requested table in
     that order (per run: maze steps.csv, reaching sessions.csv, infants trials.csv, helplessness
-    epochs.csv, compare runs.csv; the trace: trace.csv; the claims: id, description, value, comparison,
-    threshold, verdict).
+    epochs.csv, compare runs.csv; the trace: trace.csv; the claims: id, kind ('test' or
+    'by-construction'), description, value, comparison ('<=', '>=', '<', '>' or 'in' [threshold,
+    threshold_high]), threshold, threshold_high, verdict ('PASS', 'FAIL', 'SKIP') and the paper's words).
 
     `progress`: None shows a tqdm bar in a notebook or a terminal (when tqdm is installed), False shows
     nothing, a callable is called on this thread with a dict (label, runs_done, runs_total, steps_done,
@@ -161,8 +162,8 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
             callback.close()
     frames = [_pd.DataFrame(found.get(t, {})) for t in tables]
     if with_claims:
-        frames.append(_pd.DataFrame(claims, columns=["id", "description", "value", "comparison", "threshold",
-                                                     "verdict"]))
+        frames.append(_pd.DataFrame(claims, columns=["id", "kind", "description", "value", "comparison", "threshold",
+                                                     "threshold_high", "verdict", "paper"]))
     return frames[0] if len(frames) == 1 else tuple(frames)
 
 

@@ -206,6 +206,9 @@ void init_experiments(py::module_& m) {
           d["comparison"] = std::string(to_string(c.comparison));
           d["threshold"] = c.threshold;
           d["verdict"] = std::string(c.verdict());
+          d["kind"] = c.kind == ClaimKind::kTest ? "test" : "by-construction";
+          d["threshold_high"] = c.threshold_high;
+          d["paper"] = c.paper;
           claims.append(d);
         }
         return py::make_tuple(out, claims);

@@ -1,5 +1,6 @@
 #include "soc/experiments/claims.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@ std::string_view to_string(Comparison c) {
     case Comparison::kAtLeast: return ">=";
     case Comparison::kBelow: return "<";
     case Comparison::kAbove: return ">";
+    case Comparison::kWithin: return "in";
   }
   return "?";
 }
@@ -40,17 +42,66 @@ bool Claim::pass() const {
     case Comparison::kAtLeast: return value >= threshold;
     case Comparison::kBelow: return value < threshold;
     case Comparison::kAbove: return value > threshold;
+    case Comparison::kWithin: return value >= threshold && value <= threshold_high;
   }
   return false;
 }
 
-void write_claims(const std::filesystem::path& file, const std::vector<Claim>& claims) {
-  CsvWriter csv(file, {"id", "description", "value", "comparison", "threshold", "pass"});
+void annotate_claims(std::vector<Claim>& claims, std::string_view base, std::string_view paper, std::string_view why) {
+  for (Claim& c : claims) {
+    const bool match = c.id == base || (c.id.size() > base.size() && c.id.compare(0, base.size(), base) == 0 &&
+                                        c.id[base.size()] == '[');
+    if (!match) continue;
+    c.paper = paper;
+    if (!why.empty()) {
+      c.kind = ClaimKind::kByConstruction;
+      c.why = why;
+    }
+  }
+}
+
+std::string threshold_text(const Claim& c) {
+  if (c.comparison == Comparison::kWithin) return fmt::format("[{:.4g}, {:.4g}]", c.threshold, c.threshold_high);
+  return fmt::format("{:.4g}", c.threshold);
+}
+
+ClaimCounts count_claims(const std::vector<Claim>& claims) {
+  ClaimCounts n;
   for (const Claim& c : claims) {
     if (!c.skipped.empty()) {
-      csv.row(c.id, c.description + " (skipped: " + c.skipped + ")", "", to_string(c.comparison), "", "skipped");
+      ++n.skipped;
+    } else if (c.kind == ClaimKind::kByConstruction) {
+      ++(c.pass() ? n.by_construction : n.by_construction_failed);
+    } else if (c.pass()) {
+      ++n.reproduced;
     } else {
-      csv.row(c.id, c.description, c.value, to_string(c.comparison), c.threshold, c.pass() ? "true" : "false");
+      ++n.not_reproduced;
+      n.not_reproduced_ids.push_back(c.id);
+    }
+  }
+  return n;
+}
+
+std::string claims_headline(const ClaimCounts& n) {
+  std::string out = fmt::format("{} of {} tested claims reproduced", n.reproduced, n.reproduced + n.not_reproduced);
+  if (n.not_reproduced > 0) out += fmt::format("; not reproduced: {}", fmt::join(n.not_reproduced_ids, ", "));
+  out += fmt::format("; {} hold by construction", n.by_construction);
+  if (n.by_construction_failed > 0) out += fmt::format(" ({} by construction FAIL: a bug)", n.by_construction_failed);
+  if (n.skipped > 0) out += fmt::format("; {} skipped", n.skipped);
+  return out;
+}
+
+void write_claims(const std::filesystem::path& file, const std::vector<Claim>& claims) {
+  CsvWriter csv(file, {"id", "description", "value", "comparison", "threshold", "pass", "kind", "threshold_high",
+                       "paper", "why"});
+  for (const Claim& c : claims) {
+    const char* kind = c.kind == ClaimKind::kTest ? "test" : "by-construction";
+    if (!c.skipped.empty()) {
+      csv.row(c.id, c.description + " (skipped: " + c.skipped + ")", "", to_string(c.comparison), "", "skipped", kind,
+              "", c.paper, c.why);
+    } else {
+      csv.row(c.id, c.description, c.value, to_string(c.comparison), c.threshold, c.pass() ? "true" : "false", kind,
+              c.threshold_high, c.paper, c.why);
     }
   }
   csv.close();
@@ -65,8 +116,15 @@ std::string format_claims(const std::vector<Claim>& claims) {
       out += fmt::format("  {:<{}}  SKIP  {} (skipped: {})\n", c.id, width, c.description, c.skipped);
       continue;
     }
-    out += fmt::format("  {:<{}}  {}  {:>10.4g} {} {:<8.4g}  {}\n", c.id, width, c.verdict(), c.value,
-                       to_string(c.comparison), c.threshold, c.description);
+    // A failed test claim is a result of the paper not reproduced here; a by-construction one is marked.
+    const std::string verdict = c.kind == ClaimKind::kByConstruction ? std::string(c.pass() ? "HOLDS*" : "FAIL*")
+                                : c.pass()                          ? std::string("PASS")
+                                                                    : std::string("FAIL");
+    out += fmt::format("  {:<{}}  {:<6}  {:>10.4g} {:>2} {:<12}  {}\n", c.id, width, verdict, c.value,
+                       to_string(c.comparison), threshold_text(c), c.description);
+  }
+  if (std::any_of(claims.begin(), claims.end(), [](const Claim& c) { return c.kind == ClaimKind::kByConstruction; })) {
+    out += "  (* holds by construction: see claims.csv, column why)\n";
   }
   return out;
 }
@@ -75,8 +133,8 @@ std::string format_failed_claims(const std::vector<Claim>& claims, std::string_v
   std::string out;
   for (const Claim& c : claims) {
     if (c.failed()) {
-      out += fmt::format("  {}{}: measured {:.4g}, needs {} {:.4g}: {}\n", prefix, c.id, c.value,
-                         to_string(c.comparison), c.threshold, c.description);
+      out += fmt::format("  {}{}: measured {:.4g}, needs {} {}: {}\n", prefix, c.id, c.value,
+                         to_string(c.comparison), threshold_text(c), c.description);
     }
   }
   return out;

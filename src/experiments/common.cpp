@@ -155,8 +155,11 @@ void write_manifest(const fs::path& dir, const std::string& experiment, const Co
       cl.push_back({{"id", c.id}, {"skipped", c.skipped}});
       continue;
     }
-    cl.push_back({{"id", c.id}, {"value", c.value}, {"comparison", to_string(c.comparison)},
-                  {"threshold", c.threshold}, {"pass", c.pass()}});
+    nlohmann::json j = {{"id", c.id}, {"kind", c.kind == ClaimKind::kTest ? "test" : "by-construction"},
+                        {"value", c.value}, {"comparison", to_string(c.comparison)}, {"threshold", c.threshold},
+                        {"pass", c.pass()}};
+    if (c.comparison == Comparison::kWithin) j["threshold_high"] = c.threshold_high;
+    cl.push_back(j);
   }
   m["claims"] = cl;
   record_output(m, dir);

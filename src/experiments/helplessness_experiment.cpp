@@ -290,6 +290,11 @@ std::vector<Claim> helplessness_claims(const HelplessnessConfig& c, const std::v
                                   n),
                       sum / static_cast<double>(n), Comparison::kAbove, 0.0});
   }
+  for (const char* id : {"H1", "H2", "H3"}) {
+    annotate_claims(claims, id, "(beyond the paper) learned helplessness makes the agent choose a less demanding goal");
+  }
+  annotate_claims(claims, "H4", "(beyond the paper) response variation grows with frustration, as in Wong (1979)",
+                  "the temperature of the response softmax is frustration itself, so its entropy follows f");
   return claims;
 }
 

@@ -257,11 +257,16 @@ std::vector<Claim> infants_claims(const InfantsConfig& c, const Cohorts& cohorts
                           margin, Comparison::kAtLeast, 25.0});
       }
     }
+    // "slightly decreased the third time": a fall of at most 10 percentage points from the 2nd
+    // presentation to the 3rd (stated from the words, before measuring; docs/results.md).
     for (std::size_t w : walkers) {
-      claims.push_back({fmt::format("I3[{}]", c.groups[w].name),
-                        fmt::format("{} reach at the 3rd presentation no more often than at the 2nd (change, points)",
-                                    c.groups[w].label),
-                        pct(w, 3) - pct(w, 2), Comparison::kAtMost, 0.0});
+      Claim i3{fmt::format("I3[{}]", c.groups[w].name),
+               fmt::format("{} reach slightly less at the 3rd presentation than at the 2nd: a change of 0 to -10 "
+                           "points",
+                           c.groups[w].label),
+               pct(w, 3) - pct(w, 2), Comparison::kWithin, -10.0};
+      i3.threshold_high = 0.0;
+      claims.push_back(i3);
     }
   }
   if (times < 2 || others.empty()) {
@@ -274,6 +279,13 @@ std::vector<Claim> infants_claims(const InfantsConfig& c, const Cohorts& cohorts
                         pct(o, 2) - pct(o, 1), Comparison::kBelow, 0.0});
     }
   }
+  annotate_claims(claims, "I1", "all 12-month-old infants reached for the out-of-reach object the first time",
+                  "the first reach is drawn from the group's configured interest in far objects "
+                  "(groups.*.far_interest) before any outcome is seen");
+  annotate_claims(claims, "I2", "only walkers (with or without help) continued reaching the second time and the third time");
+  annotate_claims(claims, "I3", "The probability of reaching, however, slightly decreased the third time");
+  annotate_claims(claims, "I4",
+                  "the learning rate in their case is much lower than in the case of non-walkers and 9-month-old infants");
   return claims;
 }
 

@@ -214,7 +214,7 @@ std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults&
                       mean_steps(r, i, before_first, switch_epoch), Comparison::kAtMost, 1.5 * sp1});
   }
   if (c.schedule.switch_after.empty() || switch_epoch >= c.epochs) {
-    for (const char* id : {"M2", "M3", "M4"}) {
+    for (const char* id : {"M2", "M3", "M4", "M5"}) {
       claims.push_back(skipped_claim(id, "after the maze changes", "the maze does not change during the run"));
     }
     return claims;
@@ -245,13 +245,37 @@ std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults&
                                   last_first, c.epochs, sp2),
                       mean_steps(r, *fru, last_first, c.epochs), Comparison::kAtMost, 2.0 * sp2});
   }
+  if (!mid) claims.push_back(skipped_claim("M5", "annealed-0.05 re-learns a short path", missing("annealed-0.05")));
   if (fru && mid) {
-    claims.push_back({"M4",
-                      fmt::format("frustration: mean steps over epochs {}-{} no higher than annealed-0.05's",
-                                  after_first, c.epochs),
-                      mean_steps(r, *fru, after_first, c.epochs), Comparison::kAtMost,
-                      mean_steps(r, *mid, after_first, c.epochs)});
+    // "slightly faster": the frustration agent's mean steps after the switch below annealed-0.05's,
+    // but not below half of them (more than twice as fast is not "slightly"). Stated from the
+    // words, before measuring (docs/results.md).
+    const double f_after = mean_steps(r, *fru, after_first, c.epochs);
+    const double q_after = mean_steps(r, *mid, after_first, c.epochs);
+    Claim m4{"M4",
+             fmt::format("frustration re-learns slightly faster than annealed-0.05: its mean steps over epochs {}-{} "
+                         "({:.4g}) over annealed-0.05's ({:.4g}), between 0.5 and 1",
+                         after_first, c.epochs, f_after, q_after),
+             f_after / q_after, Comparison::kWithin, 0.5};
+    m4.threshold_high = 1.0;
+    claims.push_back(m4);
   }
+  if (mid) {
+    claims.push_back({"M5",
+                      fmt::format("annealed-0.05: mean steps over epochs {}-{} at most 2x the shortest path of the "
+                                  "second layout ({}), as M3 for the frustration agent",
+                                  last_first, c.epochs, sp2),
+                      mean_steps(r, *mid, last_first, c.epochs), Comparison::kAtMost, 2.0 * sp2});
+  }
+  annotate_claims(claims, "M1", "Fig. 5: before the maze changes, every agent learns the path to the goal");
+  annotate_claims(claims, "M2",
+                  "the agent with infT = 0.001 could not adapt to the environmental changes. [...] after change of "
+                  "the maze the agent could not reach the goal position");
+  annotate_claims(claims, "M3", "The agent with frustration also was able to adapt to the new changes in the environment");
+  annotate_claims(claims, "M4", "[The agent with frustration adapted] and did it slightly faster than the Q agent");
+  annotate_claims(claims, "M5",
+                  "Only keeping the infT at the optimal level 0.05 allowed the agent to relearn the correct path to "
+                  "the destination");
   return claims;
 }
 

@@ -204,11 +204,16 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
   std::vector<Claim> claims;
   const int last_pre = std::min(c.onset - 1, c.sessions);
   const StageMeans optimal = stage_failures(runs, 1, last_pre);
-  claims.push_back({"R1",
-                    fmt::format("before walking onset (sessions 1-{}), the prediction for the {:g} cm object falls "
-                                "below 0.5 after at most 2 failed reaches on average ({:.1f}% of sessions never fall)",
-                                last_pre, c.probe, 100.0 * optimal.censored),
-                    optimal.failures, Comparison::kAtMost, 2.0});
+  // "after two unsuccessful trials": the mean number of failed reaches before the robot gives up
+  // rounds to 2, that is lies in [1.5, 2.5] (stated from the words, before measuring).
+  Claim r1{"R1",
+           fmt::format("before walking onset (sessions 1-{}), the prediction for the {:g} cm object falls below 0.5 "
+                       "after about two failed reaches on average, between 1.5 and 2.5 ({:.1f}% of sessions never "
+                       "fall)",
+                       last_pre, c.probe, 100.0 * optimal.censored),
+           optimal.failures, Comparison::kWithin, 1.5};
+  r1.threshold_high = 2.5;
+  claims.push_back(r1);
   if (c.onset <= c.sessions) {
     const StageMeans elation = stage_failures(runs, c.onset, c.onset);
     claims.push_back({"R2",
@@ -249,6 +254,19 @@ std::vector<Claim> reaching_claims(const ReachingConfig& c, const std::vector<Re
   } else {
     claims.push_back(skipped_claim("R3b", "frustration drops at onset", "walking onset is after the last session"));
   }
+  annotate_claims(claims, "R1",
+                  "the robot being in the optimal level of sense of control, after two unsuccessful trials learned "
+                  "that the object was not reachable and gave up on trying to reach for it");
+  annotate_claims(claims, "R2",
+                  "the robot in a state of overconfidence (elation) needed more repetitions to correctly predict the "
+                  "outcome of its action");
+  annotate_claims(claims, "R3a",
+                  "During whole experiment the global level of frustration was increasing as a result of "
+                  "non-rewarding reaching behavior");
+  annotate_claims(claims, "R3b",
+                  "the transition to walking behavior was artificially changed by reseting the level of frustration",
+                  "the protocol sets frustration to frustration.onset_level at walking onset; the drop is that "
+                  "setting");
   return claims;
 }
 

@@ -37,22 +37,36 @@ int replicate(const RunOptions& options) {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  std::size_t total = 0;
   std::size_t failed = 0;
-  for (const auto& r : results) {
-    total += r.claims.size();
-    failed += r.failed_claims();
+  std::vector<Claim> paper_claims;  // the paper's experiments' claims, ids prefixed by the experiment
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    failed += results[i].failed_claims();
+    if (!from_paper[i]) continue;
+    for (Claim c : results[i].claims) {
+      c.id = results[i].experiment + "/" + c.id;
+      paper_claims.push_back(c);
+    }
   }
+  const ClaimCounts paper_counts = count_claims(paper_claims);
   md << "# soc replicate: the paper's results\n\n";
-  md << fmt::format("soc {} · {} · `{}` · {:.1f} s in all · {} of {} claims pass\n\n", kVersion, stamp,
-                    options.command_line, wall, total - failed, total);
+  md << fmt::format("soc {} · {} · `{}` · {:.1f} s in all\n\n", kVersion, stamp, options.command_line, wall);
+  md << fmt::format("**The paper's results: {}.** A test claim could have come out either way; one that holds by "
+                    "construction is set by the model or the protocol (column *why* of each `claims.csv`) and is no "
+                    "evidence. A result not reproduced is a finding of this reimplementation, with its numbers below "
+                    "and in `docs/results.md`.\n\n",
+                    claims_headline(paper_counts));
   md << "Grzyb, Boedecker, Asada, del Pobil & Smith (2011), *Between Frustration and Elation: Sense of Control "
         "Regulates the Intrinsic Motivation for Motor Learning*. How each equation is implemented and every choice "
         "the paper leaves open: `docs/model.md`.\n\n";
-  md << "| experiment | claims passed | wall time | folder |\n|---|---|---|---|\n";
+  md << "| experiment | reproduced | not reproduced | by construction | skipped | wall time | folder |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (const auto& r : results) {
-    md << fmt::format("| {} | {}/{} | {:.1f} s | [{}/]({}/) |\n", r.experiment, r.claims.size() - r.failed_claims(),
-                      r.claims.size(), r.wall_seconds, r.experiment, r.experiment);
+    const ClaimCounts n = count_claims(r.claims);
+    md << fmt::format("| {} | {} | {} | {} | {} | {:.1f} s | [{}/]({}/) |\n", r.experiment, n.reproduced,
+                      n.not_reproduced == 0 ? std::string("0")
+                                            : fmt::format("{} ({})", n.not_reproduced, fmt::join(n.not_reproduced_ids, ", ")),
+                      n.by_construction + n.by_construction_failed, n.skipped, r.wall_seconds, r.experiment,
+                      r.experiment);
   }
   for (std::size_t i = 0; i < results.size(); ++i) {
     const ExperimentResult& r = results[i];
@@ -64,10 +78,15 @@ int replicate(const RunOptions& options) {
       const std::string png = fs::path(fig).replace_extension(".png").string();
       md << fmt::format("![{0}]({1}/{2})\n\n", fig, r.experiment, png);
     }
-    md << "| claim | measured | | threshold | result | what it says |\n|---|---|---|---|---|---|\n";
+    md << "| claim | measured | | threshold | result | what it checks | the paper |\n|---|---|---|---|---|---|---|\n";
     for (const Claim& c : r.claims) {
-      md << fmt::format("| {} | {:.4g} | {} | {:.4g} | {} | {} |\n", c.id, c.value, to_string(c.comparison),
-                        c.threshold, c.failed() ? "**FAIL**" : c.verdict(), c.description);
+      std::string verdict = !c.skipped.empty()                      ? std::string("skipped")
+                            : c.kind == ClaimKind::kByConstruction ? (c.pass() ? "holds by construction: " + c.why
+                                                                               : "**FAIL** (by construction: a bug)")
+                            : c.pass()                             ? std::string("reproduced")
+                                                                   : std::string("**not reproduced**");
+      md << fmt::format("| {} | {:.4g} | {} | {} | {} | {} | {} |\n", c.id, c.value, to_string(c.comparison),
+                        threshold_text(c), verdict, c.description, c.paper.empty() ? "" : "\"" + c.paper + "\"");
     }
     md << fmt::format("\nRun in {:.1f} s. Data: `{}/*.csv`; the resolved configuration, every default included, is in "
                       "[`{}/manifest.json`]({}/manifest.json):\n\n",
@@ -91,7 +110,10 @@ int replicate(const RunOptions& options) {
     nlohmann::json parts = nlohmann::json::array();
     for (const auto& r : results) {
       nlohmann::json claims = nlohmann::json::array();
-      for (const Claim& c : r.claims) claims.push_back({{"id", c.id}, {"verdict", c.verdict()}});
+      for (const Claim& c : r.claims) {
+        claims.push_back({{"id", c.id}, {"verdict", c.verdict()},
+                          {"kind", c.kind == ClaimKind::kTest ? "test" : "by-construction"}});
+      }
       parts.push_back({{"experiment", r.experiment}, {"folder", r.experiment}, {"wall_time_s", r.wall_seconds},
                        {"claims", claims}});
     }
@@ -102,10 +124,10 @@ int replicate(const RunOptions& options) {
   }
   out.commit();
 
-  fmt::print("replicate: {} of {} claims pass; report: {}\n", total - failed, total,
+  fmt::print("replicate: the paper's results: {}; report: {}\n", claims_headline(paper_counts),
              (out.final_path() / "report.md").string());
   if (failed > 0) {
-    fmt::print(stderr, "replicate: failing claims:\n");
+    fmt::print(stderr, "replicate: not reproduced here:\n");
     for (const auto& r : results) fmt::print(stderr, "{}", format_failed_claims(r.claims, r.experiment + "/"));
     return options.strict ? 1 : 0;
   }

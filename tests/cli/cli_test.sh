@@ -157,12 +157,14 @@ if [ -s t3/steps.csv ] && ! cmp -s t1/steps.csv t3/steps.csv; then ok "another s
 # agent whose temperature never falls below 1 does not get stuck after the switch: M2 fails.
 expect "a failed claim: the run completed, exit 0" 0 "M2 +FAIL" -- maze --runs 2 --quiet --out tfail \
   --set 'agents."annealed-0.001".floor=1'
-grep -q '^M2,.*,false$' tfail/claims.csv && ok "the failed claim is in claims.csv" \
+grep -q '^M2,.*,false,test,' tfail/claims.csv && ok "the failed claim is in claims.csv" \
   || bad "the failed claim is in claims.csv" "$(cat tfail/claims.csv)"
-expect "--strict: a failed claim exits 1" 1 "1 of 7 claims failed" -- maze --runs 2 --quiet --out tfail --strict \
+expect "--strict: a failed claim exits 1" 1 "M2: measured" -- maze --runs 2 --quiet --out tfail --strict \
   --set 'agents."annealed-0.001".floor=1'
 [ -s tfail/steps.csv ] && ok "--strict: the run is written all the same" || bad "--strict: the run is written all the same"
-expect "--strict with every claim passing exits 0" 0 "wrote" -- maze --runs 2 --quiet --out tfail --strict
+expect "--strict with every claim passing exits 0" 0 "4 of 4 tested claims reproduced" -- maze --runs 2 --quiet --out tfail \
+  --strict --agents frustration,annealed-0.001
+expect "a two-sided claim prints its band" 0 "M4 +FAIL +0.2.* in \[0.5, 1\]" -- maze --runs 4 --quiet --out tband
 # --config is layered over the experiment's own configuration: [maze] alone keeps the paper's agents;
 # a file that names agents replaces them, and its relative paths are relative to the file.
 mkdir -p layer
@@ -234,7 +236,8 @@ cmp -s r1/trials.csv r2/trials.csv && cmp -s r1/summary.csv r2/summary.csv && ok
   || bad "reaching: identical bytes on 1 and 2 threads"
 
 # --- soc replicate, small: every file, every header, every link of the report
-expect "replicate" 0 "claims pass; report: rep/report.md" -- replicate --runs 30 --quiet --out rep
+expect "replicate" 0 "the paper's results: [0-9]+ of [0-9]+ tested claims reproduced.*hold by construction; report: rep/report.md" \
+  -- replicate --runs 30 --quiet --out rep
 for f in maze/steps.csv maze/summary.csv maze/claims.csv maze/manifest.json maze/fig5.svg maze/fig5.png \
          reaching/trials.csv reaching/sessions.csv reaching/summary.csv reaching/probe.csv reaching/claims.csv \
          reaching/manifest.json reaching/fig6.svg reaching/fig6.png reaching/fig7.svg reaching/fig7.png \
@@ -263,9 +266,19 @@ header_is helplessness/entropy.csv "agent,frustration_low,frustration_high,entro
 rm rep/maze/fig5.png
 expect "plot redraws a replicate folder" 0 "redrew" -- plot rep
 [ -s rep/maze/fig5.png ] && ok "plot rep: fig5 back" || bad "plot rep: fig5 back"
-expect "replicate replaces its own earlier output" 0 "claims pass" -- replicate --runs 10 --quiet --out rep
+expect "replicate replaces its own earlier output" 0 "tested claims reproduced" -- replicate --runs 10 --quiet --out rep
 grep -q '^## Beyond the paper' rep/report.md && ok "report.md: beyond the paper" || bad "report.md: beyond the paper"
-for f in rep/*/claims.csv; do header_is "${f#rep/}" "id,description,value,comparison,threshold,pass"; done
+for f in rep/*/claims.csv; do
+  header_is "${f#rep/}" "id,description,value,comparison,threshold,pass,kind,threshold_high,paper,why"
+done
+# Every claim says its kind, and every by-construction claim why.
+awk -F, 'FNR > 1 && $0 !~ /,test,/ && $0 !~ /,by-construction,/ { bad = 1 } END { exit bad }' rep/*/claims.csv \
+  && ok "every claim has its kind" || bad "every claim has its kind"
+grep -q '^"\?R3b.*,by-construction,.*onset_level' rep/reaching/claims.csv && grep -q 'by-construction' rep/infants/claims.csv \
+  && ok "R3b and I1 hold by construction, with why" || bad "R3b and I1 hold by construction, with why" "$(cat rep/reaching/claims.csv)"
+grep -q "tested claims reproduced" rep/report.md && grep -q "| reproduced | not reproduced | by construction |" rep/report.md \
+  && ! grep -q "claims pass" rep/report.md && ok "report.md counts reproduced, not reproduced, by construction" \
+  || bad "report.md counts reproduced, not reproduced, by construction" "$(head -5 rep/report.md)"
 # Every CSV parses: each row has as many cells as its header (quoted cells may hold commas).
 for f in rep/*/*.csv; do
   if python3 - "$f" <<'PY'

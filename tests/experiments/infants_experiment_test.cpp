@@ -95,8 +95,15 @@ TEST(InfantsExperiment, ClaimsAtAReducedRunCount) {
   const InfantsConfig c = paper(100);
   const auto claims = infants_claims(c, run_infants(c, 2));
   ASSERT_EQ(claims.size(), 3u + 4u + 2u + 2u);  // I1 x 3 groups, I2 x 2 walkers x 2 times, I3 x 2, I4 x 2
+  // I3, "slightly decreased the third time", is not reproduced: the walkers' fall is about 20
+  // points, past the band [-10, 0]; I1 holds by construction (the first reach is the configured
+  // interest in far objects).
   for (const Claim& claim : claims) {
-    EXPECT_TRUE(claim.pass()) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+    const bool i1 = claim.id.rfind("I1[", 0) == 0, i3 = claim.id.rfind("I3[", 0) == 0;
+    EXPECT_FALSE(claim.paper.empty()) << claim.id;
+    EXPECT_EQ(claim.kind, i1 ? ClaimKind::kByConstruction : ClaimKind::kTest) << claim.id;
+    EXPECT_EQ(claim.pass(), !i3) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+    if (i3) EXPECT_LT(claim.value, -10.0);
   }
 }
 

@@ -120,9 +120,21 @@ TEST(MazeExperiment, FrustrationAgentRelearnsAfterTheSwitch) {
 TEST(MazeExperiment, ClaimsAtAReducedRunCount) {
   const MazeExperimentConfig c = paper(30);
   const std::vector<Claim> claims = maze_claims(c, run_maze(c, 2));
-  ASSERT_EQ(claims.size(), 7u);  // M1 for each of the 4 agents, M2, M3, M4
+  ASSERT_EQ(claims.size(), 8u);  // M1 for each of the 4 agents, M2, M3, M4, M5
+  // The paper's maze statements this model reproduces, and the two it does not (docs/results.md):
+  // annealed-0.05 stays stuck after the switch (M5), so the frustration agent is far more than
+  // "slightly" faster (M4, a ratio of about 0.2 against the band [0.5, 1]).
   for (const Claim& claim : claims) {
-    EXPECT_TRUE(claim.pass()) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+    EXPECT_EQ(claim.kind, ClaimKind::kTest) << claim.id;
+    EXPECT_FALSE(claim.paper.empty()) << claim.id;
+    const bool finding = claim.id == "M4" || claim.id == "M5";
+    EXPECT_EQ(claim.pass(), !finding) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+    if (claim.id == "M4") {
+      EXPECT_EQ(claim.comparison, Comparison::kWithin);
+      EXPECT_EQ(claim.threshold, 0.5);
+      EXPECT_EQ(claim.threshold_high, 1.0);
+      EXPECT_LT(claim.value, 0.5);
+    }
   }
 }
 

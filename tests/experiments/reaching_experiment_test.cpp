@@ -93,8 +93,14 @@ TEST(ReachingExperiment, ClaimsAtAReducedRunCount) {
   const ReachingConfig c = paper(100);
   const auto claims = reaching_claims(c, run_reaching(c, 2));
   ASSERT_EQ(claims.size(), 4u);
+  // R1, "after two unsuccessful trials", is not reproduced: the robot gives up after about one
+  // failure (below the band [1.5, 2.5]); R3b holds by construction (the protocol resets frustration).
   for (const Claim& claim : claims) {
-    EXPECT_TRUE(claim.pass()) << claim.id << ": measured " << claim.value << ", threshold " << claim.threshold;
+    EXPECT_FALSE(claim.paper.empty()) << claim.id;
+    EXPECT_EQ(claim.kind, claim.id == "R3b" ? ClaimKind::kByConstruction : ClaimKind::kTest) << claim.id;
+    EXPECT_EQ(claim.pass(), claim.id != "R1") << claim.id << ": measured " << claim.value << ", threshold "
+                                              << claim.threshold;
+    if (claim.id == "R1") EXPECT_LT(claim.value, 1.5);
   }
 }
 

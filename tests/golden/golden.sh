@@ -13,7 +13,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-run() { "$soc" "$@" --quiet --threads 2 >/dev/null || [ $? -eq 1 ]; }  # 1: a claim failed; the data still count
+run() { "$soc" "$@" --quiet --threads 2 >/dev/null; }
 run maze --runs 3 --out maze
 run reaching --runs 3 --out reaching
 run infants --runs 3 --out infants
