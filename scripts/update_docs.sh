@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-1000}
 out=results/replicate-$runs
-./build/soc replicate --runs "$runs" --out "$out" || echo "update_docs: some claims failed; see $out/report.md" >&2
+./build/soc replicate --runs "$runs" --out "$out" --force
 mkdir -p docs/figures
 for f in "$out"/*/*.png "$out"/*/*.svg; do cp "$f" docs/figures/; done
 sed -E -e 's#\]\([a-z]+/([a-z0-9_]+\.(png|svg))\)#](figures/\1)#g' \
