@@ -34,10 +34,11 @@ bool mpi_launched();
 int mpi_rank();
 /// Ends every rank of the job with `code` (MPI_Abort).
 [[noreturn]] void mpi_abort(int code);
-/// Rank 0: hands out the cells `todo` (indices into s.cells) to the other ranks as they ask, and
-/// commits each result to `db`, advancing `progress` (group groups[k] for todo[k]).
-void mpi_scheduler(const Sweep& s, const std::vector<std::size_t>& todo, Store& db, Progress& progress,
-                   const std::vector<std::size_t>& groups);
+/// Rank 0: hands out the cells `todo` (indices into s.cells) to the other ranks as they ask and to
+/// a thread of its own, and commits each result to `db`, advancing `progress` (group groups[k] for
+/// todo[k]). A failure on any rank is thrown here (the caller ends the job).
+void mpi_scheduler(const Sweep& s, const SweepOptions& o, const std::vector<std::size_t>& todo, Store& db,
+                   Progress& progress, const std::vector<std::size_t>& groups);
 /// Any other rank: asks rank 0 for cells, runs them, sends their results back; returns the cells run.
 std::size_t mpi_worker(const Sweep& s, const SweepOptions& o);
 

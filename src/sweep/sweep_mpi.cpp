@@ -1,5 +1,6 @@
-// soc sweep on an MPI job: rank 0 schedules and is the store's only writer; every other rank
-// computes whole cells with its threads and sends their tables back. Built with -DSOC_MPI=ON
+// soc sweep on an MPI job: rank 0 schedules, is the store's only writer and computes cells on a
+// thread of its own; every other rank computes whole cells with its threads and sends their
+// tables back. Built with -DSOC_MPI=ON
 // (Open MPI, Debian's libopenmpi-dev); otherwise mpi_launched() is false and the sweep runs in one
 // process.
 #include <chrono>
@@ -7,6 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -84,18 +88,6 @@ int world_size() {
   return n;
 }
 
-// Waits for a message without spinning a core (Open MPI's blocking receive polls): the scheduler
-// shares the machine with the ranks that compute.
-MPI_Status wait_for_message() {
-  MPI_Status status;
-  int flag = 0;
-  while (true) {
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-    if (flag != 0) return status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-}
-
 std::string receive(const MPI_Status& probed) {
   int count = 0;
   MPI_Get_count(&probed, MPI_CHAR, &count);
@@ -134,29 +126,84 @@ void mpi_abort(int code) {
   std::abort();  // MPI_Abort does not return
 }
 
-void mpi_scheduler(const Sweep& s, const std::vector<std::size_t>& todo, Store& db, Progress& progress,
-                   const std::vector<std::size_t>& groups) {
+void mpi_scheduler(const Sweep& s, const SweepOptions& o, const std::vector<std::size_t>& todo, Store& db,
+                   Progress& progress, const std::vector<std::size_t>& groups) {
+  // The cells are handed out from one counter, to the other ranks as they ask and to a thread of
+  // this rank's own, which computes too (so that `mpirun -n 2` on two bound cores uses both). Only
+  // this thread calls MPI and writes the store.
+  std::mutex mutex;
   std::size_t next = 0;
+  auto take = [&]() -> std::optional<std::size_t> {
+    std::lock_guard lock(mutex);
+    if (next >= todo.size()) return std::nullopt;
+    return next++;
+  };
+  struct Done {
+    std::size_t k;
+    CellResult result;
+    double seconds;
+  };
+  std::vector<Done> local_done;
+  std::exception_ptr local_error;
+  bool local_finished = false;
+  std::thread local([&] {
+    try {
+      while (const auto k = take()) {
+        const auto started = std::chrono::steady_clock::now();
+        SweepCell cell = s.cells[todo[*k]];
+        CellResult r = run_cell(s, cell, o);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        std::lock_guard lock(mutex);
+        local_done.push_back({*k, std::move(r), seconds});
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      local_error = std::current_exception();
+    }
+    std::lock_guard lock(mutex);
+    local_finished = true;
+  });
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } joiner{local};
   int working = world_size() - 1;
   std::vector<std::chrono::steady_clock::time_point> started(static_cast<std::size_t>(world_size()));
   std::vector<std::size_t> given(static_cast<std::size_t>(world_size()));
-  while (working > 0) {
-    const MPI_Status st = wait_for_message();
+  bool local_running = true;
+  while (working > 0 || local_running) {
+    std::vector<Done> finished;
+    {
+      std::lock_guard lock(mutex);
+      finished.swap(local_done);
+      if (local_error) std::rethrow_exception(local_error);
+      local_running = !local_finished;
+    }
+    for (const Done& d : finished) {
+      db.commit_cell(d.result);
+      progress.advance(1, d.result.steps, d.seconds, groups[d.k]);
+    }
+    MPI_Status st;
+    int flag = 0;
+    if (working > 0) MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (flag == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
     const std::string bytes = receive(st);
     const auto rank = static_cast<std::size_t>(st.MPI_SOURCE);
-    if (st.MPI_TAG == kFailed) {
-      fmt::print(stderr, "soc: failed: rank {}: {}\n", rank, bytes);
-      MPI_Abort(MPI_COMM_WORLD, 3);
-    }
+    if (st.MPI_TAG == kFailed) throw std::runtime_error(fmt::format("rank {}: {}", rank, bytes));
     if (st.MPI_TAG == kResult) {
       const CellResult r = deserialize(bytes);
       db.commit_cell(r);
       progress.advance(1, r.steps, std::chrono::duration<double>(std::chrono::steady_clock::now() - started[rank]).count(),
                        groups[given[rank]]);
     }
-    if (next < todo.size()) {
-      const std::uint64_t task[2] = {todo[next], s.cells[todo[next]].index};
-      given[rank] = next++;
+    if (const auto k = take()) {
+      const std::uint64_t task[2] = {todo[*k], s.cells[todo[*k]].index};
+      given[rank] = *k;
       started[rank] = std::chrono::steady_clock::now();
       MPI_Send(task, 2, MPI_UINT64_T, st.MPI_SOURCE, kTask, MPI_COMM_WORLD);
     } else {
@@ -172,7 +219,7 @@ std::size_t mpi_worker(const Sweep& s, const SweepOptions& o) {
   while (true) {
     MPI_Status st;
     int flag = 0;
-    while (true) {  // as wait_for_message, from rank 0 only
+    while (true) {  // a 1 ms poll: Open MPI's blocking receive would spin a core the cells need
       MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
       if (flag != 0) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -199,7 +246,8 @@ std::size_t mpi_worker(const Sweep& s, const SweepOptions& o) {
 bool mpi_launched() { return false; }
 int mpi_rank() { return 0; }
 void mpi_abort(int code) { std::exit(code); }
-void mpi_scheduler(const Sweep&, const std::vector<std::size_t>&, Store&, Progress&, const std::vector<std::size_t>&) {
+void mpi_scheduler(const Sweep&, const SweepOptions&, const std::vector<std::size_t>&, Store&, Progress&,
+                   const std::vector<std::size_t>&) {
   throw std::logic_error("soc was built without MPI");
 }
 std::size_t mpi_worker(const Sweep&, const SweepOptions&) { throw std::logic_error("soc was built without MPI"); }

@@ -244,7 +244,7 @@ std::size_t run_store(Sweep& s, const SweepOptions& options, bool mpi) {
   std::vector<std::size_t> groups;
   for (std::size_t i : todo) groups.push_back(progress.add_group(1, s.cells[i].work));
   if (mpi) {
-    sweep::mpi_scheduler(s, todo, db, progress, groups);
+    sweep::mpi_scheduler(s, options, todo, db, progress, groups);
   } else {
     for (std::size_t k = 0; k < todo.size(); ++k) {
       const auto started = std::chrono::steady_clock::now();
