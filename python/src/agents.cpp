@@ -164,6 +164,10 @@ void init_agents(py::module_& m) {
             a.rng = py::none();
           },
           "Forgets everything learned.")
+      .def(
+          "start_epoch", [](Checked& a) { a.agent->start_epoch(); },
+          "The start of an episode: an annealed agent with clock = 'epochs' restarts its temperature at tau0 "
+          "(soc maze calls it before every epoch; a no-op for the other agents).")
       .def_property_readonly(
           "temperature", [](const Checked& a) { return a.agent->temperature(); },
           "The temperature of the next action (NaN if none).")

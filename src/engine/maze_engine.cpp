@@ -616,6 +616,7 @@ class LaneBatch {
       c.floor = spec.temperature.floor;
       c.decay = spec.temperature.decay;
       initial_level_ = spec.temperature.tau0;
+      per_epoch_clock_ = spec.temperature.per_epoch;
     } else if (spec.temperature.kind == TemperatureKind::kConstant) {
       c.value = spec.temperature.value;
     } else {
@@ -694,6 +695,7 @@ class LaneBatch {
 
   void start_epoch(std::size_t l, int e) {
     steps_[l] = 0;
+    if (per_epoch_clock_) level_[l] = initial_level_;  // the annealing clock restarts (clock = "epochs")
     row_[l] = base_[l] + std::int64_t{maze_.start(e)} * kMazeActions;
     for (std::size_t k = 0; k < kMazeActions; ++k) current_[k][l] = q_[static_cast<std::size_t>(row_[l]) + k];
     tab_[l] = maze_.code_offset(e);
@@ -747,6 +749,7 @@ class LaneBatch {
   std::size_t row_stride_;
   double q_initial_;
   double initial_level_ = 0.0;  // f (frustration) or T (annealed) at the start of a run
+  bool per_epoch_clock_ = false;  // annealed: T back to tau0 at every epoch
   double fixed_alpha_ = 1.0;    // alpha, unless the frustration agent scales it
   double epsilon0_ = 1.0;       // VDBE
   double noise_ = 0.0, log_beta0_ = 0.0;  // meta

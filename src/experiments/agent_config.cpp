@@ -78,6 +78,7 @@ QSoftmaxSpec parse_q_softmax(ConfigSection a, const std::vector<std::string>& ev
     s.temperature.kind = TemperatureKind::kAnnealed;
     s.temperature.tau0 = a.number("tau0", 9.0, Range::above(0.0));
     s.temperature.decay = a.number("decay", 0.9, Range::half_open(0.0, 1.0));
+    s.temperature.per_epoch = a.string("clock", "steps", {"steps", "epochs"}) == "epochs";
     s.temperature.floor = a.number("floor", 0.001, Range::above(0.0));
   } else {
     ControllerParams c;

@@ -90,6 +90,7 @@ void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, i
     out.regime.resize(static_cast<std::size_t>(epochs));
   }
   for (int e = 0; e < epochs; ++e) {
+    agent.start_epoch();
     int s = env.reset().observation;
     double f_sum = 0.0;
     std::array<int, 4> in_regime{};

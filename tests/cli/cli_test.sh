@@ -202,6 +202,11 @@ expect "trace_runs past the runs" 2 "output.trace_runs: traces 5 runs" -- maze -
 rm ttrace/trace.svg
 expect "plot redraws the trace figure" 0 "redrew" -- plot ttrace
 [ -s ttrace/trace.svg ] && ok "plot redrew trace.svg" || bad "plot redrew trace.svg"
+expect "the annealing clock is steps or epochs" 2 'clock: "epoch" is not one of: steps, epochs' \
+  -- maze --runs 2 --quiet --out tclock --set 'agents."annealed-0.05".clock="epoch"'
+expect "the per-epoch annealing clock runs" 0 "M4 " -- maze --runs 2 --quiet --out tclock \
+  --set 'agents."annealed-0.05".clock="epochs"'
+grep -q '"clock": "epochs"' tclock/manifest.json && ok "the clock in the manifest" || bad "the clock in the manifest"
 expect "--runs names what it wants" 2 'expected an integer from 1 to 10000000, got "abc"' -- maze --runs abc
 expect "--runs past the range" 2 'expected an integer from 1 to 10000000, got "1e99"' -- maze --runs 1e99
 "$soc" maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5 >t4.log 2>&1

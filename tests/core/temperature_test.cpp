@@ -74,5 +74,18 @@ TEST(Controller, DrivesTemperatureAndLearningRateFromFrustration) {
   EXPECT_EQ(ctl.frustration(), 0.0);
 }
 
+TEST(Temperature, TheAnnealingClockRunsOverTheRunOrRestartsEachEpoch) {
+  for (const bool per_epoch : {false, true}) {
+    TemperatureSource t({.kind = TemperatureKind::kAnnealed, .tau0 = 9.0, .decay = 0.9, .floor = 0.05,
+                         .per_epoch = per_epoch});
+    t.reset();
+    t.advance();
+    t.advance();
+    EXPECT_DOUBLE_EQ(t.current(), 9.0 * 0.9 * 0.9);
+    t.start_epoch();  // a new epoch: back to tau0 only with the per-epoch clock
+    EXPECT_DOUBLE_EQ(t.current(), per_epoch ? 9.0 : 9.0 * 0.9 * 0.9);
+  }
+}
+
 }  // namespace
 }  // namespace soc

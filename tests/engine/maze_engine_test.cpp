@@ -535,6 +535,28 @@ TEST(MazeEngine, JobsRunEachAgentWhereItBelongs) {
         trace_maze_run(jobs[0], keys.size(), options, t);
       },
       std::invalid_argument);
+  // The annealing clock: with clock = "steps" the temperature falls over the whole run; with
+  // clock = "epochs" it restarts at tau0 at every epoch. Both steppers, step by step.
+  for (const bool per_epoch : {false, true}) {
+    NamedAgent annealed = agent_named(fx.config, "annealed-0.05");
+    auto& temp = std::get<QSoftmaxSpec>(annealed.spec).temperature;
+    temp.per_epoch = per_epoch;
+    MazeJob job = jobs[0];
+    job.agent = &annealed;
+    for (const bool reference : {false, true}) {
+      EngineOptions o = options;
+      o.reference = reference;
+      std::vector<MazeTraceStep> trace;
+      trace_maze_run(job, 0, o, trace);
+      double t = temp.tau0;
+      for (std::size_t k = 0; k < trace.size(); ++k) {
+        if (per_epoch && trace[k].step == 1) t = temp.tau0;
+        ASSERT_EQ(trace[k].temperature, std::max(temp.floor, t)) << per_epoch << reference << " step " << k;
+        if (t > temp.floor) t *= temp.decay;
+      }
+      EXPECT_GT(trace.size(), static_cast<std::size_t>(kEpochs));
+    }
+  }
   // A bad second job: nothing of the first runs.
   const NamedAgent broken{"broken", EpsilonGreedySpec{.q = {}, .epsilon = 2.0}};
   std::vector<MazeRun> untouched(keys.size());

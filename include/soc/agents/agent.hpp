@@ -42,6 +42,8 @@ class Agent {
   virtual ~Agent() = default;
   /// Forgets everything learned: the start of a run.
   virtual void reset() = 0;
+  /// The start of an episode (a maze epoch); only the per-epoch annealing clock uses it.
+  virtual void start_epoch() {}
   virtual int act(int state, Rng& rng) = 0;
   virtual void observe(const Transition& t) = 0;
   /// The temperature the next action will use.
@@ -72,6 +74,9 @@ class QSoftmaxAgent final : public Agent {
   QSoftmaxAgent(const QSoftmaxSpec& spec, int states, int actions);
 
   void reset() override;
+  void start_epoch() override {
+    if (!controller_) temperature_.start_epoch();
+  }
   int act(int state, Rng& rng) override {
     return static_cast<int>(softmax_sample(q_.row(state), temperature(), rng));
   }

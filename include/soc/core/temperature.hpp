@@ -33,6 +33,9 @@ struct TemperatureParams {
   double decay = 0.9;   ///< annealed: factor per step, in (0, 1]
   double floor = 1e-3;  ///< annealed and frustration: lowest tau, > 0
   double scale = 1.0;   ///< frustration: tau = scale * f, >= 0
+  /// annealed: the clock t restarts at 0 at every epoch ([agents.X] clock = "epochs"); by default
+  /// it counts the run's actions over all epochs (clock = "steps"; docs/model.md 2.1).
+  bool per_epoch = false;
 };
 
 class TemperatureSource {
@@ -56,6 +59,10 @@ class TemperatureSource {
   }
   /// Back to t = 0.
   void reset() noexcept { annealed_ = params_.tau0; }
+  /// The start of an epoch: back to t = 0 with the per-epoch clock, nothing otherwise.
+  void start_epoch() noexcept {
+    if (params_.per_epoch) reset();
+  }
   [[nodiscard]] const TemperatureParams& params() const noexcept { return params_; }
 
  private:
