@@ -36,6 +36,7 @@ add_library(soc_core STATIC
   src/agents/goal_selector.cpp
   src/agents/comparison.cpp
   src/envs/maze.cpp
+  src/envs/maze_family.cpp
   src/envs/body.cpp
   src/envs/infant_protocol.cpp
   src/envs/reaching_env.cpp

@@ -14,6 +14,7 @@ set(SOC_TEST_SOURCES
   agents/goal_selector_test.cpp
   agents/comparison_test.cpp
   envs/maze_test.cpp
+  envs/maze_family_test.cpp
   envs/body_test.cpp
   envs/infant_protocol_test.cpp
   io/config_test.cpp

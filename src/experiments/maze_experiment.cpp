@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/engine/maze_engine.hpp"
+#include "soc/envs/maze_family.hpp"
 #include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/experiment.hpp"
@@ -47,8 +49,23 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   c.cap = static_cast<int>(maze.integer("cap", 5000, 1, 1'000'000'000));
   const std::vector<std::filesystem::path> layouts = maze.paths(
       "layouts", {find_data_file("data/mazes/m1.txt").string(), find_data_file("data/mazes/m2.txt").string()});
-  if (layouts.empty()) maze.fail("layouts", "needs at least one maze file");
-  for (const auto& p : layouts) c.schedule.layouts.push_back(MazeLayout::load(p));
+  // A generated changing maze (envs/maze_family.hpp) instead of the files, when a family is named.
+  std::vector<std::string> families = {""};
+  for (const std::string& f : maze_families()) families.push_back(f);
+  c.family = maze.string("family", "", families);
+  const auto maze_seed = maze.integer("maze_seed", 0, 0, std::numeric_limits<std::int64_t>::max());
+  const auto rows = static_cast<int>(maze.integer("rows", 0, 0, 64));
+  const auto cols = static_cast<int>(maze.integer("cols", 0, 0, 64));
+  if (!c.family.empty()) {
+    for (const char* key : {"rows", "cols"}) {
+      const std::int64_t v = maze.integer(key, 0, 0, 64);
+      if (v != 0 && v < 6) maze.fail(key, "a generated maze's side is 0 (drawn from maze_seed, 6 to 15) or 6 to 64");
+    }
+    c.schedule.layouts = generate_changing_maze(c.family, static_cast<std::uint64_t>(maze_seed), rows, cols);
+  } else {
+    if (layouts.empty()) maze.fail("layouts", "needs at least one maze file");
+    for (const auto& p : layouts) c.schedule.layouts.push_back(MazeLayout::load(p));
+  }
   try {
     c.schedule.validate_layouts();
   } catch (const ConfigError& e) {
@@ -291,6 +308,13 @@ void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const
     first = last + 1;
   }
   layouts.close();
+  if (!c.family.empty()) {
+    // The generated layouts, in the maze file format (each can be given back as a layout file).
+    for (std::size_t l = 0; l < c.schedule.layouts.size(); ++l) {
+      std::ofstream f(dir / fmt::format("layout{}.txt", l + 1), std::ios::binary | std::ios::trunc);
+      f << c.schedule.layouts[l].to_text();
+    }
+  }
   CsvWriter steps(dir / "steps.csv", {"agent", "run", "epoch", "steps", "reached", "frustration_mean", "regime"});
   for (std::size_t a = 0; a < c.agents.size(); ++a) {
     for (std::size_t run = 0; run < r.runs[a].size(); ++run) {

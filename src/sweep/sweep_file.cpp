@@ -56,6 +56,15 @@ std::vector<nlohmann::json> spaced(const std::filesystem::path& file, const toml
                                   logarithmic ? " and positive" : ""));
   }
   std::vector<nlohmann::json> out;
+  // linspace between integers with an integer step gives integers (seeds, sizes, caps).
+  if (!logarithmic && (*a)[0].is_integer() && (*a)[1].is_integer()) {
+    const std::int64_t lo = (*a)[0].value<std::int64_t>().value(), hi = (*a)[1].value<std::int64_t>().value();
+    if (count == 1 || (hi - lo) % (count - 1) == 0) {
+      const std::int64_t step = count == 1 ? 0 : (hi - lo) / (count - 1);
+      for (std::int64_t i = 0; i < count; ++i) out.emplace_back(lo + i * step);
+      return out;
+    }
+  }
   for (std::int64_t i = 0; i < count; ++i) {
     const double t = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
     double v = logarithmic ? std::exp(std::log(from) + t * (std::log(to) - std::log(from))) : from + t * (to - from);

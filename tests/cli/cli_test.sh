@@ -34,7 +34,7 @@ capp = 3
 temperature = "constant"
 value = 0.01
 TOML
-expect "unknown key in a file names file:line" 2 "typo.toml:3: unknown key maze.capp; valid keys in \[maze\]: cap, epochs" -- maze --config typo.toml --out out1
+expect "unknown key in a file names file:line" 2 "typo.toml:3: unknown key maze.capp; valid keys in \[maze\]: cap, cols, epochs, family" -- maze --config typo.toml --out out1
 printf '...G...\n......\n' > ragged.txt
 expect "bad maze file names file:line" 2 "ragged.txt:2: ragged row" \
   -- maze --runs 2 --out out1 --set 'maze.layouts=["ragged.txt"]' --set maze.switch_after=[]
@@ -207,6 +207,21 @@ expect "the annealing clock is steps or epochs" 2 'clock: "epoch" is not one of:
 expect "the per-epoch annealing clock runs" 0 "M4 " -- maze --runs 2 --quiet --out tclock \
   --set 'agents."annealed-0.05".clock="epochs"'
 grep -q '"clock": "epochs"' tclock/manifest.json && ok "the clock in the manifest" || bad "the clock in the manifest"
+# A generated changing maze instead of the layout files (envs/maze_family.hpp).
+expect "a generated maze family runs" 0 "M5 " -- maze --runs 2 --quiet --out tfam --set 'maze.family="two-wall"' \
+  --set maze.maze_seed=4 --set maze.rows=9 --set maze.cols=11
+[ "$(sed -n 2p tfam/layouts.csv | cut -d, -f5,6)" = "9,11" ] && [ -s tfam/layout1.txt ] && [ -s tfam/layout2.txt ] \
+  && ok "the generated layouts are written" || bad "the generated layouts are written" "$(ls tfam; cat tfam/layouts.csv)"
+"$soc" maze --runs 2 --quiet --out tfam2 --set 'maze.family="two-wall"' --set maze.maze_seed=4 --set maze.rows=9 \
+  --set maze.cols=11 >/dev/null 2>&1
+cmp -s tfam/layout1.txt tfam2/layout1.txt && cmp -s tfam/steps.csv tfam2/steps.csv \
+  && ok "the same maze seed, the same maze and runs" || bad "the same maze seed, the same maze and runs"
+"$soc" maze --runs 1 --quiet --out tfam3 --set 'maze.layouts=["tfam/layout1.txt", "tfam/layout2.txt"]' --set maze.epochs=5 \
+  --set 'maze.switch_after=[2]' >/dev/null 2>&1 && ok "a generated layout is a maze file" || bad "a generated layout is a maze file"
+expect "an unknown family" 2 'maze.family: "spiral" is not one of: , blocking, shortcut, two-wall' \
+  -- maze --runs 2 --quiet --out tfam4 --set 'maze.family="spiral"'
+expect "a generated maze too small" 2 "maze.rows: a generated maze's side is 0" \
+  -- maze --runs 2 --quiet --out tfam4 --set 'maze.family="blocking"' --set maze.rows=4
 expect "--runs names what it wants" 2 'expected an integer from 1 to 10000000, got "abc"' -- maze --runs abc
 expect "--runs past the range" 2 'expected an integer from 1 to 10000000, got "1e99"' -- maze --runs 1e99
 "$soc" maze --runs 2 --quiet --out t4 --set agents.frustration.leak=0.5 >t4.log 2>&1

@@ -88,6 +88,12 @@ expect "logspace from zero" 2 "log.toml:5: logspace: the ends must be finite and
 ls typo.sqlite range.sqlite zip.sqlite exp.sqlite key.sqlite log.sqlite >/dev/null 2>&1 \
   && bad "a bad sweep file wrote a store" || ok "a bad sweep file writes nothing"
 
+# A linspace between integers gives integers (a maze seed is an integer key).
+printf 'experiment = "maze"\nruns = 2\nagents = ["frustration"]\n[set]\n"maze.epochs" = 10\n"maze.switch_after" = [5]\n"maze.family" = "blocking"\n[[axis]]\nkey = "maze.maze_seed"\nlinspace = [0, 4, 3]\n' > seeds.toml
+expect "an integer linspace of maze seeds" 0 "ran 3 of 3 cells" -- sweep seeds.toml --store seeds.sqlite --quiet
+[ "$(sqlite3 seeds.sqlite 'SELECT group_concat("maze.maze_seed") FROM cells')" = "0,2,4" ] && ok "the seeds are integers" \
+  || bad "the seeds are integers" "$(sqlite3 seeds.sqlite 'SELECT * FROM cells' | cut -c1-60)"
+
 # --store-epochs: the raw per-epoch rows too.
 printf 'experiment = "maze"\nruns = 3\nagents = ["frustration"]\n[set]\n"maze.epochs" = 20\n"maze.switch_after" = [10]\n[[axis]]\nkey = "maze.cap"\nvalues = [500, 800]\n' > ep.toml
 "$soc" sweep ep.toml --store ep.sqlite --quiet --store-epochs >/dev/null 2>&1

@@ -35,6 +35,7 @@ struct MazeExperimentConfig {
   RunSettings run{};
   bool reference = false;  ///< [run] engine = "reference": the one-step loop steps every run
   int trace_runs = 0;      ///< [output] trace_runs: every step of runs 0..N-1 of each agent (trace.csv)
+  std::string family;      ///< [maze] family: a generated maze (maze_seed, rows, cols) instead of layouts
 };
 
 /// [run] engine of the maze and compare configurations: "lanes" (the engine, the default) or
