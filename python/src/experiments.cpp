@@ -1,8 +1,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <unistd.h>
-
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -21,6 +19,7 @@
 #include "soc/experiments/common.hpp"
 #include "soc/experiments/registry.hpp"
 #include "soc/io/csv.hpp"
+#include "soc/io/files.hpp"
 #include "soc/io/progress.hpp"
 
 namespace py = pybind11;
@@ -111,17 +110,8 @@ void init_experiments(py::module_& m) {
         o.monitor = &monitor;
         // A folder of this call's own (concurrent calls from several threads do not collide),
         // removed whatever happens.
-        std::string pattern = (std::filesystem::temp_directory_path() / "soc-python-XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("soc.run: cannot create a temporary folder");
-        const std::filesystem::path dir(pattern);
-        struct Cleanup {
-          std::filesystem::path dir;
-          ~Cleanup() {
-            std::error_code ec;
-            std::filesystem::remove_all(dir, ec);
-          }
-        } cleanup{dir};
-        o.out = dir / "out";
+        const TempDir dir("soc-python");
+        o.out = dir.path() / "out";
         // The experiment runs on a thread of its own; this one, the caller's, watches it: every
         // 50 ms it lets Python handle signals (Ctrl-C cancels the run, which stops at the end of
         // the tasks under way) and hands the progress to the callback, on the caller's thread.

@@ -256,13 +256,15 @@ std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults&
                       fmt::format("annealed-0.001 hits the cap in at least 90% of epochs {}-{}", after_first, c.epochs),
                       capped_fraction(r, *low, after_first, c.epochs, c.cap), Comparison::kAtLeast, 0.9});
   }
-  if (fru) {
-    claims.push_back({"M3",
-                      fmt::format("frustration: mean steps over epochs {}-{} at most 2x the shortest path of the "
-                                  "second layout ({})",
-                                  last_first, c.epochs, sp2),
-                      mean_steps(r, *fru, last_first, c.epochs), Comparison::kAtMost, 2.0 * sp2});
-  }
+  // M3 and M5: an agent has re-learnt when its last epochs are within twice the shortest path.
+  auto relearnt = [&](const char* id, std::size_t agent, std::string_view note) {
+    return Claim{id,
+                 fmt::format("{}: mean steps over epochs {}-{} at most 2x the shortest path of the second layout "
+                             "({}){}",
+                             c.agents[agent].name, last_first, c.epochs, sp2, note),
+                 mean_steps(r, agent, last_first, c.epochs), Comparison::kAtMost, 2.0 * sp2};
+  };
+  if (fru) claims.push_back(relearnt("M3", *fru, ""));
   if (!mid) claims.push_back(skipped_claim("M5", "annealed-0.05 re-learns a short path", missing("annealed-0.05")));
   if (fru && mid) {
     // "slightly faster": the frustration agent's mean steps after the switch below annealed-0.05's,
@@ -278,13 +280,7 @@ std::vector<Claim> maze_claims(const MazeExperimentConfig& c, const MazeResults&
     m4.threshold_high = 1.0;
     claims.push_back(m4);
   }
-  if (mid) {
-    claims.push_back({"M5",
-                      fmt::format("annealed-0.05: mean steps over epochs {}-{} at most 2x the shortest path of the "
-                                  "second layout ({}), as M3 for the frustration agent",
-                                  last_first, c.epochs, sp2),
-                      mean_steps(r, *mid, last_first, c.epochs), Comparison::kAtMost, 2.0 * sp2});
-  }
+  if (mid) claims.push_back(relearnt("M5", *mid, ", as M3 for the frustration agent"));
   annotate_claims(claims, "M1", "Fig. 5: before the maze changes, every agent learns the path to the goal");
   annotate_claims(claims, "M2",
                   "the agent with infT = 0.001 could not adapt to the environmental changes. [...] after change of "

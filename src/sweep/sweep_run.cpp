@@ -1,7 +1,5 @@
 // soc sweep: validation of every cell, the store's cells, and the cells run one after the other
 // (each on every thread), or by the ranks of an MPI job (sweep_mpi.cpp).
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -57,17 +55,9 @@ std::string describe(const Sweep& s, const SweepCell& c) {
 
 CellResult run_cell(const Sweep& s, const SweepCell& c, const SweepOptions& o) {
   const ExperimentDef& def = find_experiment(s.experiment);
-  std::string pattern = (std::filesystem::temp_directory_path() / "soc-sweep-XXXXXX").string();
-  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("soc sweep: cannot create a temporary folder");
-  struct Cleanup {
-    std::filesystem::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);
-    }
-  } cleanup{pattern};
+  const TempDir dir("soc-sweep");
   RunOptions r = cell_options(s, c, o);
-  r.out = cleanup.dir / "cell";
+  r.out = dir.path() / "cell";
   ProgressMonitor monitor;
   r.monitor = &monitor;
   const ExperimentResult result = def.run(r);

@@ -22,4 +22,19 @@ std::string read_input_file(const std::filesystem::path& file, const char* what 
 /// The SHA-256 of `data` as 64 lower-case hexadecimal digits (OpenSSL's libcrypto).
 std::string sha256_hex(std::string_view data);
 
+/// A private folder of its own under the system's temporary folder (mkdtemp: a fresh name, mode
+/// 0700), removed with everything in it when the object goes, whatever happens. soc.run and soc
+/// sweep run experiments into one. std::runtime_error when it cannot be made.
+class TempDir {
+ public:
+  explicit TempDir(std::string_view prefix);
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 }  // namespace soc
