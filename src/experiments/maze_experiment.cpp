@@ -54,13 +54,16 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   for (const std::string& f : maze_families()) families.push_back(f);
   c.family = maze.string("family", "", families);
   const auto maze_seed = maze.integer("maze_seed", 0, 0, std::numeric_limits<std::int64_t>::max());
-  const auto rows = static_cast<int>(maze.integer("rows", 0, 0, 64));
-  const auto cols = static_cast<int>(maze.integer("cols", 0, 0, 64));
-  if (!c.family.empty()) {
-    for (const char* key : {"rows", "cols"}) {
-      const std::int64_t v = maze.integer(key, 0, 0, 64);
-      if (v != 0 && v < 6) maze.fail(key, "a generated maze's side is 0 (drawn from maze_seed, 6 to 15) or 6 to 64");
+  auto side = [&](const char* key) {
+    const auto v = static_cast<int>(maze.integer(key, 0, 0, 64));
+    if (!c.family.empty() && v != 0 && v < 6) {
+      maze.fail(key, "a generated maze's side is 0 (drawn from maze_seed, 6 to 15) or 6 to 64");
     }
+    return v;
+  };
+  const int rows = side("rows");
+  const int cols = side("cols");
+  if (!c.family.empty()) {
     c.schedule.layouts = generate_changing_maze(c.family, static_cast<std::uint64_t>(maze_seed), rows, cols);
   } else {
     if (layouts.empty()) maze.fail("layouts", "needs at least one maze file");
