@@ -3,6 +3,7 @@ include(GoogleTest)
 
 set(SOC_TEST_SOURCES
   core/frustration_test.cpp
+  core/signal_test.cpp
   core/regime_test.cpp
   core/softmax_test.cpp
   core/temperature_test.cpp

@@ -1,5 +1,10 @@
 #include "soc/core/controller.hpp"
 
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
 namespace soc {
 
 namespace {
@@ -7,11 +12,46 @@ TemperatureParams forced_frustration(TemperatureParams p) {
   p.kind = TemperatureKind::kFrustration;
   return p;
 }
+
+const ControllerParams& checked(const ControllerParams& p) {
+  const SignalParams& s = p.signal;
+  if (!(s.prediction_error >= 0.0) || !std::isfinite(s.prediction_error)) {
+    throw std::invalid_argument("prediction_error must be a finite number >= 0, got " + std::to_string(s.prediction_error));
+  }
+  if (std::isnan(s.minimum) || s.minimum == std::numeric_limits<double>::infinity()) {
+    throw std::invalid_argument("minimum must be a number below infinity (or -infinity for none)");
+  }
+  if (p.frustration.initial < s.minimum) {
+    throw std::invalid_argument("initial (" + std::to_string(p.frustration.initial) + ") must be >= minimum (" +
+                                std::to_string(s.minimum) + ")");
+  }
+  if (s.slow_leak && !(*s.slow_leak > 0.0 && *s.slow_leak < p.frustration.leak)) {
+    throw std::invalid_argument("slow_leak must be above 0 and below leak (" + std::to_string(p.frustration.leak) +
+                                "), got " + std::to_string(*s.slow_leak));
+  }
+  return p;
+}
+
+// The slow integrator: leak L', starting at f0 * L / L' (the same average as f). Without two
+// integrators, a constant 0 that nothing feeds.
+FrustrationParams slow_params(const ControllerParams& p) {
+  FrustrationParams s = p.frustration;
+  if (p.signal.slow_leak) {
+    s.leak = *p.signal.slow_leak;
+    s.initial = p.frustration.initial * p.frustration.leak / *p.signal.slow_leak;
+  } else {
+    s.initial = 0.0;
+  }
+  return s;
+}
 }  // namespace
 
 FrustrationController::FrustrationController(const ControllerParams& params)
-    : params_(params),
+    : params_(checked(params)),
       frustration_(params.frustration),
+      slow_(slow_params(params)),
+      slow_weight_(params.signal.slow_leak ? *params.signal.slow_leak / params.frustration.leak : 0.0),
+      signal_(params.frustration.initial - slow_weight_ * slow_.value()),
       regimes_(params.regimes),
       temperature_(forced_frustration(params.temperature)),
       learning_rate_(params.learning_rate) {
@@ -19,7 +59,7 @@ FrustrationController::FrustrationController(const ControllerParams& params)
 }
 
 double FrustrationController::error_factor() const noexcept {
-  return soc::error_factor(frustration_.value(), params_.learning_rate.k);
+  return soc::error_factor(signal_, params_.learning_rate.k);
 }
 
 }  // namespace soc

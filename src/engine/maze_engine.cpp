@@ -84,8 +84,9 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
   const auto all = hn::FirstN(d, hn::Lanes(d));
   V tau = hn::Set(d, c.value);  // constant, VDBE
   if (c.kind == detail::kFrustration) {
-    // min(max(floor, scale * f), DBL_MAX)
-    const V sf = hn::Mul(hn::Set(d, c.scale), level);
+    // min(max(floor, scale * sigma), DBL_MAX), sigma = f or f - (L'/L) g
+    const V sigma = c.two ? hn::Sub(level, hn::Mul(hn::Set(d, c.slow_weight), hn::LoadU(d, s.slow + i))) : level;
+    const V sf = hn::Mul(hn::Set(d, c.scale), sigma);
     const V t = hn::IfThenElse(hn::Lt(floor, sf), sf, floor);
     const V big = hn::Set(d, std::numeric_limits<double>::max());
     tau = hn::IfThenElse(hn::Lt(big, t), big, t);
@@ -241,10 +242,21 @@ HWY_INLINE bool step_at(D d, const detail::SoftmaxConstants& c, detail::SoftmaxL
       attention = !hn::AllFalse(di, due);
     }
   } else if (c.kind == detail::kFrustration) {
-    // The integrator, then soc::RegimeClassifier::update, statement by statement.
-    const V f = hn::Add(hn::Mul(hn::Set(d, c.keep), level),
-                        hn::Mul(hn::Set(d, c.gain), by_event(c.outcome)));
-    level = f;
+    // The integrator(s) (soc::FrustrationController::observe), then soc::RegimeClassifier::update
+    // on the signal, statement by statement.
+    V x = by_event(c.outcome);
+    if (c.surprise != 0.0) x = hn::Sub(x, hn::Mul(hn::Set(d, c.surprise), hn::Sub(target, qa)));
+    const V minimum = hn::Set(d, c.minimum);
+    V fast = hn::Add(hn::Mul(hn::Set(d, c.keep), level), hn::Mul(hn::Set(d, c.gain), x));
+    if (c.clamp) fast = hn::IfThenElse(hn::Lt(fast, minimum), minimum, fast);
+    level = fast;
+    V f = fast;  // the signal
+    if (c.two) {
+      V g = hn::Add(hn::Mul(hn::Set(d, c.keep_slow), hn::LoadU(d, s.slow + i)), hn::Mul(hn::Set(d, c.gain_slow), x));
+      if (c.clamp) g = hn::IfThenElse(hn::Lt(g, minimum), minimum, g);
+      hn::StoreU(g, d, s.slow + i);
+      f = hn::Sub(fast, hn::Mul(hn::Set(d, c.slow_weight), g));
+    }
     const RegimeParams& p = c.regimes;
     const V previous = hn::LoadU(d, s.previous + i);
     const VI has_previous = hn::LoadU(di, s.has_previous + i);
@@ -505,7 +517,7 @@ class LaneBatch {
                     &in_elation_, &counts_[0], &counts_[1], &counts_[2], &counts_[3], &held_, &due_, &action_}) {
       v->assign(lanes, 0);
     }
-    for (auto* v : {&level_, &alpha_, &f_sum_, &previous_, &b_, &perturbation_, &r_mid_, &r_long_, &current_[0],
+    for (auto* v : {&level_, &slow_, &alpha_, &f_sum_, &previous_, &b_, &perturbation_, &r_mid_, &r_long_, &current_[0],
                     &current_[1], &current_[2], &current_[3], &epsilon_at_}) {
       v->assign(lanes, 0.0);
     }
@@ -524,6 +536,7 @@ class LaneBatch {
           .steps = steps_.data(),
           .done = done_.data(),
           .level = level_.data(),
+          .slow = slow_.data(),
           .alpha = alpha_.data(),
           .f_sum = f_sum_.data(),
           .regime = regime_.data(),
@@ -597,12 +610,24 @@ class LaneBatch {
       // of glibc's (chosen by CPU): the exact scheme keep = e^(-L dt), gain = (1 - e^(-L dt)) / L
       // (dt when L = 0), the Euler scheme 1 - L dt and dt.
       const FrustrationParams& fp = p.frustration;
-      if (fp.scheme == IntegrationScheme::kExact) {
-        c.keep = exp_scalar(-fp.leak * fp.dt);
-        c.gain = fp.leak == 0.0 ? fp.dt : -expm1_scalar(-fp.leak * fp.dt) / fp.leak;
-      } else {
-        c.keep = 1.0 - fp.leak * fp.dt;
-        c.gain = fp.dt;
+      const auto keep_gain = [&fp](double leak, double& keep, double& gain) {
+        if (fp.scheme == IntegrationScheme::kExact) {
+          keep = exp_scalar(-leak * fp.dt);
+          gain = leak == 0.0 ? fp.dt : -expm1_scalar(-leak * fp.dt) / leak;
+        } else {
+          keep = 1.0 - leak * fp.dt;
+          gain = fp.dt;
+        }
+      };
+      keep_gain(fp.leak, c.keep, c.gain);
+      c.surprise = p.signal.prediction_error;
+      c.clamp = p.signal.minimum > -std::numeric_limits<double>::infinity();
+      c.minimum = p.signal.minimum;
+      c.two = p.signal.slow_leak.has_value();
+      if (c.two) {
+        keep_gain(*p.signal.slow_leak, c.keep_slow, c.gain_slow);
+        c.slow_weight = *p.signal.slow_leak / fp.leak;
+        initial_slow_ = fp.initial * fp.leak / *p.signal.slow_leak;  // as soc::FrustrationController
       }
       c.floor = p.temperature.floor;
       c.scale = p.temperature.scale;
@@ -647,8 +672,9 @@ class LaneBatch {
     regime_[l] = has_previous_[l] = above_f_[l] = above_h_[l] = in_elation_[l] = 0;
     previous_[l] = 0.0;
     level_[l] = initial_level_;
+    slow_[l] = initial_slow_;
     const bool scaled = c_.kind == detail::kFrustration && c_.scale_learning;
-    alpha_[l] = scaled ? learning_rate(level_[l]) : fixed_alpha_;
+    alpha_[l] = scaled ? learning_rate(signal(l)) : fixed_alpha_;
     if (c_.kind == detail::kVdbe) {
       const auto states = static_cast<std::size_t>(maze_.states());
       std::fill_n(epsilon_.begin() + static_cast<std::ptrdiff_t>(l * states), states, epsilon0_);
@@ -680,7 +706,7 @@ class LaneBatch {
                        .state = static_cast<int>(state_row / kMazeActions),
                        .action = static_cast<int>(action),
                        .event = static_cast<MazeEvent>(code & 3),
-                       .frustration = frustration ? level_[0] : std::numeric_limits<double>::quiet_NaN(),
+                       .frustration = frustration ? signal(0) : std::numeric_limits<double>::quiet_NaN(),
                        .temperature = c_.kind == detail::kEpsilonGreedy ? std::numeric_limits<double>::quiet_NaN()
                                                                         : tau_[0],
                        .regime = frustration ? static_cast<int>(regime_[0]) : -1});
@@ -734,6 +760,11 @@ class LaneBatch {
     }
   }
 
+  // Lane l's frustration signal: f, or f - (L'/L) g with two integrators.
+  double signal(std::size_t l) const noexcept {
+    return c_.two ? level_[l] - c_.slow_weight * slow_[l] : level_[l];
+  }
+
   // alpha0 * clamp(E_f, 0, 1), E_f = 1 - exp(-f / k), as the vector step computes it.
   double learning_rate(double f) const noexcept {
     const double ef = 1.0 - exp_scalar(-f / c_.k);
@@ -749,13 +780,14 @@ class LaneBatch {
   std::size_t row_stride_;
   double q_initial_;
   double initial_level_ = 0.0;  // f (frustration) or T (annealed) at the start of a run
+  double initial_slow_ = 0.0;   // g (two integrators) at the start of a run
   bool per_epoch_clock_ = false;  // annealed: T back to tau0 at every epoch
   double fixed_alpha_ = 1.0;    // alpha, unless the frustration agent scales it
   double epsilon0_ = 1.0;       // VDBE
   double noise_ = 0.0, log_beta0_ = 0.0;  // meta
   detail::SoftmaxConstants c_;
   detail::SoftmaxLanes s_;
-  std::vector<double> q_, level_, alpha_, f_sum_, previous_, epsilon_, b_, perturbation_, r_mid_, r_long_,
+  std::vector<double> q_, level_, slow_, alpha_, f_sum_, previous_, epsilon_, b_, perturbation_, r_mid_, r_long_,
       epsilon_at_, tau_;
   std::vector<std::int64_t> base_, row_, tab_, steps_, done_, regime_, has_previous_, above_f_,
       above_h_, in_elation_, held_, due_, action_;

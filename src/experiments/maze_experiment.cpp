@@ -332,15 +332,19 @@ void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const
 
   // Per run, what the sweeps compare (as soc compare's runs.csv): the mean steps over the 20 epochs
   // before the first switch (all of them when fewer), after it, the share of capped epochs after
-  // it, and the epochs it took to recover (compare.hpp; empty when the run never recovered).
+  // it, the epochs it took to recover (compare.hpp; empty when the run never recovered), and the
+  // steps of the whole run (a capped epoch counts cap + 1): what a fixed temperature pays before the
+  // switch for what it gains after.
   CsvWriter per_run(dir / "runs.csv", {"agent", "run", "pre_mean_steps", "post_mean_steps", "capped_fraction_after",
-                                       "recovery_epochs"});
+                                       "recovery_epochs", "total_steps"});
   const int sw = c.schedule.switch_after.empty() ? c.epochs : std::min(c.schedule.switch_after.front(), c.epochs);
   const double shortest = c.schedule.layouts[std::min<std::size_t>(1, c.schedule.layouts.size() - 1)].shortest_path();
   for (std::size_t a = 0; a < c.agents.size(); ++a) {
     for (std::size_t run = 0; run < r.runs[a].size(); ++run) {
       const std::vector<int>& st = r.runs[a][run].steps;
       double pre = 0.0, post = 0.0, capped = 0.0;
+      std::int64_t total = 0;
+      for (const int n : st) total += n;
       const int from = std::max(0, sw - 20);
       for (int e = from; e < sw; ++e) pre += st[static_cast<std::size_t>(e)];
       for (int e = sw; e < c.epochs; ++e) {
@@ -351,7 +355,7 @@ void write_maze_tables(const fs::path& dir, const MazeExperimentConfig& c, const
       const double nan = std::nan("");
       const std::optional<int> rec = after > 0 ? recovery_epochs(st, sw, shortest) : std::nullopt;
       per_run.row(c.agents[a].name, run, sw > from ? pre / (sw - from) : nan, after > 0 ? post / after : nan,
-                  after > 0 ? capped / after : nan, rec ? static_cast<double>(*rec) : nan);
+                  after > 0 ? capped / after : nan, rec ? static_cast<double>(*rec) : nan, total);
     }
   }
   per_run.close();

@@ -1,7 +1,8 @@
 // The lockstep maze engine (soc/engine/maze_engine.hpp):
 //   - against an independent per-run loop written here from the equations (docs/model.md and
 //     the op sequence of maze_engine.hpp), bit for bit, for every temperature kind, the
-//     frustration learning rate, every branch of the regime classifier, epsilon-greedy,
+//     frustration learning rate, the signal's variants (prediction error, minimum, two
+//     integrators), every branch of the regime classifier, epsilon-greedy,
 //     VDBE-Softmax and both meta-learners;
 //   - the same bytes at widths 1, 4, 8 and 16, on 1 and 2 threads, and on every Highway target
 //     compiled in and supported by this CPU, for 37 runs (odd, so lanes refill unevenly);
@@ -92,6 +93,31 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
                                                          .elation_after = 10,
                                                          .elation_max = 1000};
   agents.push_back(rb);
+  // The signal's variants (soc::SignalParams): a prediction error with a minimum, prolonged
+  // non-reward (f falls to its minimum 0 at the goal), and two integrators.
+  NamedAgent pe = agent_named(c, "frustration");
+  pe.name = "frustration-prediction-error";
+  auto& pe_spec = std::get<QSoftmaxSpec>(pe.spec);
+  pe_spec.controller->frustration.leak = 0.3;
+  pe_spec.controller->signal = {.prediction_error = 1.5, .minimum = -0.2};
+  pe_spec.outcomes = {0.02, 0.1, -0.5};
+  agents.push_back(pe);
+  NamedAgent nr = agent_named(c, "frustration");
+  nr.name = "frustration-nonreward";
+  auto& nr_spec = std::get<QSoftmaxSpec>(nr.spec);
+  nr_spec.controller->frustration.leak = 0.001;
+  nr_spec.controller->signal.minimum = 0.0;
+  nr_spec.outcomes = {0.003, 0.03, -1e6};
+  agents.push_back(nr);
+  NamedAgent two = agent_named(c, "frustration");
+  two.name = "frustration-two-integrators";
+  auto& two_spec = std::get<QSoftmaxSpec>(two.spec);
+  two_spec.controller->frustration.leak = 0.5;
+  two_spec.controller->frustration.initial = 0.2;  // the slow integrator starts at 0.2 * 0.5 / 0.01
+  two_spec.controller->signal = {.prediction_error = 0.5, .slow_leak = 0.01};
+  two_spec.controller->learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 0.9, .k = 0.5};
+  two_spec.outcomes = {0.0, 0.5, -10.0};
+  agents.push_back(two);
   agents.push_back({"epsilon-greedy", EpsilonGreedySpec{.q = {}, .epsilon = 0.1}});
   agents.push_back({"vdbe", VdbeSpec{}});
   // hold 7 and noise 1: a perturbation every few steps, and both clamps of b reached.
@@ -125,25 +151,37 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
   std::vector<double> Q(static_cast<std::size_t>(states) * 4, qp.initial);
   const bool ctl = qs && qs->controller;
   double f = ctl ? qs->controller->frustration.initial : 0.0;
-  double keep = 1.0, gain = 1.0;
+  double g = 0.0;  // the slow integrator (two integrators)
+  double keep = 1.0, gain = 1.0, keep_slow = 1.0, gain_slow = 1.0;
   RegimeClassifier regimes(ctl ? qs->controller->regimes : RegimeParams{});
   if (ctl) {
     const FrustrationParams& fp = qs->controller->frustration;
-    const double l = fp.leak, dt = fp.dt;
-    if (fp.scheme == IntegrationScheme::kExact) {
-      keep = exp_scalar(-l * dt);
-      gain = l == 0.0 ? dt : -expm1_scalar(-l * dt) / l;
-    } else {
-      keep = 1.0 - l * dt;
-      gain = dt;
+    const double dt = fp.dt;
+    auto constants = [&](double l, double& k, double& gn) {
+      if (fp.scheme == IntegrationScheme::kExact) {
+        k = exp_scalar(-l * dt);
+        gn = l == 0.0 ? dt : -expm1_scalar(-l * dt) / l;
+      } else {
+        k = 1.0 - l * dt;
+        gn = dt;
+      }
+    };
+    constants(fp.leak, keep, gain);
+    if (qs->controller->signal.slow_leak) {
+      constants(*qs->controller->signal.slow_leak, keep_slow, gain_slow);
+      g = fp.initial * fp.leak / *qs->controller->signal.slow_leak;
     }
   }
+  const SignalParams signal = ctl ? qs->controller->signal : SignalParams{};
+  const bool two = signal.slow_leak.has_value();
+  const double weight = two ? *signal.slow_leak / qs->controller->frustration.leak : 0.0;  // L' / L
+  double sigma = two ? f - weight * g : f;  // the signal
   const bool scaled = ctl && qs->controller->learning_rate.kind == LearningRateKind::kFrustration;
   auto rate = [&](double level) {
     const LearningRateParams& lp = qs->controller->learning_rate;
     return lp.alpha * std::clamp(1.0 - exp_scalar(-level / lp.k), 0.0, 1.0);
   };
-  double alpha = scaled ? rate(f) : qp.alpha;
+  double alpha = scaled ? rate(sigma) : qp.alpha;
   double annealed = qs ? qs->temperature.tau0 : 0.0;
   std::vector<double> epsilon(static_cast<std::size_t>(states), vd ? vd->epsilon0 : 0.0);  // VDBE
   // The meta-learners: running averages, b = log(beta), the perturbation and its clock.
@@ -207,7 +245,7 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
         double tau;
         if (ctl) {
           tau = std::min(
-              std::max(qs->controller->temperature.floor, qs->controller->temperature.scale * f),
+              std::max(qs->controller->temperature.floor, qs->controller->temperature.scale * sigma),
               std::numeric_limits<double>::max());
         } else if (qs->temperature.kind == TemperatureKind::kAnnealed) {
           tau = std::max(qs->temperature.floor, annealed);
@@ -253,10 +291,16 @@ MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std:
       }
       if (ctl) {
         const MazeEvent ev = goal ? MazeEvent::kGoal : bump ? MazeEvent::kBump : MazeEvent::kMove;
-        f = keep * f + gain * qs->outcomes[static_cast<std::size_t>(ev)];
-        ++in_regime[static_cast<std::size_t>(regimes.update(f))];
-        if (scaled) alpha = rate(f);
-        f_sum += f;
+        // x = A_o - w * delta, delta = target - Q(s, a) before the backup; each integrator
+        // clamped at the minimum; the signal f or f - (L'/L) g.
+        const double x = qs->outcomes[static_cast<std::size_t>(ev)] - signal.prediction_error * (target - before);
+        auto clamped = [&](double v) { return v < signal.minimum ? signal.minimum : v; };
+        f = clamped(keep * f + gain * x);
+        if (two) g = clamped(keep_slow * g + gain_slow * x);
+        sigma = two ? f - weight * g : f;
+        ++in_regime[static_cast<std::size_t>(regimes.update(sigma))];
+        if (scaled) alpha = rate(sigma);
+        f_sum += sigma;
       } else if (qs && qs->temperature.kind == TemperatureKind::kAnnealed) {
         if (annealed > qs->temperature.floor) annealed *= qs->temperature.decay;
       }

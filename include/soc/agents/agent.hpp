@@ -81,9 +81,12 @@ class QSoftmaxAgent final : public Agent {
     return static_cast<int>(softmax_sample(q_.row(state), temperature(), rng));
   }
   void observe(const Transition& t) override {
+    const double td = controller_ && controller_->wants_td_error()
+                          ? q_.td_error(t.state, t.action, t.reward, t.next_state, t.terminated)
+                          : 0.0;
     q_.backup(t.state, t.action, t.reward, t.next_state, t.terminated);
     if (controller_) {
-      controller_->observe(outcomes_[static_cast<std::size_t>(t.event)]);
+      controller_->observe(outcomes_[static_cast<std::size_t>(t.event)], td);
       if (scale_learning_) q_.set_learning_rate_unchecked(controller_->learning_rate());
     } else {
       temperature_.advance();

@@ -44,6 +44,11 @@ class QTable {
     for (std::size_t i = 1; i < q.size(); ++i) m = q[i] > m ? q[i] : m;
     return m;
   }
+  /// The TD error of a transition before its backup: target - Q(s, a).
+  [[nodiscard]] double td_error(int state, int action, double reward, int next_state, bool terminal) const noexcept {
+    const double target = terminal ? reward : reward + params_.gamma * max(next_state);
+    return target - values_[index(state, action)];
+  }
   /// One backup; returns the new Q(s, a).
   double backup(int state, int action, double reward, int next_state, bool terminal) noexcept {
     const double target = terminal ? reward : reward + params_.gamma * max(next_state);

@@ -50,7 +50,11 @@
 //                dt when L = 0; Euler: 1 - L dt and dt), the lane's regime classifier fed f
 //                (soc::RegimeClassifier::update), and tau = min(max(floor, scale * f), DBL_MAX);
 //                with learning_rate = "frustration", alpha = alpha0 * clamp(1 - exp_scalar(-f / k),
-//                0, 1). (soc_core computes E_f with std::expm1, whose glibc implementation is
+//                0, 1). The signal's variants (soc::SignalParams): the integrator is fed
+//                x = A_o - w * (target - Q(s, a)) when w = prediction_error != 0 (Q(s, a) before
+//                the backup); f = minimum where f < minimum when a minimum is set; with slow_leak a
+//                second integrator g = keep' * g + gain' * x (clamped alike, starting at f0 * L / L'), and
+//                f - (L'/L) g in place of f for tau, alpha, the classifier and the epoch's mean. (soc_core computes E_f with std::expm1, whose glibc implementation is
 //                chosen by CPU; the engine's own exponential keeps the bits the same everywhere.
 //                The two differ by about 1e-16 in absolute terms.)
 //

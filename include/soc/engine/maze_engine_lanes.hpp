@@ -25,6 +25,14 @@ struct SoftmaxConstants {
   double decay = 1.0;             // annealed
   double scale = 1.0;             // frustration: tau = min(max(floor, scale * f), DBL_MAX)
   double keep = 1.0, gain = 1.0;  // frustration: f = keep * f + gain * A_o
+  // The signal's variants (soc::SignalParams): x = A_o - surprise * delta; each integrator clamped
+  // below at `minimum` when `clamp`; with `two`, a slow integrator g = keep_slow g + gain_slow x and
+  // the signal f - slow_weight g (slow_weight = L' / L).
+  double surprise = 0.0;
+  bool clamp = false;
+  double minimum = 0.0;
+  bool two = false;
+  double keep_slow = 1.0, gain_slow = 1.0, slow_weight = 0.0;
   bool scale_learning = false;    // learning_rate = "frustration"
   double alpha0 = 1.0, k = 2.0;   // alpha = alpha0 * clamp(1 - exp(-f / k), 0, 1)
   double gamma = 0.99;
@@ -52,6 +60,7 @@ struct SoftmaxLanes {
   std::int64_t* steps = nullptr;        // steps taken in the epoch
   std::int64_t* done = nullptr;         // after a step: 0, 1 (capped) or 2 (reached the goal)
   double* level = nullptr;              // f (frustration) or T (annealed)
+  double* slow = nullptr;               // g (frustration with two integrators)
   double* alpha = nullptr;
   double* f_sum = nullptr;  // sum of f over the epoch's steps
   // soc::RegimeClassifier's state, field by field.
