@@ -1,4 +1,5 @@
 #include <cmath>
+#include <optional>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -64,28 +65,42 @@ void init_core(py::module_& m) {
   py::class_<FrustrationController>(
       m, "Frustration",
       "Frustration, a leaky integrator of outcomes (df/dt = -leak*f + A_o), with the softmax temperature "
-      "max(floor, scale*f), the learning factor E_f = 1 - exp(-f/k) and the regime classifier of the paper's Fig. 3.")
+      "max(floor, scale*f), the learning factor E_f = 1 - exp(-f/k) and the regime classifier of the paper's Fig. 3. "
+      "Beyond the paper (docs/model.md 12): prediction_error=w feeds A_o - w * td_error, minimum bounds the "
+      "integrator below, slow_leak adds a slow integrator g and the signal f - (slow_leak/leak) g.")
       .def(py::init([](double leak, double dt, const std::string& scheme, double initial, double floor, double scale,
-                       double k, const py::dict& regimes) {
+                       double k, const py::dict& regimes, double prediction_error, std::optional<double> minimum,
+                       std::optional<double> slow_leak) {
              ControllerParams p;
              p.frustration = {.leak = leak, .dt = dt, .initial = initial, .scheme = parse_scheme(scheme)};
              p.temperature = {.kind = TemperatureKind::kFrustration, .floor = floor, .scale = scale};
              p.learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 1.0, .k = k};
              p.regimes = regimes_from(regimes);
+             p.signal.prediction_error = prediction_error;
+             if (minimum) p.signal.minimum = *minimum;
+             p.signal.slow_leak = slow_leak;
              return FrustrationController(p);
            }),
            py::arg("leak") = 1.0, py::arg("dt") = 1.0, py::arg("scheme") = "exact", py::arg("initial") = 0.0,
            py::arg("floor") = 0.001, py::arg("scale") = 1.0, py::arg("k") = 2.0, py::arg("regimes") = py::dict(),
-           "leak >= 0, dt > 0, scheme 'exact' or 'euler', floor > 0; regimes: a dict of the classifier's thresholds.")
+           py::arg("prediction_error") = 0.0, py::arg("minimum") = py::none(), py::arg("slow_leak") = py::none(),
+           "leak >= 0, dt > 0, scheme 'exact' or 'euler', floor > 0; regimes: a dict of the classifier's thresholds; "
+           "prediction_error >= 0; minimum: None or a number <= initial; slow_leak: None or in (0, leak).")
       .def(
           "update",
-          [](FrustrationController& c, double outcome) {
+          [](FrustrationController& c, double outcome, double td_error) {
             // The C++ step trusts its caller; from Python a NaN would be kept as "control".
             if (!std::isfinite(outcome)) throw std::invalid_argument("update: the outcome must be a finite number");
-            return c.observe(outcome);
+            if (!std::isfinite(td_error)) throw std::invalid_argument("update: td_error must be a finite number");
+            return c.observe(outcome, td_error);
           },
-          py::arg("outcome"), "Integrates one outcome A_o (finite); returns the new frustration.")
-      .def_property_readonly("value", &FrustrationController::frustration, "The frustration level f.")
+          py::arg("outcome"), py::arg("td_error") = 0.0,
+          "Integrates one outcome A_o (finite) and, with prediction_error set, the step's TD error (target - Q(s, a) "
+          "before the backup); returns the new frustration signal.")
+      .def_property_readonly("value", &FrustrationController::frustration,
+                             "The frustration signal: f, or f - (slow_leak/leak) g with two integrators.")
+      .def_property_readonly("fast", &FrustrationController::fast, "The (paper's) integrator f.")
+      .def_property_readonly("slow", &FrustrationController::slow, "The slow integrator g (0 without slow_leak).")
       .def("set_value", &FrustrationController::set_frustration, py::arg("f"),
            "Sets f directly (e.g. the reset at walking onset) and classifies it.")
       .def("e_f", &FrustrationController::error_factor, "E_f = 1 - exp(-f/k) (the paper's eq. 5).")

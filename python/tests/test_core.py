@@ -35,6 +35,24 @@ def test_frustration_drives_temperature_and_regime():
     assert f.value == 0.0
 
 
+def test_frustration_signal_variants():
+    # The hand-computed values of tests/core/signal_test.cpp.
+    pe = soc.Frustration(leak=0.0, prediction_error=2.0)
+    assert pe.update(0.1, td_error=-0.5) == pytest.approx(1.1, abs=1e-15)
+    nr = soc.Frustration(leak=0.0, minimum=0.0)
+    nr.update(0.25)
+    assert nr.update(-1e6) == 0.0 and nr.fast == 0.0
+    two = soc.Frustration(leak=1.0, slow_leak=0.5)
+    assert two.update(1.0) == pytest.approx(math.exp(-0.5) - math.exp(-1.0), abs=1e-15)
+    assert two.slow == pytest.approx(2 * (1 - math.exp(-0.5)), abs=1e-15)
+    with pytest.raises(soc.ConfigError, match="slow_leak"):
+        soc.Frustration(leak=1.0, slow_leak=2.0)
+    with pytest.raises(soc.ConfigError, match="minimum"):
+        soc.Frustration(initial=0.0, minimum=1.0)
+    with pytest.raises(soc.ConfigError, match="td_error"):
+        pe.update(0.0, td_error=float("nan"))
+
+
 def test_softmax_sampling_and_probabilities():
     p = soc.softmax_probabilities([0.0, 1.0], 1.0)
     assert isinstance(p, np.ndarray)

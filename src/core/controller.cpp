@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -13,21 +14,27 @@ TemperatureParams forced_frustration(TemperatureParams p) {
   return p;
 }
 
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 const ControllerParams& checked(const ControllerParams& p) {
   const SignalParams& s = p.signal;
   if (!(s.prediction_error >= 0.0) || !std::isfinite(s.prediction_error)) {
-    throw std::invalid_argument("prediction_error must be a finite number >= 0, got " + std::to_string(s.prediction_error));
+    throw std::invalid_argument("prediction_error must be a finite number >= 0, got " + num(s.prediction_error));
   }
   if (std::isnan(s.minimum) || s.minimum == std::numeric_limits<double>::infinity()) {
     throw std::invalid_argument("minimum must be a number below infinity (or -infinity for none)");
   }
   if (p.frustration.initial < s.minimum) {
-    throw std::invalid_argument("initial (" + std::to_string(p.frustration.initial) + ") must be >= minimum (" +
-                                std::to_string(s.minimum) + ")");
+    throw std::invalid_argument("initial (" + num(p.frustration.initial) + ") must be >= minimum (" +
+                                num(s.minimum) + ")");
   }
   if (s.slow_leak && !(*s.slow_leak > 0.0 && *s.slow_leak < p.frustration.leak)) {
-    throw std::invalid_argument("slow_leak must be above 0 and below leak (" + std::to_string(p.frustration.leak) +
-                                "), got " + std::to_string(*s.slow_leak));
+    throw std::invalid_argument("slow_leak must be above 0 and below leak (" + num(p.frustration.leak) +
+                                "), got " + num(*s.slow_leak));
   }
   return p;
 }

@@ -93,7 +93,7 @@ QSoftmaxSpec parse_q_softmax(ConfigSection a, const std::vector<std::string>& ev
     c.learning_rate.alpha = s.q.alpha;
     if (c.learning_rate.kind == LearningRateKind::kFrustration) c.learning_rate.k = a.number("k", 2.0, Range::above(0.0));
     c.regimes = parse_regimes(a.section("regimes"), RegimeParams{});
-    // The signal's variants (docs/model.md 8); absent, the paper's integrator.
+    // The signal's variants (docs/model.md 12); absent, the paper's integrator.
     c.signal.prediction_error = a.number("prediction_error", 0.0, Range::at_least(0.0));
     if (a.has("minimum")) c.signal.minimum = a.number("minimum", 0.0);
     if (a.has("slow_leak")) c.signal.slow_leak = a.number("slow_leak", 0.0, Range::above(0.0));

@@ -26,6 +26,12 @@ expect "out of range" 2 "agents.frustration.leak = -1 is out of range: must be >
   -- maze --runs 2 --out out1 --set agents.frustration.leak=-1
 expect "non-positive temperature floor" 2 "agents.frustration.floor = 0 is out of range: must be > 0" \
   -- maze --runs 2 --out out1 --set agents.frustration.floor=0
+expect "a slow integrator not slower than the fast one" 2 "configs/maze.toml:[0-9]*: \[agents.frustration\]: slow_leak must be above 0 and below leak" \
+  -- maze --runs 2 --out out1 --set agents.frustration.slow_leak=1.5
+expect "a negative prediction-error weight" 2 "agents.frustration.prediction_error = -1 is out of range: must be >= 0" \
+  -- maze --runs 2 --out out1 --set agents.frustration.prediction_error=-1
+expect "a minimum above the initial level" 2 "initial \(0\) must be >= minimum \(0.5\)" \
+  -- maze --runs 2 --out out1 --set agents.frustration.minimum=0.5
 cat > typo.toml <<TOML
 [maze]
 layouts = ["$src/data/mazes/m1.txt", "$src/data/mazes/m2.txt"]

@@ -8,7 +8,7 @@
 // temperature() and learning_rate() and passes them on through their setters,
 // so policies know nothing of frustration.
 //
-// Beyond the paper (docs/model.md 8), the signal can be shaped by SignalParams; the defaults are
+// Beyond the paper (docs/model.md 12), the signal can be shaped by SignalParams; the defaults are
 // the paper's integrator, bit for bit:
 //   fed      x = A_o - w * delta         delta: the learner's TD error of the step (w = prediction_error)
 //   fast     f = max(minimum, keep * f + gain * x)      leak L (the paper's integrator)

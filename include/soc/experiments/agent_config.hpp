@@ -12,7 +12,7 @@
 //
 // Keys common to all: type, gamma, alpha, q_init. constant: value. frustration also:
 // initial, learning_rate ("constant" | "frustration"), k, a [regimes] table, and the signal's
-// variants (soc::SignalParams, docs/model.md 8): prediction_error, minimum, slow_leak.
+// variants (soc::SignalParams, docs/model.md 12): prediction_error, minimum, slow_leak.
 // A key that does not belong to the agent's type or temperature kind is an unknown key.
 //
 //   type = "epsilon-greedy": epsilon
