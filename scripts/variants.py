@@ -42,7 +42,7 @@ def candidates():
     add("paper-tuned", "L1-floor0.001", {"temperature": "frustration"})
     for t in [0.03, 0.05, 0.1, 0.18, 0.3, 0.56, 1.0, 1.8, 3.2]:
         add("constant", f"T{t:g}", {"temperature": "constant", "value": t})
-    for e in [0.01, 0.03, 0.1, 0.3]:
+    for e in [0.01, 0.03, 0.1, 0.3, 0.5]:
         add("epsilon-greedy", f"eps{e:g}", {"type": "epsilon-greedy", "epsilon": e})
     for mu in [0.1, 1.0]:
         for noise in [0.5, 1.0]:
@@ -59,13 +59,14 @@ def candidates():
             {"type": "dyna-q+", "epsilon": 0.1, "planning": 10, "kappa": kappa, "alpha": 0.5})
     # Prolonged non-reward: every move and bump adds a, the goal brings f back to its minimum 0.
     for a in [0.001, 0.003, 0.01]:
-        for leak in [0.0, 0.001, 0.01]:
-            for bump in [1, 10]:
-                add("nonreward", f"a{a:g}-L{leak:g}-bump{bump}x",
-                    {"temperature": "frustration", "leak": leak, "minimum": 0.0,
-                     "outcomes": {"move": a, "bump": bump * a, "goal": -1e6}})
+        for leak in [0.0, 0.001]:
+            for bump in [1, 10, 30]:
+                for floor in [0.001, 0.1]:
+                    add("nonreward", f"a{a:g}-L{leak:g}-bump{bump}x-floor{floor:g}",
+                        {"temperature": "frustration", "leak": leak, "minimum": 0.0, "floor": floor,
+                         "outcomes": {"move": a, "bump": bump * a, "goal": -1e6}})
     # A prediction error: the integrator is fed -w * delta (no fixed outcomes).
-    for w in [0.3, 1.0, 3.0]:
+    for w in [0.3, 1.0, 3.0, 10.0]:
         for leak in [0.03, 0.3]:
             for lo in [None, 0.0]:
                 t = {"temperature": "frustration", "leak": leak, "prediction_error": w,

@@ -42,11 +42,14 @@ MazeExperimentConfig paper(std::int64_t runs = 1) {
   return parse_maze_config(c);
 }
 
-const NamedAgent& agent_named(const MazeExperimentConfig& c, std::string_view name) {
-  for (const NamedAgent& a : c.agents) {
+const NamedAgent& agent_named_in(const std::vector<NamedAgent>& agents, std::string_view name) {
+  for (const NamedAgent& a : agents) {
     if (a.name == name) return a;
   }
   throw std::runtime_error("no agent " + std::string(name));
+}
+const NamedAgent& agent_named(const MazeExperimentConfig& c, std::string_view name) {
+  return agent_named_in(c.agents, name);
 }
 
 // The paper's four agents and two more: frustration with learning_rate = "frustration", and
@@ -116,6 +119,10 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
   two_spec.controller->frustration.initial = 0.2;  // the slow integrator starts at 0.2 * 0.5 / 0.01
   two_spec.controller->signal = {.prediction_error = 0.5, .slow_leak = 0.01};
   two_spec.controller->learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 0.9, .k = 0.5};
+  // A floor of 0.3 with scale 3: the temperature is the signal's in about a fifth of the steps,
+  // and runs are capped in about a fifth of the epochs after the switch, not in all (cheaper).
+  two_spec.controller->temperature.floor = 0.3;
+  two_spec.controller->temperature.scale = 3.0;
   two_spec.outcomes = {0.0, 0.5, -10.0};
   agents.push_back(two);
   agents.push_back({"epsilon-greedy", EpsilonGreedySpec{.q = {}, .epsilon = 0.1}});
@@ -664,6 +671,30 @@ TEST(MazeEngine, ReproducesThePapersChangingMaze) {
     for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
   }
   EXPECT_GE(static_cast<double>(capped) / (50.0 * 60.0), 0.9);  // M2
+}
+
+// Prolonged non-reward (docs/model.md 12): frustration that grows while no goal comes and falls to
+// 0 on the goal. The agent learns M1's path, and after the switch it hardly ever hits the cap: the
+// longer the old path fails, the more it explores, until it finds M2's.
+TEST(MazeEngine, TheNonRewardVariantRelearnsAfterTheSwitch) {
+  const Fixture& fx = fixture();
+  const NamedAgent& nr = agent_named_in(fx.agents, "frustration-nonreward");
+  const auto runs = run_indices(50);
+  const auto out = run_maze_engine(fx.maze, *maze_agent(nr.spec), {.agent = nr.name}, runs, {.width = 16, .threads = 2});
+  EXPECT_LE(mean_over(out, 61, 80), 1.5 * 12);    // M1's path
+  EXPECT_LE(mean_over(out, 121, 140), 1.5 * 12);  // M2's path
+  std::size_t capped = 0;
+  for (const MazeRun& r : out) {
+    for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
+  }
+  // Rarely capped (f saturates at a / L = 3 here, a temperature at which a walk of 5000 steps can
+  // still miss the goal): 1 of the 3000 epochs after the switch in these runs, the paper's agent
+  // about 17%.
+  EXPECT_LE(static_cast<double>(capped) / (50.0 * 60.0), 0.01);
+  // The paper's agent, on the same runs' keys, needs more steps after the switch.
+  const auto paper = run_maze_engine(fx.maze, *maze_agent(agent_named(fx.config, "frustration").spec),
+                                     {.agent = "frustration"}, runs, {.width = 16, .threads = 2});
+  EXPECT_LT(mean_over(out, 81, 140), mean_over(paper, 81, 140));
 }
 
 // The batched engine and the scalar one (soc::run_maze_once, PCG64 and glibc's exp) draw from
