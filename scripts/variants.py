@@ -150,13 +150,17 @@ def select(tuning, stream=sys.stdout):
     print("#   scripts/variants.py select results/sweeps/variants_tuning.sqlite", file=stream)
     print("# from the tuning store of variants_tuning.toml: per family, each agent's parameter set with the", file=stream)
     print("# lowest mean total steps on the tuning mazes (and every fixed temperature), on 100 test mazes per", file=stream)
-    print("# family (seeds 0-99, which tuning did not see), 100 runs each.", file=stream)
+    print("# family (seeds 0-99, which tuning did not see), 40 runs each.", file=stream)
+    import textwrap
+
     for f in FAMILIES:
         chosen = ", ".join(c[(f, k)] for k in ORDER if (f, k) in c)
-        print(f"#   {f}: {chosen}", file=stream)
+        for line in textwrap.wrap(f"{f}: {chosen}", 100, initial_indent="#   ", subsequent_indent="#     ",
+                                   break_on_hyphens=False):
+            print(line, file=stream)
     print("# soc sweep configs/sweeps/variants_test.toml", file=stream)
-    print('experiment = "maze"\nconfig = "variants_agents.toml"\nruns = 100\nseed = 2', file=stream)
-    print("agents = [" + ", ".join(f'"{a}"' for a in agents) + "]", file=stream)
+    print('experiment = "maze"\nconfig = "variants_agents.toml"\nruns = 40\nseed = 2', file=stream)
+    print("agents = [\n" + "".join(f'  "{a}",\n' for a in agents) + "]", file=stream)
     print('\n[[axis]]\nkey = "maze.maze_seed"\nlinspace = [0, 99, 100]', file=stream)
     print('\n[[axis]]\nkey = "maze.family"\nvalues = ["blocking", "shortcut", "two-wall"]', file=stream)
 

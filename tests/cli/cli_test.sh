@@ -32,6 +32,8 @@ expect "a negative prediction-error weight" 2 "agents.frustration.prediction_err
   -- maze --runs 2 --out out1 --set agents.frustration.prediction_error=-1
 expect "a minimum above the initial level" 2 "initial \(0\) must be >= minimum \(0.5\)" \
   -- maze --runs 2 --out out1 --set agents.frustration.minimum=0.5
+# The named variant of the signal (configs/variants.toml) runs beside the paper's agents.
+expect "configs/variants.toml runs" 0 "M1\[frustration-nonreward\]" -- maze --runs 3 --out variants --config "$src/configs/variants.toml"
 cat > typo.toml <<TOML
 [maze]
 layouts = ["$src/data/mazes/m1.txt", "$src/data/mazes/m2.txt"]
