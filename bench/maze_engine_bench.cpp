@@ -9,7 +9,9 @@
 // iteration, in batches of `width` lanes (lanes refill as runs end). BM_Scalar/<agent>: one run
 // of soc::run_maze_once per iteration. Agents 0-3 are configs/maze.toml's (annealed-0.001,
 // annealed-0.05, constant-0.1, frustration), 4 is epsilon-greedy (epsilon 0.1), 5-7 are
-// configs/compare.toml's vdbe, meta and meta-simple.
+// configs/compare.toml's vdbe, meta and meta-simple, 8 is configs/variants.toml's
+// frustration-nonreward (a lower bound on f), and 9 the most expensive signal: a prediction error
+// and two integrators (docs/model.md 12).
 // Results and the machine: bench/README.md.
 #include <benchmark/benchmark.h>
 
@@ -39,6 +41,17 @@ struct Setup {
         if (a.name == name) agents.push_back(a);
       }
     }
+    soc::Config v = soc::Config::from_file(soc::find_data_file("configs/maze.toml"));
+    v.layer_file(soc::find_data_file("configs/variants.toml"), {"agents"});
+    for (const soc::NamedAgent& a : soc::parse_maze_config(v).agents) {
+      if (a.name == "frustration-nonreward") agents.push_back(a);
+    }
+    soc::NamedAgent two = config.agents[3];  // the paper's frustration agent, with both variants
+    two.name = "frustration-pe-two";
+    auto& spec = std::get<soc::QSoftmaxSpec>(two.spec);
+    spec.controller->frustration.leak = 0.5;
+    spec.controller->signal = {.prediction_error = 0.5, .minimum = -1.0, .slow_leak = 0.01};
+    agents.push_back(two);
   }
 };
 const Setup& setup() {
@@ -75,7 +88,7 @@ void BM_Engine(benchmark::State& state) {
   state.SetLabel(agent.name + " " + soc::engine::dispatch_target_name());
 }
 BENCHMARK(BM_Engine)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1, 4, 8, 16, 32, 64}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {1, 4, 8, 16, 32, 64}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_Scalar(benchmark::State& state) {
@@ -93,7 +106,7 @@ void BM_Scalar(benchmark::State& state) {
   state.SetItemsProcessed(steps);
   state.SetLabel(agent.name);
 }
-BENCHMARK(BM_Scalar)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Scalar)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -42,7 +42,7 @@ def candidates():
     add("paper-tuned", "L1-floor0.001", {"temperature": "frustration"})
     for t in [0.03, 0.05, 0.1, 0.18, 0.3, 0.56, 1.0, 1.8, 3.2]:
         add("constant", f"T{t:g}", {"temperature": "constant", "value": t})
-    for e in [0.01, 0.03, 0.1, 0.3, 0.5]:
+    for e in [0.01, 0.03, 0.1, 0.3, 0.5, 0.7]:
         add("epsilon-greedy", f"eps{e:g}", {"type": "epsilon-greedy", "epsilon": e})
     for mu in [0.1, 1.0]:
         for noise in [0.5, 1.0]:
@@ -60,13 +60,13 @@ def candidates():
     # Prolonged non-reward: every move and bump adds a, the goal brings f back to its minimum 0.
     for a in [0.001, 0.003, 0.01]:
         for leak in [0.0, 0.001]:
-            for bump in [1, 10, 30]:
+            for bump in [1, 10, 30, 100]:
                 for floor in [0.001, 0.1]:
                     add("nonreward", f"a{a:g}-L{leak:g}-bump{bump}x-floor{floor:g}",
                         {"temperature": "frustration", "leak": leak, "minimum": 0.0, "floor": floor,
                          "outcomes": {"move": a, "bump": bump * a, "goal": -1e6}})
     # A prediction error: the integrator is fed -w * delta (no fixed outcomes).
-    for w in [0.3, 1.0, 3.0, 10.0]:
+    for w in [0.3, 1.0, 3.0, 10.0, 30.0]:
         for leak in [0.03, 0.3]:
             for lo in [None, 0.0]:
                 t = {"temperature": "frustration", "leak": leak, "prediction_error": w,
@@ -224,14 +224,19 @@ def report(tuning, test, figure=None):
         rank = 1 + [r["agent"] for r in model_free].index(bv["agent"])
         beats_all = all(bv["total"][2] < bootstrap(tf[tf["agent"] == a].sort_values("maze")["total_steps"])[1]
                         for a in consts.index)
-        verdicts.append((f, beats_all, rank))
+        others = [r for r in model_free if r["agent"] != bv["agent"]]
+        runner = others[0]
+        ru_rows = tf[tf["agent"] == runner["agent"]].sort_values("maze")
+        to_runner = bootstrap(bv_rows["total_steps"].to_numpy() - ru_rows["total_steps"].to_numpy())
+        verdicts.append((f, beats_all, rank, runner["agent"], to_runner))
         print(f"| {f} | {bv['agent']} | {bv['total'][0]:,.0f} | {bc} | {fixed[0]:,.0f} ({fixed[1]:,.0f}-{fixed[2]:,.0f}) "
               f"| {diff[0]:,.0f} ({diff[1]:,.0f} to {diff[2]:,.0f}) | {'yes' if overlap else 'no'} | {rank} of "
               f"{len(model_free)} |")
     print()
-    for f, beats_all, rank in verdicts:
+    for f, beats_all, rank, runner, d in verdicts:
         print(f"- {f}: the best variant {'beats' if beats_all else 'does not beat'} every fixed temperature with "
-              f"non-overlapping intervals, and ranks {rank} among the model-free agents.")
+              f"non-overlapping intervals and ranks {rank} among the model-free agents; against the next of them "
+              f"({runner}) its paired difference is {d[0]:,.0f} ({d[1]:,.0f} to {d[2]:,.0f}).")
     if figure:
         import matplotlib
 
@@ -240,20 +245,31 @@ def report(tuning, test, figure=None):
 
         colours = {"paper": "#444444", "paper-tuned": "#888888", "constant": "#1f77b4", "dyna-q+": "#bcbd22",
                    "nonreward": "#d62728", "prediction-error": "#ff7f0e", "two-integrators": "#9467bd"}
-        fig, axes = plt.subplots(1, len(FAMILIES), figsize=(13, 4.4), sharey=True)
+        fig, axes = plt.subplots(1, len(FAMILIES), figsize=(13, 4.6), sharey=True)
+        bottom = 0.5 * min(r["total"][1] for r in rows)
+        top = 1.8 * max(r["total"][2] for r in rows)
         for ax, f in zip(axes, FAMILIES):
             fam = [r for r in rows if r["family"] == f]
             x = np.arange(len(fam))
             means = np.array([r["total"][0] for r in fam])
             err = np.array([[r["total"][0] - r["total"][1] for r in fam], [r["total"][2] - r["total"][0] for r in fam]])
-            ax.bar(x, means, yerr=err, capsize=3, color=[colours.get(r["kind"], "#2ca02c") for r in fam])
+            ax.bar(x, means - bottom, bottom=bottom, yerr=err, capsize=3,
+                   color=[colours.get(r["kind"], "#2ca02c") for r in fam])
+            for xi, r in zip(x, fam):
+                ax.text(xi, r["total"][2] * 1.08, f"{r['total'][0] / 1000:.0f}k" if r["total"][0] >= 9500
+                        else f"{r['total'][0] / 1000:.1f}k", ha="center", fontsize=7)
+            # The best fixed temperature on these test mazes (of all nine), for the eye.
+            best_fixed = t[(t["family"] == f) & (t["kind"] == "constant")].groupby("agent")["total_steps"].mean().min()
+            ax.axhline(best_fixed, color="#1f77b4", linestyle="--", linewidth=0.8)
             ax.set_xticks(x)
             ax.set_xticklabels([r["kind"] for r in fam], rotation=60, ha="right", fontsize=8)
             ax.set_yscale("log")
+            ax.set_ylim(bottom=bottom, top=top)
             ax.set_title(f"{f} (test mazes: {fam[0]['mazes'] if fam else 0})")
             ax.grid(axis="y", alpha=0.3)
         axes[0].set_ylabel("total steps over 140 epochs (mean over mazes)")
-        fig.suptitle("Each agent with its parameters tuned on other mazes of the family; 95% intervals over test mazes")
+        fig.suptitle("Each agent with its parameters tuned on other mazes of the family; 95% intervals over test mazes; "
+                     "dashed: the best of nine fixed temperatures on the test mazes", fontsize=10)
         fig.tight_layout()
         fig.savefig(figure)
 
