@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""What frustration's dynamics add, on generated mazes nobody tuned for (docs/results.md, "Variants").
+"""What frustration's dynamics add, on generated mazes nobody tuned for (docs/results.md, "What frustration's
+dynamics add").
 
 Three steps, each rerunnable:
 
@@ -95,7 +96,8 @@ def toml_value(v):
 
 
 def write_agents(stream=sys.stdout):
-    print("# The candidates of the variants comparison (docs/results.md, \"Variants\"), written by", file=stream)
+    print("# The candidates of the variants comparison (docs/results.md, \"What frustration's dynamics add\"), written by",
+          file=stream)
     print("# scripts/variants.py agents. Named <kind>_<parameters>; the selection picks one per kind and family.",
           file=stream)
     for name, _, table in candidates():
@@ -136,17 +138,31 @@ def per_maze(store):
     return g
 
 
-def choices(tuning):
-    """Per family and kind, the parameter set with the lowest mean total steps over the tuning mazes."""
+def tuned(tuning):
+    """Per family and kind, the parameter set with the lowest mean total steps over the tuning mazes, and that mean."""
     m = per_maze(tuning).groupby(["family", "kind", "agent"], as_index=False)["total_steps"].mean()
     best = m.loc[m.groupby(["family", "kind"])["total_steps"].idxmin()]
-    return {(r.family, r.kind): r.agent for r in best.itertuples()}
+    return {(r.family, r.kind): (r.agent, r.total_steps) for r in best.itertuples()}
+
+
+def choices(tuning):
+    return {key: agent for key, (agent, _) in tuned(tuning).items()}
+
+
+def paired(tf, a, b):
+    """The per-maze differences a - b over the mazes both ran (every cell runs every agent: all of them)."""
+    x = tf[tf["agent"] == a][["maze", "total_steps"]]
+    y = tf[tf["agent"] == b][["maze", "total_steps"]]
+    both = x.merge(y, on="maze", suffixes=("_a", "_b"))
+    assert len(both) == len(x) == len(y), f"{a} and {b} ran on different mazes"
+    return bootstrap(both["total_steps_a"] - both["total_steps_b"])
 
 
 def select(tuning, stream=sys.stdout):
     c = choices(tuning)
     agents = sorted(set(c.values()) | {n for n, k, _ in candidates() if k == "constant"})
-    print("# The test half of the variants comparison (docs/results.md, \"Variants\"), written by", file=stream)
+    print("# The test half of the variants comparison (docs/results.md, \"What frustration's dynamics add\"), written by",
+          file=stream)
     print("#   scripts/variants.py select results/sweeps/variants_tuning.sqlite", file=stream)
     print("# from the tuning store of variants_tuning.toml: per family, each agent's parameter set with the", file=stream)
     print("# lowest mean total steps on the tuning mazes (and every fixed temperature), on 100 test mazes per", file=stream)
@@ -206,29 +222,29 @@ def report(tuning, test, figure=None):
           "(variant - fixed) | intervals overlap | rank among model-free |")
     print("|---|---|---|---|---|---|---|---|")
     verdicts = []
+    tuning_means = tuned(tuning)
     for f in FAMILIES:
         tf = t[t["family"] == f]
         fam = [r for r in rows if r["family"] == f]
         var = [r for r in fam if r["kind"] in VARIANTS]
         if not var:
             continue
-        bv = min(var, key=lambda r: r["total"][0])
-        consts = tf[tf["kind"] == "constant"].groupby("agent")["total_steps"].mean().sort_values()
-        bc = consts.index[0]
-        bc_rows = tf[tf["agent"] == bc].sort_values("maze")
-        bv_rows = tf[tf["agent"] == bv["agent"]].sort_values("maze")
-        fixed = bootstrap(bc_rows["total_steps"])
-        diff = bootstrap(bv_rows["total_steps"].to_numpy() - bc_rows["total_steps"].to_numpy())
+        # The best variant is the one best on the tuning mazes: the test mazes only measure it.
+        bv = min(var, key=lambda r: tuning_means[(f, r["kind"])][1])
+        totals = {a: bootstrap(g.sort_values("maze")["total_steps"]) for a, g in tf.groupby("agent")}
+        consts = sorted((a for a in totals if kind_of(a) == "constant"), key=lambda a: totals[a][0])
+        bc = consts[0]
+        fixed = totals[bc]
+        diff = paired(tf, bv["agent"], bc)
         overlap = not (bv["total"][2] < fixed[1] or fixed[2] < bv["total"][1])
-        model_free = sorted((r for r in fam if r["kind"] not in MODEL_BASED), key=lambda r: r["total"][0])
-        rank = 1 + [r["agent"] for r in model_free].index(bv["agent"])
-        beats_all = all(bv["total"][2] < bootstrap(tf[tf["agent"] == a].sort_values("maze")["total_steps"])[1]
-                        for a in consts.index)
-        others = [r for r in model_free if r["agent"] != bv["agent"]]
-        runner = others[0]
-        ru_rows = tf[tf["agent"] == runner["agent"]].sort_values("maze")
-        to_runner = bootstrap(bv_rows["total_steps"].to_numpy() - ru_rows["total_steps"].to_numpy())
-        verdicts.append((f, beats_all, rank, runner["agent"], to_runner))
+        # Ranked among the model-free agents as tuned, with every fixed temperature on the test mazes.
+        model_free = sorted({r["agent"] for r in fam if r["kind"] not in MODEL_BASED} | set(consts),
+                            key=lambda a: totals[a][0])
+        rank = 1 + model_free.index(bv["agent"])
+        beats_all = all(bv["total"][2] < totals[a][1] for a in consts)
+        runner = next(a for a in model_free if a != bv["agent"])
+        to_runner = paired(tf, bv["agent"], runner)
+        verdicts.append((f, beats_all, rank, runner, to_runner))
         print(f"| {f} | {bv['agent']} | {bv['total'][0]:,.0f} | {bc} | {fixed[0]:,.0f} ({fixed[1]:,.0f}-{fixed[2]:,.0f}) "
               f"| {diff[0]:,.0f} ({diff[1]:,.0f} to {diff[2]:,.0f}) | {'yes' if overlap else 'no'} | {rank} of "
               f"{len(model_free)} |")
