@@ -102,9 +102,11 @@ void init_core(py::module_& m) {
       .def_property_readonly("fast", &FrustrationController::fast, "The (paper's) integrator f.")
       .def_property_readonly("slow", &FrustrationController::slow, "The slow integrator g (0 without slow_leak).")
       .def("set_value", &FrustrationController::set_frustration, py::arg("f"),
-           "Sets f directly (e.g. the reset at walking onset) and classifies it.")
+           "Sets the signal directly (e.g. the reset at walking onset) and classifies it; with slow_leak the slow "
+           "integrator keeps its value and the fast one is set to f + (slow_leak/leak) * slow.")
       .def("e_f", &FrustrationController::error_factor, "E_f = 1 - exp(-f/k) (the paper's eq. 5).")
-      .def_property_readonly("temperature", &FrustrationController::temperature, "max(floor, scale * f).")
+      .def_property_readonly("temperature", &FrustrationController::temperature,
+                             "max(floor, scale * signal), the signal being value.")
       .def_property_readonly("learning_rate", &FrustrationController::learning_rate, "E_f clamped to [0, 1].")
       .def_property_readonly(
           "regime", [](const FrustrationController& c) { return std::string(to_string(c.regime())); },

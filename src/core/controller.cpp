@@ -26,15 +26,31 @@ const ControllerParams& checked(const ControllerParams& p) {
     throw std::invalid_argument("prediction_error must be a finite number >= 0, got " + num(s.prediction_error));
   }
   if (std::isnan(s.minimum) || s.minimum == std::numeric_limits<double>::infinity()) {
-    throw std::invalid_argument("minimum must be a number below infinity (or -infinity for none)");
+    throw std::invalid_argument("minimum must be a number below infinity (or -infinity for none), got " +
+                                num(s.minimum));
   }
   if (p.frustration.initial < s.minimum) {
     throw std::invalid_argument("initial (" + num(p.frustration.initial) + ") must be >= minimum (" +
                                 num(s.minimum) + ")");
   }
-  if (s.slow_leak && !(*s.slow_leak > 0.0 && *s.slow_leak < p.frustration.leak)) {
-    throw std::invalid_argument("slow_leak must be above 0 and below leak (" + num(p.frustration.leak) +
-                                "), got " + num(*s.slow_leak));
+  // The integrator's own parameters (the leak among them) are checked by Frustration, after this:
+  // a slow_leak is compared with a valid leak only.
+  const double leak = p.frustration.leak;
+  if (s.slow_leak && std::isfinite(leak) && leak >= 0.0) {
+    if (!(*s.slow_leak > 0.0 && *s.slow_leak < leak)) {
+      throw std::invalid_argument("slow_leak must be above 0 and below leak (" + num(leak) + "), got " +
+                                  num(*s.slow_leak));
+    }
+    // g0 = f0 L / L' must be a number the slow integrator can hold, and within the bound.
+    const double g0 = p.frustration.initial * leak / *s.slow_leak;
+    if (!std::isfinite(g0)) {
+      throw std::invalid_argument("slow_leak: the slow integrator's start, initial * leak / slow_leak = " + num(g0) +
+                                  ", is not finite");
+    }
+    if (g0 < s.minimum) {
+      throw std::invalid_argument("slow_leak: the slow integrator's start, initial * leak / slow_leak = " + num(g0) +
+                                  ", is below minimum (" + num(s.minimum) + ")");
+    }
   }
   return p;
 }

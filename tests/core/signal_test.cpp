@@ -81,6 +81,31 @@ TEST(Signal, TwoIntegratorsStartAtTheSameAverage) {
   FrustrationController c(p);
   EXPECT_DOUBLE_EQ(c.slow(), 0.3 * 0.5 / 0.01);  // g0 = f0 L / L' = 15
   EXPECT_NEAR(c.frustration(), 0.0, 1e-15);
+  c.observe(1.0);
+  c.observe(-2.0);
+  c.reset();  // back to f0 and g0, not to 0
+  EXPECT_EQ(c.fast(), 0.3);
+  EXPECT_DOUBLE_EQ(c.slow(), 15.0);
+  EXPECT_NEAR(c.frustration(), 0.0, 1e-15);
+  // Setting the signal keeps the slow integrator and moves the fast one: f = 0.7 + 0.02 * 15 = 1.
+  c.set_frustration(0.7);
+  EXPECT_EQ(c.frustration(), 0.7);
+  EXPECT_DOUBLE_EQ(c.slow(), 15.0);
+  EXPECT_DOUBLE_EQ(c.fast(), 1.0);
+}
+
+TEST(Signal, TheMinimumBoundsBothIntegrators) {
+  ControllerParams p = no_leak();
+  p.frustration.leak = 1.0;
+  p.signal = {.minimum = -1.0, .slow_leak = 0.5};
+  FrustrationController c(p);
+  // x = -3: f = (1 - e^-1) * -3 = -1.896 and g = 2 (1 - e^-0.5) * -3 = -2.361, both clamped to -1;
+  // the signal is -1 - 0.5 * -1 = -0.5.
+  EXPECT_DOUBLE_EQ(c.observe(-3.0), -0.5);
+  EXPECT_EQ(c.fast(), -1.0);
+  EXPECT_EQ(c.slow(), -1.0);
+  // x = 1 from there: f = -e^-1 + (1 - e^-1) = 1 - 2 e^-1, g = -e^-0.5 + 2 (1 - e^-0.5) = 2 - 3 e^-0.5.
+  EXPECT_NEAR(c.observe(1.0), (1.0 - 2.0 * std::exp(-1.0)) - 0.5 * (2.0 - 3.0 * std::exp(-0.5)), 1e-15);
 }
 
 TEST(Signal, TwoIntegratorsRiseWhenOutcomesGetWorse) {
@@ -131,6 +156,22 @@ TEST(Signal, RejectsBadParametersNamingThem) {
   EXPECT_NE(message(p).find("slow_leak"), std::string::npos);
   p.signal.slow_leak = 0.5;
   EXPECT_EQ(message(p), "");
+  // The slow integrator's start f0 L / L' below the minimum: f0 = -1 = minimum, g0 = -2.
+  p.frustration.initial = -1.0;
+  p.signal.minimum = -1.0;
+  EXPECT_NE(message(p).find("slow_leak"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("below minimum"), std::string::npos) << message(p);
+  // A start the integrator cannot hold: f0 L / L' overflows.
+  p = no_leak();
+  p.frustration = {.leak = 1.0, .dt = 1.0, .initial = 1e300};
+  p.signal.slow_leak = 1e-300;
+  EXPECT_NE(message(p).find("not finite"), std::string::npos) << message(p);
+  // An invalid leak is reported as the leak's error, not as slow_leak's.
+  p = no_leak();
+  p.frustration.leak = -1.0;
+  p.signal.slow_leak = 0.5;
+  EXPECT_EQ(message(p).find("slow_leak"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("leak"), std::string::npos) << message(p);
 }
 
 TEST(Signal, TheAgentFeedsItsTdError) {

@@ -117,7 +117,8 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
   auto& two_spec = std::get<QSoftmaxSpec>(two.spec);
   two_spec.controller->frustration.leak = 0.5;
   two_spec.controller->frustration.initial = 0.2;  // the slow integrator starts at 0.2 * 0.5 / 0.01
-  two_spec.controller->signal = {.prediction_error = 0.5, .slow_leak = 0.01};
+  // A minimum of -2 binds for both integrators (the goals' -10 pull them below it).
+  two_spec.controller->signal = {.prediction_error = 0.5, .minimum = -2.0, .slow_leak = 0.01};
   two_spec.controller->learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 0.9, .k = 0.5};
   // A floor of 0.3 with scale 3: the temperature is the signal's in about a fifth of the steps,
   // and runs are capped in about a fifth of the epochs after the switch, not in all (cheaper).
@@ -700,7 +701,8 @@ TEST(MazeEngine, TheNonRewardVariantRelearnsAfterTheSwitch) {
 // The batched engine and the scalar one (soc::run_maze_once, PCG64 and glibc's exp) draw from
 // the same distribution: per run, the mean steps over the 60 epochs after the switch; per agent,
 // Welch's t of the two samples of 200 runs. The threshold, |t| <= 3.5 (two-sided p ~ 5e-4 for
-// one agent under the null, ~3e-3 for any of the six), was fixed before the first comparison.
+// one agent under the null, about 0.7% for any of the 14 test agents), was fixed before the first
+// comparison.
 // An agent whose runs all have the same value in both engines (every epoch capped) passes when
 // the two means are equal.
 TEST(MazeEngine, SameDistributionAsTheScalarEngine) {

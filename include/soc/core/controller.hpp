@@ -79,10 +79,9 @@ class FrustrationController {
     return f;
   }
   /// Sets the signal directly (e.g. the reset at walking onset) and classifies it; with two
-  /// integrators the fast one is set to f and the slow one to 0.
+  /// integrators the slow one keeps its value and the fast one is set to f + (L'/L) g.
   void set_frustration(double f) noexcept {
-    frustration_.set_value(f);
-    slow_.set_value(0.0);
+    frustration_.set_value(params_.signal.slow_leak ? f + slow_weight_ * slow_.value() : f);
     signal_ = f;
     regimes_.update(f);
   }
