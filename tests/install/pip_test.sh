@@ -29,5 +29,8 @@ env = soc.gym.make("soc/Maze-v0")
 assert env.reset(seed=0)[1] == {"epoch": 1, "layout": 0}
 print("ok   import soc from another folder: the installed module, its data, soc.run and soc.gym")
 PY
-"$work/v/bin/pip" show soc | grep -q "^Requires: numpy, pandas" && echo "ok   numpy and pandas are declared" \
-  || { "$work/v/bin/pip" show soc; echo "FAIL numpy and pandas are not declared"; exit 1; }
+# pip's output is read whole first: `pip show | grep -q` closes the pipe at the first match, and pip,
+# still writing, then fails with "Pipe to stdout was broken" (pipefail makes that the pipeline's).
+info=$("$work/v/bin/pip" show soc)
+grep -q "^Requires: numpy, pandas" <<<"$info" && echo "ok   numpy and pandas are declared" \
+  || { echo "$info"; echo "FAIL numpy and pandas are not declared"; exit 1; }
