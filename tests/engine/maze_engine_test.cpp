@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -98,34 +99,28 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
   agents.push_back(rb);
   // The signal's variants (soc::SignalParams): a prediction error with a minimum, prolonged
   // non-reward (f falls to its minimum 0 at the goal), and two integrators.
-  NamedAgent pe = agent_named(c, "frustration");
-  pe.name = "frustration-prediction-error";
-  auto& pe_spec = std::get<QSoftmaxSpec>(pe.spec);
-  pe_spec.controller->frustration.leak = 0.3;
-  pe_spec.controller->signal = {.prediction_error = 1.5, .minimum = -0.2};
-  pe_spec.outcomes = {0.02, 0.1, -0.5};
-  agents.push_back(pe);
-  NamedAgent nr = agent_named(c, "frustration");
-  nr.name = "frustration-nonreward";
-  auto& nr_spec = std::get<QSoftmaxSpec>(nr.spec);
-  nr_spec.controller->frustration.leak = 0.001;
-  nr_spec.controller->signal.minimum = 0.0;
-  nr_spec.outcomes = {0.003, 0.03, -1e6};
-  agents.push_back(nr);
-  NamedAgent two = agent_named(c, "frustration");
-  two.name = "frustration-two-integrators";
-  auto& two_spec = std::get<QSoftmaxSpec>(two.spec);
-  two_spec.controller->frustration.leak = 0.5;
-  two_spec.controller->frustration.initial = 0.2;  // the slow integrator starts at 0.2 * 0.5 / 0.01
-  // A minimum of -2 binds for both integrators (the goals' -10 pull them below it).
-  two_spec.controller->signal = {.prediction_error = 0.5, .minimum = -2.0, .slow_leak = 0.01};
-  two_spec.controller->learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 0.9, .k = 0.5};
-  // A floor of 0.3 with scale 3: the temperature is the signal's in about a fifth of the steps,
-  // and runs are capped in about a fifth of the epochs after the switch, not in all (cheaper).
-  two_spec.controller->temperature.floor = 0.3;
-  two_spec.controller->temperature.scale = 3.0;
-  two_spec.outcomes = {0.0, 0.5, -10.0};
-  agents.push_back(two);
+  auto variant = [&](const char* name, double leak, const SignalParams& signal,
+                     const std::array<double, kMaxEvents>& outcomes) -> QSoftmaxSpec& {
+    NamedAgent v = agent_named(c, "frustration");
+    v.name = name;
+    auto& spec = std::get<QSoftmaxSpec>(v.spec);
+    spec.controller->frustration.leak = leak;
+    spec.controller->signal = signal;
+    spec.outcomes = outcomes;
+    agents.push_back(std::move(v));
+    return std::get<QSoftmaxSpec>(agents.back().spec);
+  };
+  variant("frustration-prediction-error", 0.3, {.prediction_error = 1.5, .minimum = -0.2}, {0.02, 0.1, -0.5});
+  variant("frustration-nonreward", 0.001, {.minimum = 0.0}, {0.003, 0.03, -1e6});
+  // A minimum of -2 binds for both integrators (the goals' -10 pull them below it); the slow one
+  // starts at 0.2 * 0.5 / 0.01. A floor of 0.3 with scale 3: the temperature is the signal's in
+  // some steps and the floor's in the others.
+  QSoftmaxSpec& two = variant("frustration-two-integrators", 0.5,
+                              {.prediction_error = 0.5, .minimum = -2.0, .slow_leak = 0.01}, {0.0, 0.5, -10.0});
+  two.controller->frustration.initial = 0.2;
+  two.controller->learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 0.9, .k = 0.5};
+  two.controller->temperature.floor = 0.3;
+  two.controller->temperature.scale = 3.0;
   agents.push_back({"epsilon-greedy", EpsilonGreedySpec{.q = {}, .epsilon = 0.1}});
   agents.push_back({"vdbe", VdbeSpec{}});
   // hold 7 and noise 1: a perturbation every few steps, and both clamps of b reached.
