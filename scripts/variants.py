@@ -195,16 +195,17 @@ def report(tuning, test, figure=None):
 
     c = choices(tuning)
     t = per_maze(test)
+    # Every agent's mean total steps over the test mazes of each family, with its interval: once.
+    totals = {(f, a): bootstrap(g.sort_values("maze")["total_steps"]) for (f, a), g in t.groupby(["family", "agent"])}
     rows = []
     for f in FAMILIES:
         tf = t[t["family"] == f]
         entries = [(k, c[(f, k)]) for k in ORDER if (f, k) in c]
         for k, agent in entries:
-            a = tf[tf["agent"] == agent].sort_values("maze")
+            a = tf[tf["agent"] == agent]
             if a.empty:
                 continue
-            total = bootstrap(a["total_steps"])
-            rows.append({"family": f, "kind": k, "agent": agent, "mazes": len(a), "total": total,
+            rows.append({"family": f, "kind": k, "agent": agent, "mazes": len(a), "total": totals[(f, agent)],
                          "pre": a["pre_mean_steps"].mean(), "post": a["post_mean_steps"].mean(),
                          "capped": a["capped_fraction_after"].mean()})
     # Every fixed temperature on the test mazes, and the paired differences of each variant from the best of them.
@@ -231,17 +232,17 @@ def report(tuning, test, figure=None):
             continue
         # The best variant is the one best on the tuning mazes: the test mazes only measure it.
         bv = min(var, key=lambda r: tuning_means[(f, r["kind"])][1])
-        totals = {a: bootstrap(g.sort_values("maze")["total_steps"]) for a, g in tf.groupby("agent")}
-        consts = sorted((a for a in totals if kind_of(a) == "constant"), key=lambda a: totals[a][0])
+        family_totals = {a: v for (g, a), v in totals.items() if g == f}
+        consts = sorted((a for a in family_totals if kind_of(a) == "constant"), key=lambda a: family_totals[a][0])
         bc = consts[0]
-        fixed = totals[bc]
+        fixed = family_totals[bc]
         diff = paired(tf, bv["agent"], bc)
         overlap = not (bv["total"][2] < fixed[1] or fixed[2] < bv["total"][1])
         # Ranked among the model-free agents as tuned, with every fixed temperature on the test mazes.
         model_free = sorted({r["agent"] for r in fam if r["kind"] not in MODEL_BASED} | set(consts),
-                            key=lambda a: totals[a][0])
+                            key=lambda a: family_totals[a][0])
         rank = 1 + model_free.index(bv["agent"])
-        beats_all = all(bv["total"][2] < totals[a][1] for a in consts)
+        beats_all = all(bv["total"][2] < family_totals[a][1] for a in consts)
         runner = next(a for a in model_free if a != bv["agent"])
         to_runner = paired(tf, bv["agent"], runner)
         verdicts.append((f, beats_all, rank, runner, to_runner))

@@ -42,7 +42,7 @@ const ControllerParams& checked(const ControllerParams& p) {
                                   num(*s.slow_leak));
     }
     // g0 = f0 L / L' must be a number the slow integrator can hold, and within the bound.
-    const double g0 = p.frustration.initial * leak / *s.slow_leak;
+    const double g0 = slow_start(p);
     if (!std::isfinite(g0)) {
       throw std::invalid_argument("slow_leak: the slow integrator's start, initial * leak / slow_leak = " + num(g0) +
                                   ", is not finite");
@@ -55,25 +55,29 @@ const ControllerParams& checked(const ControllerParams& p) {
   return p;
 }
 
-// The slow integrator: leak L', starting at f0 * L / L' (the same average as f). Without two
-// integrators, a constant 0 that nothing feeds.
+// The slow integrator: leak L', starting at slow_start. Without two integrators, a constant 0 that
+// nothing feeds.
 FrustrationParams slow_params(const ControllerParams& p) {
   FrustrationParams s = p.frustration;
-  if (p.signal.slow_leak) {
-    s.leak = *p.signal.slow_leak;
-    s.initial = p.frustration.initial * p.frustration.leak / *p.signal.slow_leak;
-  } else {
-    s.initial = 0.0;
-  }
+  if (p.signal.slow_leak) s.leak = *p.signal.slow_leak;
+  s.initial = slow_start(p);
   return s;
 }
 }  // namespace
+
+double slow_weight(const ControllerParams& p) noexcept {
+  return p.signal.slow_leak ? *p.signal.slow_leak / p.frustration.leak : 0.0;
+}
+
+double slow_start(const ControllerParams& p) noexcept {
+  return p.signal.slow_leak ? p.frustration.initial * p.frustration.leak / *p.signal.slow_leak : 0.0;
+}
 
 FrustrationController::FrustrationController(const ControllerParams& params)
     : params_(checked(params)),
       frustration_(params.frustration),
       slow_(slow_params(params)),
-      slow_weight_(params.signal.slow_leak ? *params.signal.slow_leak / params.frustration.leak : 0.0),
+      slow_weight_(slow_weight(params)),
       signal_(params.frustration.initial - slow_weight_ * slow_.value()),
       regimes_(params.regimes),
       temperature_(forced_frustration(params.temperature)),

@@ -626,8 +626,8 @@ class LaneBatch {
       c.two = p.signal.slow_leak.has_value();
       if (c.two) {
         keep_gain(*p.signal.slow_leak, c.keep_slow, c.gain_slow);
-        c.slow_weight = *p.signal.slow_leak / fp.leak;
-        initial_slow_ = fp.initial * fp.leak / *p.signal.slow_leak;  // as soc::FrustrationController
+        c.slow_weight = slow_weight(p);
+        initial_slow_ = slow_start(p);
       }
       c.floor = p.temperature.floor;
       c.scale = p.temperature.scale;

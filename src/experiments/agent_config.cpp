@@ -1,6 +1,5 @@
 #include "soc/experiments/agent_config.hpp"
 
-#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>

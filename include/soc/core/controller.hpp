@@ -56,6 +56,11 @@ struct ControllerParams {
   RegimeParams regimes{};
 };
 
+/// With two integrators: the slow one's weight in the signal, L' / L, and its start, f0 * L / L'
+/// (the same average as f). 0 and 0 without slow_leak. The engine's lanes use these too.
+double slow_weight(const ControllerParams& p) noexcept;
+double slow_start(const ControllerParams& p) noexcept;
+
 class FrustrationController {
  public:
   /// Throws std::invalid_argument for invalid parameters, naming them (prediction_error,
