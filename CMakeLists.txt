@@ -55,6 +55,7 @@ add_library(soc_core STATIC
   src/io/csv.cpp
   src/io/output_dir.cpp
   src/io/files.cpp
+  src/io/parse.cpp
   src/io/names.cpp
   src/io/plot.cpp
   src/io/progress.cpp

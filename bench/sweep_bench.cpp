@@ -28,9 +28,14 @@ soc::Sweep bench_sweep() {
   return soc::read_sweep(file);
 }
 
+// The store's path (its cells' scratch folder is beside it).
+std::filesystem::path bench_store() {
+  return std::filesystem::temp_directory_path() / fmt::format("soc-bench-{}.sqlite", ::getpid());
+}
+
 void Cell(benchmark::State& state) {
   const soc::Sweep s = bench_sweep();
-  const soc::SweepOptions o{.store = {}, .seed = {}, .threads = 1, .quiet = true};
+  const soc::SweepOptions o{.store = bench_store(), .seed = {}, .threads = 1, .quiet = true};
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(soc::sweep::run_cell(s, s.cells[k++ % s.cells.size()], o));
@@ -40,18 +45,21 @@ BENCHMARK(Cell)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void Store(benchmark::State& state) {
   const soc::Sweep s = bench_sweep();
-  const soc::SweepOptions o{.store = {}, .seed = {}, .threads = 1, .quiet = true};
+  const std::filesystem::path file = bench_store();
+  const soc::SweepOptions o{.store = file, .seed = {}, .threads = 1, .quiet = true};
   std::vector<soc::sweep::CellResult> results;
   for (std::size_t k = 0; k < 4; ++k) results.push_back(soc::sweep::run_cell(s, s.cells[k], o));
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / fmt::format("soc-bench-{}.sqlite", ::getpid());
   std::filesystem::remove(file);
-  soc::sweep::Store db(file);
-  db.exec("CREATE TABLE cells (cell INTEGER PRIMARY KEY, done INTEGER)");
+  const auto store = soc::sweep::Store::create_or_open(
+      file, {{"format", "1"}, {"experiment", "maze"}, {"axes", "[\"leak\"]"}},
+      "CREATE TABLE cells (cell INTEGER PRIMARY KEY, leak, identity TEXT NOT NULL UNIQUE, config TEXT NOT NULL, "
+      "hash TEXT NOT NULL, done INTEGER NOT NULL)");
+  soc::sweep::Store& db = *store;
   std::int64_t cell = 0;
   for (auto _ : state) {
     soc::sweep::CellResult r = results[static_cast<std::size_t>(cell) % results.size()];
     r.cell = static_cast<std::size_t>(cell);
-    db.run("INSERT INTO cells VALUES (?1, 0)", soc::sweep::params(cell));
+    db.run("INSERT INTO cells VALUES (?1, 0, ?1, '', '', 0)", soc::sweep::params(cell));
     db.commit_cell(r);
     ++cell;
   }

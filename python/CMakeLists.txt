@@ -5,8 +5,11 @@ find_package(pybind11 CONFIG REQUIRED)
 
 # NO_EXTRAS: pybind11's own LTO flags (-flto, one serial LTRANS pass) and stripping are replaced
 # by CMake's interprocedural optimisation, which links in parallel (-flto=auto).
-pybind11_add_module(_soc NO_EXTRAS src/module.cpp src/core.cpp src/agents.cpp src/envs.cpp src/experiments.cpp)
-target_link_libraries(_soc PRIVATE soc::core)
+pybind11_add_module(_soc NO_EXTRAS src/module.cpp src/arguments.cpp src/core.cpp src/agents.cpp src/envs.cpp src/experiments.cpp)
+# soc_sweep for soc.open_sweep's check of a store (inspect_store, soc/sweep/sweep.hpp); position-
+# independent, as soc_core, to link into the module.
+target_link_libraries(_soc PRIVATE soc::core soc_sweep)
+set_target_properties(soc_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 include(CheckIPOSupported)
 check_ipo_supported(RESULT soc_ipo_supported OUTPUT soc_ipo_output LANGUAGES CXX)
 if(soc_ipo_supported)

@@ -52,6 +52,11 @@ endif()
 add_test(NAME cli_sweep COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc> SOC_SOURCE=${PROJECT_SOURCE_DIR}
          SOC_MPI=${soc_mpi_test} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh)
 set_tests_properties(cli_sweep PROPERTIES TIMEOUT 900)
+# soc sweep and its store against hostile input: other applications' files, a second writer, malformed
+# stores, the run limits per cell, keys spelled two ways.
+add_test(NAME cli_sweep_hostile COMMAND ${CMAKE_COMMAND} -E env SOC_BIN=$<TARGET_FILE:soc> SOC_SOURCE=${PROJECT_SOURCE_DIR}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_hostile_test.sh)
+set_tests_properties(cli_sweep_hostile PROPERTIES TIMEOUT 900)
 
 # The installed package: soc::core from find_package(soc) in a project of its own, and the
 # installed command with its installed data.

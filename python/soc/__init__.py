@@ -175,20 +175,21 @@ class Sweep:
     `runs_with_axes()` is the runs table with each cell's axis values as columns."""
 
     def __init__(self, path):
-        import json
-        import sqlite3
+        import sqlite3  # noqa: PLC0415
 
         if not _os.path.isfile(path):
-            raise FileNotFoundError(f"soc.open_sweep: no store {path!r}")
+            raise FileNotFoundError(f"soc.open_sweep: no store {_os.fspath(path)!r}")
         self.path = _os.fspath(path)
-        self._db = sqlite3.connect(f"file:{self.path}?mode=ro", uri=True)
-        try:
-            meta = dict(self._db.execute("SELECT key, value FROM meta"))
-        except sqlite3.DatabaseError as e:
-            raise ConfigError(f"soc.open_sweep: {path!r} is not a soc sweep store ({e})") from e
-        self.experiment = meta["experiment"]
-        self.axes = json.loads(meta["axes"])
-        self._tables = {name for (name,) in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        # soc's own check of the store (soc.ConfigError naming the file and what is wrong), read-only.
+        info = _soc.inspect_store(self.path)
+        self.experiment = info["experiment"]
+        self.axes = list(info["axes"])
+        self._tables = set(info["tables"])
+        self._counts = (int(info["done"]), int(info["cells"]))
+        # Read by the URI soc read it by: read-only, its path percent-encoded ('#', '?', '%' and spaces are
+        # part of the name), and immutable where nothing can change it, so that nothing is made beside it.
+        uri = info["uri"]
+        self._db = sqlite3.connect(uri, uri=True)
         self._frames = {}
 
     def table(self, name):
@@ -221,13 +222,15 @@ class Sweep:
         return False
 
     def __repr__(self):
-        done = int(self.cells["done"].sum())
-        return f"Sweep({self.path!r}: {self.experiment} over {', '.join(self.axes)}; {done} of {len(self.cells)} cells done)"
+        done, cells = self._counts
+        return f"Sweep({self.path!r}: {self.experiment} over {', '.join(self.axes)}; {done} of {cells} cells done)"
 
 
 def open_sweep(path):
     """Opens the store of a sweep (`soc sweep FILE --store PATH`) for reading: a soc.Sweep, whose tables
-    are pandas DataFrames (docs/sweep.md has the schema)."""
+    are pandas DataFrames (docs/sweep.md has the schema). The store is read as it is, never changed, also
+    in a folder that cannot be written. FileNotFoundError when there is no such file; soc.ConfigError,
+    naming the file, when it is not a soc sweep store of a format this soc reads."""
     return Sweep(path)
 
 

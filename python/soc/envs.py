@@ -132,7 +132,7 @@ class MazeEnv(_Env):
 
     def __init__(self, layouts, schedule=(), cap=5000, rewards=None, render_mode=None):
         self._init_common(render_mode)
-        self._args = (list(layouts), list(schedule), int(cap), dict(rewards or {}))
+        self._args = (list(layouts), list(schedule), cap, dict(rewards or {}))
         self._env = _soc.MazeEnv(*self._args)
         self.observation_space = Discrete(self._env.observation_space.n)
         self.action_space = Discrete(self._env.action_space.n)
@@ -223,7 +223,7 @@ class ReachingEnv(_Env):
 
     def __init__(self, distances=(30, 37, 47, 60, 70), repeats=6, shuffled=True, body=None, render_mode=None):
         self._init_common(render_mode)
-        self._env = _soc.ReachingEnv(list(distances), int(repeats), bool(shuffled), dict(body or {}))
+        self._env = _soc.ReachingEnv(list(distances), repeats, bool(shuffled), dict(body or {}))
         self.observation_space = Discrete(self._env.observation_space.n)
         self.action_space = Discrete(2)
         self.reward_range = (0.0, 1.0)
@@ -254,7 +254,7 @@ class ReachingEnv(_Env):
 
     def reachable(self, observation):
         """Whether the body reaches the distance of an observation."""
-        return self._env.reachable(int(observation))
+        return self._env.reachable(observation)
 
     def render(self):
         """The frame of render_mode ("ansi": str, "rgb_array": an image), or None without a render mode."""

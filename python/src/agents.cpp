@@ -21,43 +21,6 @@ namespace soc::python {
 
 namespace {
 
-// A keyword name as a TOML key: a bare key only, so that a name can never add TOML of its own.
-std::string toml_key(const std::string& key) {
-  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-  if (!bare) throw ConfigError(fmt::format("make_agent: \"{}\" is not a parameter name", printable(key)));
-  return key;
-}
-
-// A Python value as TOML (numbers, booleans, strings, and dicts of them as inline tables).
-std::string toml_value(const py::handle& v, const std::string& key) {
-  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
-  if (py::isinstance<py::float_>(v)) return fmt::format("{}", v.cast<double>());
-  if (py::isinstance<py::str>(v)) {
-    std::string out = "\"";
-    for (char c : v.cast<std::string>()) {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-    return out + "\"";
-  }
-  if (py::isinstance<py::dict>(v)) {
-    std::string out = "{ ";
-    bool first = true;
-    for (auto item : v.cast<py::dict>()) {
-      if (!first) out += ", ";
-      out += toml_key(item.first.cast<std::string>());
-      out += " = ";
-      out += toml_value(item.second, key);
-      first = false;
-    }
-    return out + " }";
-  }
-  throw ConfigError(fmt::format("make_agent: parameter {}: expected a number, a bool, a string or a dict", key));
-}
-
 // The agent names make_agent knows, as (type, temperature) in the configuration.
 std::pair<std::string, std::string> base_of(const std::string& name) {
   if (name == "frustration") return {"q-softmax", "frustration"};
@@ -83,12 +46,9 @@ const std::vector<double>& maze_outcomes() {
 }
 
 int event_index(const py::handle& e) {
-  if (py::isinstance<py::int_>(e)) {
-    const int i = e.cast<int>();
-    if (i < 0 || i >= static_cast<int>(maze_events().size())) {
-      throw ConfigError(fmt::format("observe: event must be in [0, {}), got {}", maze_events().size(), i));
-    }
-    return i;
+  if (!py::isinstance<py::str>(e)) {
+    return Int{py::reinterpret_borrow<py::object>(e)}.in_int("observe: event", 0,
+                                                             static_cast<int>(maze_events().size()) - 1);
   }
   const auto name = e.cast<std::string>();
   for (std::size_t i = 0; i < maze_events().size(); ++i) {
@@ -101,18 +61,23 @@ int event_index(const py::handle& e) {
 
 std::unique_ptr<Agent> build_agent(const std::string& name, int states, int actions, const py::kwargs& params) {
   const auto [type, temperature] = base_of(name);
+  const std::string source = fmt::format("make_agent(\"{}\")", name);
   std::ostringstream toml;
   toml << "[agent]\ntype = \"" << type << "\"\n";
   if (!temperature.empty() && !params.contains("temperature")) toml << "temperature = \"" << temperature << "\"\n";
   if (name == "meta-simple" && !params.contains("perturb")) toml << "perturb = false\n";
   for (auto item : params) {
-    const auto key = item.first.cast<std::string>();
-    toml << toml_key(key) << " = " << toml_value(item.second, key) << "\n";
+    const std::string key = toml_key(item.first, "make_agent");
+    toml << key << " = " << toml_value(item.second, "make_agent: parameter " + key) << "\n";
   }
-  Config config = Config::from_string(toml.str(), fmt::format("make_agent(\"{}\")", name));
-  const AgentSpec spec = parse_agent(config.root().section("agent"), maze_events(), maze_outcomes());
-  config.check_unknown();
-  return make_agent(spec, states, actions);
+  try {
+    Config config = Config::from_string(toml.str(), source);
+    const AgentSpec spec = parse_agent(config.root().section("agent"), maze_events(), maze_outcomes());
+    config.check_unknown();
+    return make_agent(spec, states, actions);
+  } catch (const ConfigError& e) {
+    throw ConfigError(without_lines(e.what(), source));  // the lines of the text made here
+  }
 }
 
 namespace {
@@ -124,11 +89,8 @@ struct Checked {
   // so it must outlive that call. One reference, replaced on every act (py::keep_alive would add
   // one per call and never let go).
   py::object rng{};
-  static void in_range(int value, int size, const char* what) {
-    if (value < 0 || value >= size) throw ConfigError(fmt::format("{} must be in [0, {}), got {}", what, size, value));
-  }
-  void state(int s, const char* what) const { in_range(s, agent->q().states(), what); }
-  void action(int a) const { in_range(a, agent->q().actions(), "action"); }
+  [[nodiscard]] int state(const Int& s, const char* what) const { return s.in_int(what, 0, agent->q().states() - 1); }
+  [[nodiscard]] int action(const Int& a) const { return a.in_int("action", 0, agent->q().actions() - 1); }
 };
 }  // namespace
 
@@ -138,8 +100,8 @@ void init_agents(py::module_& m) {
                     "terminated, event) after each step; reset() for a new run.")
       .def(
           "act",
-          [](Checked& a, int state, Rng& rng) {
-            a.state(state, "state");
+          [](Checked& a, const Int& state_arg, Rng& rng) {
+            const int state = a.state(state_arg, "state");
             // The Python object that owns `rng` (pybind11 finds the registered instance).
             a.rng = py::cast(&rng, py::return_value_policy::reference);
             return a.agent->act(state, rng);
@@ -148,10 +110,11 @@ void init_agents(py::module_& m) {
           "The action for `state`, drawn with `rng` (which the agent keeps alive: Dyna-Q+ plans with it).")
       .def(
           "observe",
-          [](Checked& a, int state, int action, double reward, int next_state, bool terminated, const py::object& event) {
-            a.state(state, "state");
-            a.state(next_state, "next_state");
-            a.action(action);
+          [](Checked& a, const Int& state_arg, const Int& action_arg, double reward, const Int& next_state_arg,
+             bool terminated, const py::object& event) {
+            const int state = a.state(state_arg, "state");
+            const int next_state = a.state(next_state_arg, "next_state");
+            const int action = a.action(action_arg);
             a.agent->observe({state, action, reward, next_state, terminated, event_index(event)});
           },
           py::arg("state"), py::arg("action"), py::arg("reward"), py::arg("next_state"), py::arg("terminated"),
@@ -197,12 +160,12 @@ void init_agents(py::module_& m) {
 
   m.def(
       "make_agent",
-      [](const std::string& name, int states, int actions, const py::kwargs& params) {
-        if (states < 1) throw ConfigError(fmt::format("make_agent: states must be >= 1, got {}", states));
-        if (actions < 1) throw ConfigError(fmt::format("make_agent: actions must be >= 1, got {}", actions));
+      [](const std::string& name, const Int& states_arg, const Int& actions_arg, const py::kwargs& params) {
+        const int states = states_arg.in_int("make_agent: states", 1);
+        const int actions = actions_arg.in_int("make_agent: actions", 1);
         return Checked{build_agent(name, states, actions, params), py::none()};
       },
-      py::arg("name"), py::arg("states"), py::arg("actions") = kMazeActions,
+      py::arg("name"), py::arg("states"), py::arg("actions") = Int{py::int_(kMazeActions)},
       "An agent by name ('frustration', 'annealed', 'constant', 'epsilon-greedy', 'meta', 'meta-simple', 'vdbe', "
       "'dyna-q+') with the parameters of its configuration table as keywords, validated as in a config file: an "
       "unknown or out-of-range parameter raises soc.ConfigError naming it.");

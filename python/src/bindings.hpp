@@ -4,6 +4,14 @@
 // docs/python.md is generated from them (scripts/python_docs.py).
 #include <pybind11/pybind11.h>
 
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include "soc/core/error.hpp"
+#include "soc/io/config.hpp"
+
 namespace soc::python {
 
 void init_core(pybind11::module_& m);
@@ -11,4 +19,66 @@ void init_agents(pybind11::module_& m);
 void init_envs(pybind11::module_& m);
 void init_experiments(pybind11::module_& m);
 
+/// An integer argument as Python passed it, unconverted (a signature shows it as `int`): every
+/// binding that takes an index, a count or a seed takes an Int and checks it with in() or seed(), so
+/// that a value of another type or out of range is one error, soc.ConfigError, naming the argument
+/// and its range (not pybind11's "incompatible function arguments", an IndexError or an overflow).
+struct Int {
+  pybind11::object value;
+  /// The value, an integer (a Python int, a NumPy integer, anything with __index__; not a bool, not
+  /// a float) in [low, high]. Otherwise soc.ConfigError: "<what>: expected an integer, got float 2.5",
+  /// "<what> = 7 is out of range: must be in [0, 4]".
+  [[nodiscard]] std::int64_t in(std::string_view what, std::int64_t low, std::int64_t high) const;
+  /// in() for an int: [low, INT_MAX].
+  [[nodiscard]] int in_int(std::string_view what, int low, int high = std::numeric_limits<int>::max()) const {
+    return static_cast<int>(in(what, low, high));
+  }
+  /// A 64-bit seed, key or count: an integer in [low, 2^64 - 1].
+  [[nodiscard]] std::uint64_t seed(std::string_view what, std::uint64_t low = 0) const;
+};
+
+/// A Python dict as the TOML table [table] of a Config, read as a configuration file is: the values
+/// may be numbers, bools, strings, lists and dicts of them, the keys bare names. `source` names the
+/// call in the errors (soc.ConfigError), which name the key (table.key) and its valid range.
+Config table_config(const std::string& table, const pybind11::dict& values, const std::string& source);
+
+/// `message` (of a Config made from text named `source`) without the line numbers of that text: the
+/// text was made from a Python call, and its lines are nowhere to be seen.
+std::string without_lines(std::string_view message, std::string_view source);
+
+/// `read(section)` over table_config(table, values, source), then the check that every key was read;
+/// errors without the generated text's line numbers ("ReachingEnv(body): body.torso = ...").
+template <class Read>
+auto read_table(const std::string& table, const pybind11::dict& values, const std::string& source, Read&& read) {
+  try {
+    Config config = table_config(table, values, source);
+    auto out = read(config.root().section(table));
+    config.check_unknown();
+    return out;
+  } catch (const ConfigError& e) {
+    throw ConfigError(without_lines(e.what(), source));
+  }
+}
+
+/// A keyword name as a bare TOML key (so that it can add no TOML of its own); `what` begins the error.
+std::string toml_key(const pybind11::handle& key, std::string_view what);
+/// A Python value as TOML (numbers, bools, strings, lists, dicts as inline tables); `what` begins the error.
+std::string toml_value(const pybind11::handle& value, std::string_view what);
+
 }  // namespace soc::python
+
+namespace pybind11::detail {
+/// soc::python::Int: any Python object, passed on unconverted (the binding checks it).
+template <>
+struct type_caster<soc::python::Int> {
+  PYBIND11_TYPE_CASTER(soc::python::Int, const_name("int"));
+  bool load(handle src, bool /*convert*/) {
+    if (!src) return false;
+    value.value = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const soc::python::Int& v, return_value_policy /*policy*/, handle /*parent*/) {
+    return v.value.inc_ref();
+  }
+};
+}  // namespace pybind11::detail

@@ -4,34 +4,23 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "soc/core/error.hpp"
 #include "soc/core/controller.hpp"
 #include "soc/core/random.hpp"
 #include "soc/core/softmax.hpp"
 #include "soc/core/temperature.hpp"
+#include "soc/experiments/agent_config.hpp"
 
 namespace py = pybind11;
 
 namespace soc::python {
 
 namespace {
+// The regime thresholds through the reader of a configuration's [regimes] table: the same keys,
+// types and ranges as in a config file.
 RegimeParams regimes_from(const py::dict& d) {
-  RegimeParams r;
-  for (auto item : d) {
-    const auto key = item.first.cast<std::string>();
-    if (key == "optimal_low") r.optimal_low = item.second.cast<double>();
-    else if (key == "frustrated_above") r.frustrated_above = item.second.cast<double>();
-    else if (key == "helpless_above") r.helpless_above = item.second.cast<double>();
-    else if (key == "helpless_after") r.helpless_after = item.second.cast<std::int64_t>();
-    else if (key == "elation_drop") r.elation_drop = item.second.cast<double>();
-    else if (key == "elation_after") r.elation_after = item.second.cast<std::int64_t>();
-    else if (key == "elation_max") r.elation_max = item.second.cast<std::int64_t>();
-    else {
-      throw std::invalid_argument("regimes: unknown key " + key +
-                                  "; valid keys: optimal_low, frustrated_above, helpless_above, helpless_after, "
-                                  "elation_drop, elation_after, elation_max");
-    }
-  }
-  return r;
+  return read_table("regimes", d, "Frustration(regimes)",
+                    [](ConfigSection r) { return parse_regimes(r, RegimeParams{}); });
 }
 
 std::vector<double> values_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& q) {
@@ -42,11 +31,12 @@ std::vector<double> values_of(const py::array_t<double, py::array::c_style | py:
 
 void init_core(py::module_& m) {
   py::class_<Rng>(m, "Rng", "An explicit random stream (PCG64). Every stochastic call takes one.")
-      .def(py::init<std::uint64_t>(), py::arg("key") = 0, "A stream from a 64-bit key.")
+      .def(py::init([](const Int& key) { return Rng(key.seed("Rng: key")); }), py::arg("key") = Int{py::int_(0)},
+           "A stream from a 64-bit key.")
       .def_static(
           "stream",
-          [](std::uint64_t seed, const std::string& experiment, const std::string& agent, std::uint64_t run) {
-            return make_stream(seed, experiment, agent, run);
+          [](const Int& seed, const std::string& experiment, const std::string& agent, const Int& run) {
+            return make_stream(seed.seed("Rng.stream: seed"), experiment, agent, run.seed("Rng.stream: run"));
           },
           py::arg("seed"), py::arg("experiment"), py::arg("agent"), py::arg("run"),
           "The PCG64 stream of run `run` of `agent` in `experiment` with root seed `seed`: the numbers the "
@@ -55,9 +45,8 @@ void init_core(py::module_& m) {
       .def("uniform", &Rng::uniform, "A uniform double in [0, 1) (53 random bits).")
       .def(
           "below",
-          [](Rng& r, std::uint64_t n) {
-            if (n == 0) throw std::invalid_argument("below: n must be >= 1");
-            return r.below(n);
+          [](Rng& r, const Int& n_arg) {
+            return r.below(n_arg.seed("below: n", 1));
           },
           py::arg("n"), "A uniform integer in [0, n); n >= 1.")
       .def("normal", &Rng::normal, "A standard normal deviate (Box-Muller).");

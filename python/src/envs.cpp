@@ -4,10 +4,14 @@
 #include <filesystem>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "bindings.hpp"
+#include "soc/core/error.hpp"
 #include "soc/core/random.hpp"
 #include "soc/envs/maze.hpp"
 #include "soc/envs/reaching_env.hpp"
+#include "soc/experiments/agent_config.hpp"
 
 namespace py = pybind11;
 
@@ -20,6 +24,9 @@ struct Discrete {
   int n = 0;
 };
 
+/// The most steps of an epoch, as maze.cap of a configuration.
+constexpr int kMaxCap = 1'000'000'000;
+
 MazeLayout layout_of(const std::string& s) {
   // Maze text has line breaks; anything else is a file path.
   if (s.find('\n') != std::string::npos) return MazeLayout::parse(s, "<maze text>");
@@ -28,18 +35,20 @@ MazeLayout layout_of(const std::string& s) {
 
 class PyMazeEnv {
  public:
-  PyMazeEnv(const std::vector<std::string>& layouts, const std::vector<int>& schedule, int cap, const py::dict& rewards)
+  PyMazeEnv(const std::vector<std::string>& layouts, const std::vector<Int>& schedule, const Int& cap,
+            const py::dict& rewards)
       : env_(make(layouts, schedule, cap, rewards)) {}
 
-  py::tuple reset(const std::optional<std::uint64_t>& /*seed*/) {
+  py::tuple reset(const std::optional<Int>& seed) {
+    if (seed) static_cast<void>(seed->seed("MazeEnv.reset: seed"));
     const MazeReset r = env_.reset();
     py::dict info;
     info["epoch"] = r.epoch;
     info["layout"] = r.layout;
     return py::make_tuple(r.observation, info);
   }
-  py::tuple step(int action) {
-    const MazeStep s = env_.step(action);
+  py::tuple step(const Int& action) {
+    const MazeStep s = env_.step(action.in_int("MazeEnv.step: action", 0, env_.actions() - 1));
     py::dict info;
     info["event"] = std::string(to_string(s.event));
     info["steps"] = env_.steps();
@@ -50,40 +59,45 @@ class PyMazeEnv {
   [[nodiscard]] const MazeEnv& env() const { return env_; }
 
  private:
-  static MazeEnv make(const std::vector<std::string>& layouts, const std::vector<int>& schedule, int cap,
+  static MazeEnv make(const std::vector<std::string>& layouts, const std::vector<Int>& schedule, const Int& cap,
                       const py::dict& rewards) {
     MazeSchedule s;
     for (const auto& l : layouts) s.layouts.push_back(layout_of(l));
-    s.switch_after = schedule;
-    MazeRewards r;
-    for (auto item : rewards) {
-      const auto key = item.first.cast<std::string>();
-      const auto v = item.second.cast<double>();
-      if (key == "move") r.move = v;
-      else if (key == "bump") r.bump = v;
-      else if (key == "goal") r.goal = v;
-      else throw std::invalid_argument("rewards: unknown key " + key + "; valid keys: move, bump, goal");
+    for (std::size_t i = 0; i < schedule.size(); ++i) {
+      s.switch_after.push_back(schedule[i].in_int(fmt::format("MazeEnv: schedule[{}]", i), 1));
     }
-    return MazeEnv(std::move(s), cap, r);
+    return MazeEnv(std::move(s), cap.in_int("MazeEnv: cap", 1, kMaxCap), rewards_of(rewards));
+  }
+  // The rewards through the reader of a configuration's [maze.rewards] table: the same keys, defaults
+  // of MazeRewards, and the same limits on a number.
+  static MazeRewards rewards_of(const py::dict& rewards) {
+    return read_table("rewards", rewards, "MazeEnv(rewards)", [](ConfigSection table) {
+      const MazeRewards defaults{};
+      MazeRewards r;
+      r.move = table.number("move", defaults.move);
+      r.bump = table.number("bump", defaults.bump);
+      r.goal = table.number("goal", defaults.goal);
+      return r;
+    });
   }
   MazeEnv env_;
 };
 
 class PyReachingEnv {
  public:
-  PyReachingEnv(const std::vector<double>& distances, int repeats, bool shuffled, const py::dict& body)
-      : env_(make(distances, repeats, shuffled, body)) {}
+  PyReachingEnv(const std::vector<double>& distances, const Int& repeats, bool shuffled, const py::dict& body)
+      : env_(make(distances, repeats.in_int("ReachingEnv: repeats", 1), shuffled, body)) {}
 
-  py::tuple reset(const std::optional<std::uint64_t>& seed) {
-    if (seed) rng_ = make_stream(*seed, "reaching-env", "", 0);
+  py::tuple reset(const std::optional<Int>& seed) {
+    if (seed) rng_ = make_stream(seed->seed("ReachingEnv.reset: seed"), "reaching-env", "", 0);
     const int obs = env_.reset(rng_);
     py::dict info;
     info["trial"] = 0;
     info["distance"] = env_.params().distances[static_cast<std::size_t>(obs)];
     return py::make_tuple(obs, info);
   }
-  py::tuple step(int action) {
-    const ReachingStep s = env_.step(action);
+  py::tuple step(const Int& action) {
+    const ReachingStep s = env_.step(action.in_int("ReachingEnv.step: action", 0, env_.actions() - 1));
     py::dict info;
     info["success"] = s.success;
     info["distance"] = s.distance;
@@ -93,6 +107,9 @@ class PyReachingEnv {
   [[nodiscard]] Discrete observation_space() const { return {env_.observations()}; }
   [[nodiscard]] Discrete action_space() const { return {env_.actions()}; }
   [[nodiscard]] const ReachingEnv& env() const { return env_; }
+  [[nodiscard]] bool reachable(const Int& observation) const {
+    return env_.reachable(observation.in_int("ReachingEnv.reachable: observation", 0, env_.observations() - 1));
+  }
 
  private:
   static ReachingEnv make(const std::vector<double>& distances, int repeats, bool shuffled, const py::dict& body) {
@@ -100,27 +117,9 @@ class PyReachingEnv {
     p.distances = distances;
     p.repeats = repeats;
     p.shuffled = shuffled;
-    for (auto item : body) {
-      const auto key = item.first.cast<std::string>();
-      const auto v = item.second.cast<double>();
-      BodyParams& b = p.body;
-      if (key == "torso") b.torso = v;
-      else if (key == "upper_arm") b.upper_arm = v;
-      else if (key == "forearm") b.forearm = v;
-      else if (key == "lean_min") b.lean_min = v;
-      else if (key == "lean_max") b.lean_max = v;
-      else if (key == "shoulder_min") b.shoulder_min = v;
-      else if (key == "shoulder_max") b.shoulder_max = v;
-      else if (key == "elbow_min") b.elbow_min = v;
-      else if (key == "elbow_max") b.elbow_max = v;
-      else if (key == "object_height") b.object_height = v;
-      else if (key == "step") b.step = v;
-      else {
-        throw std::invalid_argument("body: unknown key " + key +
-                                    "; valid keys: torso, upper_arm, forearm, lean_min, lean_max, shoulder_min, "
-                                    "shoulder_max, elbow_min, elbow_max, object_height, step");
-      }
-    }
+    // The body through the reader of a configuration's [body] table: the keys, the defaults and the
+    // limits of the reaching experiment's configuration.
+    p.body = read_table("body", body, "ReachingEnv(body)", [](ConfigSection b) { return parse_body(b, BodyParams{}); });
     return ReachingEnv(p);
   }
   ReachingEnv env_;
@@ -138,8 +137,8 @@ void init_envs(py::module_& m) {
                         "A grid maze that changes between epochs, in the Gymnasium convention. `layouts`: maze "
                         "files (or maze text: '#' wall, '.' free, 'S' start, 'G' goal); `schedule`: the epochs after "
                         "which the next layout takes over; `cap`: steps after which an epoch is truncated.")
-      .def(py::init<const std::vector<std::string>&, const std::vector<int>&, int, const py::dict&>(),
-           py::arg("layouts"), py::arg("schedule") = std::vector<int>{}, py::arg("cap") = 5000,
+      .def(py::init<const std::vector<std::string>&, const std::vector<Int>&, const Int&, const py::dict&>(),
+           py::arg("layouts"), py::arg("schedule") = std::vector<Int>{}, py::arg("cap") = Int{py::int_(5000)},
            py::arg("rewards") = py::dict())
       .def("reset", &PyMazeEnv::reset, py::arg("seed") = py::none(),
            "Starts the next epoch: (observation, info). The maze is deterministic; `seed` is accepted and unused.")
@@ -167,15 +166,18 @@ void init_envs(py::module_& m) {
       .def_property_readonly(
           "layouts", [](const PyMazeEnv& e) { return e.env().schedule().layouts.size(); }, "The number of layouts.")
       .def(
-          "layout_at", [](const PyMazeEnv& e, int epoch) { return e.env().schedule().layout_at(epoch); },
+          "layout_at",
+          [](const PyMazeEnv& e, const Int& epoch) {
+            return e.env().schedule().layout_at(epoch.in_int("MazeEnv.layout_at: epoch", 1));
+          },
           py::arg("epoch"), "The index of the layout in force at `epoch` (from 1).");
 
   py::class_<PyReachingEnv>(m, "ReachingEnv",
                             "The reaching task: an episode is a session of trials with objects at `distances` (cm), "
                             "each `repeats` times; action 0 = do not reach, 1 = reach; reward 1 when the know-how "
                             "module says the reach succeeds. `body`: a dict of body dimensions (cm, degrees).")
-      .def(py::init<const std::vector<double>&, int, bool, const py::dict&>(),
-           py::arg("distances") = std::vector<double>{30, 37, 47, 60, 70}, py::arg("repeats") = 6,
+      .def(py::init<const std::vector<double>&, const Int&, bool, const py::dict&>(),
+           py::arg("distances") = std::vector<double>{30, 37, 47, 60, 70}, py::arg("repeats") = Int{py::int_(6)},
            py::arg("shuffled") = true, py::arg("body") = py::dict())
       .def("reset", &PyReachingEnv::reset, py::arg("seed") = py::none(),
            "Starts a session: (observation, info). With a seed the trial order's stream restarts from it.")
@@ -185,7 +187,7 @@ void init_envs(py::module_& m) {
                              "Discrete(distances): the observation is the index of the object's distance.")
       .def_property_readonly("action_space", &PyReachingEnv::action_space, "Discrete(2): 0 do not reach, 1 reach.")
       .def(
-          "reachable", [](const PyReachingEnv& e, int obs) { return e.env().reachable(obs); }, py::arg("observation"),
+          "reachable", &PyReachingEnv::reachable, py::arg("observation"),
           "Whether the body reaches the distance of an observation.")
       .def_property_readonly(
           "trial", [](const PyReachingEnv& e) { return e.env().trial(); }, "Trials done in the session.")

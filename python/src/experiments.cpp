@@ -1,5 +1,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <atomic>
 #include <charconv>
@@ -21,12 +22,16 @@
 #include "soc/io/csv.hpp"
 #include "soc/io/files.hpp"
 #include "soc/io/progress.hpp"
+#include "soc/sweep/sweep.hpp"
 
 namespace py = pybind11;
 
 namespace soc::python {
 
 namespace {
+
+/// The most worker threads, as the command's --threads.
+constexpr int kMaxThreads = 1024;
 
 // A CSV table as a dict of NumPy arrays: int64 where every cell is an integer, float64 where
 // every cell is a number or empty (NaN), else str.
@@ -84,16 +89,47 @@ void init_experiments(py::module_& m) {
   }, "The names of the registered experiments.");
 
   m.def(
+      "inspect_store",
+      [](const std::filesystem::path& store) {
+        StoreInfo info;
+        {
+          py::gil_scoped_release release;  // a quick_check of a large store takes a while
+          info = inspect_store(store);
+        }
+        py::dict d;
+        d["format"] = info.format;
+        d["experiment"] = info.experiment;
+        d["axes"] = info.axes;
+        d["tables"] = info.tables;
+        d["cells"] = info.cells;
+        d["done"] = info.done;
+        d["uri"] = info.uri;
+        return d;
+      },
+      py::arg("path"),
+      "Checks that `path` is a sweep store (soc sweep) of a format this soc reads, opening it read-only and "
+      "changing nothing, and returns what it holds: {'format', 'experiment', 'axes' (the swept keys), 'tables', "
+      "'cells', 'done' (cells finished), 'uri' (the SQLite URI soc read it by: read-only, and immutable where "
+      "nothing can change it)}. Anything else raises soc.ConfigError naming the file and what is wrong.");
+  m.def(
       "_run",
-      [](const std::string& name, std::optional<std::int64_t> runs, std::optional<std::int64_t> seed, int threads,
+      [](const std::string& name, const std::optional<Int>& runs, const std::optional<Int>& seed, const Int& threads,
          std::optional<std::string> config, const std::vector<std::string>& overrides, bool sweep,
          const std::vector<std::string>& tables, const py::object& progress, const std::vector<std::string>& agents) {
         const ExperimentDef& e = find_experiment(name);
         if (sweep && name != "compare") throw ConfigError("soc.run: sweep=True is for \"compare\" only");
         RunOptions o;
-        o.runs = runs;
-        o.seed = seed;
-        o.threads = threads;
+        // runs and seed through the reader of [run], which the experiment applies again: its limits, and
+        // errors that name soc.run's arguments rather than a --set.
+        constexpr auto kMin = std::numeric_limits<std::int64_t>::min();
+        constexpr auto kMax = std::numeric_limits<std::int64_t>::max();
+        if (runs) o.runs = runs->in("soc.run: runs", kMin, kMax);
+        if (seed) o.seed = seed->in("soc.run: seed", kMin, kMax);
+        py::dict run;
+        if (o.runs) run["runs"] = *o.runs;
+        if (o.seed) run["seed"] = *o.seed;
+        read_table("run", run, "soc.run", [](ConfigSection r) { return read_run_settings(r, 1); });
+        o.threads = threads.in_int("soc.run: threads", 0, kMaxThreads);
         if (config) {
           if (!std::filesystem::is_regular_file(*config)) {
             throw ConfigError(fmt::format("soc.run: config={}: no such file", *config));
@@ -203,7 +239,7 @@ void init_experiments(py::module_& m) {
         }
         return py::make_tuple(out, claims);
       },
-      py::arg("name"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
+      py::arg("name"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = Int{py::int_(0)},
       py::arg("config") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("sweep") = false,
       py::arg("tables") = std::vector<std::string>{"summary"}, py::arg("progress") = py::none(),
       py::arg("agents") = std::vector<std::string>{},

@@ -8,10 +8,12 @@
 #include <fstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "soc/core/error.hpp"
 #include "soc/io/files.hpp"
 #include "soc/io/output_dir.hpp"
+#include "soc/io/parse.hpp"
 #include "soc/version.hpp"
 
 namespace soc {
@@ -69,13 +71,29 @@ Config load_config(const RunOptions& options, const fs::path& default_config) {
   return config;
 }
 
+std::string work_past_limits(const WorkEstimate& work) {
+  constexpr double kGiB = 1024.0 * 1024 * 1024;
+  std::vector<std::string> past;
+  if (!(work.steps <= kMaxSteps)) past.push_back(fmt::format("up to {:.3g} {} (the limit is {:.0e})", work.steps, work.unit, kMaxSteps));
+  if (!(work.bytes <= kMaxBytes)) {
+    past.push_back(fmt::format("about {:.3g} GiB of results (the limit is {:.0f} GiB)", work.bytes / kGiB, kMaxBytes / kGiB));
+  }
+  if (!(work.trace_bytes <= kMaxTraceBytes)) {
+    past.push_back(fmt::format("a trace of about {:.3g} GiB (the limit is {:.0f} GiB; lower output.trace_runs)",
+                               work.trace_bytes / kGiB, kMaxTraceBytes / kGiB));
+  }
+  if (!(work.resampled <= kMaxResampled)) {
+    past.push_back(fmt::format("{:.3g} units of bootstrap work (values drawn and sorted; the limit is {:.0e}; lower "
+                               "run.bootstrap)", work.resampled, kMaxResampled));
+  }
+  return past.empty() ? std::string() : fmt::format("{}", fmt::join(past, ", "));
+}
+
 void check_work(const RunOptions& options, const WorkEstimate& work) {
-  if (options.yes || (work.steps <= kMaxSteps && work.bytes <= kMaxBytes)) return;
-  throw ConfigError(fmt::format(
-      "this run would take up to {:.3g} {} and keep about {:.3g} GiB of results; the limits are {:.0e} {} and "
-      "{:.0f} GiB. Lower --runs (or the sizes in the configuration), or pass --yes to run it anyway",
-      work.steps, work.unit, work.bytes / (1024.0 * 1024 * 1024), kMaxSteps, work.unit,
-      kMaxBytes / (1024.0 * 1024 * 1024)));
+  const std::string past = work_past_limits(work);
+  if (options.yes || past.empty()) return;
+  throw ConfigError(fmt::format("this run would take {}. Lower --runs (or the sizes in the configuration), or pass "
+                                "--yes to run it anyway", past));
 }
 
 RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs) {
@@ -106,8 +124,8 @@ void record_output(nlohmann::json& m, const fs::path& dir) {
 
 nlohmann::json read_plot_manifest(const fs::path& dir) {
   const fs::path file = dir / "manifest.json";
-  nlohmann::json m = nlohmann::json::parse(read_input_file(file, "the manifest"), nullptr, false);
-  if (m.is_discarded() || !m.is_object()) throw ConfigError(fmt::format("{}: not a JSON object", file.string()));
+  nlohmann::json m = parse_json(read_input_file(file, "the manifest"), file.string());
+  if (!m.is_object()) throw ConfigError(fmt::format("{}: not a JSON object", file.string()));
   return m;
 }
 

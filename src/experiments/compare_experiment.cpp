@@ -413,6 +413,8 @@ ExperimentResult compare_experiment(const RunOptions& options) {
       const double planning = std::holds_alternative<DynaSpec>(a.spec) ? std::get<DynaSpec>(a.spec).planning : 0.0;
       work.steps += runs * m.epochs * (m.cap + 1.0) * (1.0 + planning);
       work.bytes += runs * m.epochs * 64.0;
+      // One interval per (maze, agent, epoch) and per variant's post-switch mean, over the runs.
+      work.resampled += bootstrap_work(m.epochs + 1.0, runs, c.run.bootstrap);
     };
     if (options.sweep) {
       const auto maze = std::find_if(c.mazes.begin(), c.mazes.end(), [&](const CompareMaze& m) { return m.name == c.sweep_maze; });
@@ -427,7 +429,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     }
     if (options.print_config) {
       ExperimentResult printed = printed_config_result(std::string(kExperiment), config);
-      printed.work = work.steps;
+      printed.work = work;
       return printed;
     }
     check_work(options, work);

@@ -539,7 +539,11 @@ namespace {
 WorkEstimate helplessness_work(const HelplessnessConfig& c) {
   const double attempts =
       static_cast<double>(c.agents.size()) * static_cast<double>(c.run.runs) * c.epochs * c.attempts;
-  return {attempts, attempts * (c.write_attempts ? 64.0 : 8.0), "attempts"};
+  WorkEstimate w{attempts, attempts * (c.write_attempts ? 64.0 : 8.0), "attempts"};
+  // One interval per (agent, epoch) over the runs, and a few per agent's whole-run measures.
+  w.resampled = bootstrap_work(static_cast<double>(c.agents.size()) * (c.epochs + 8.0), static_cast<double>(c.run.runs),
+                               c.run.bootstrap);
+  return w;
 }
 std::size_t helplessness_tasks(const HelplessnessConfig& c) {
   return c.agents.size() * static_cast<std::size_t>(c.run.runs);

@@ -416,7 +416,12 @@ WorkEstimate infants_work(const InfantsConfig& c) {
   // A sequence has two close trials, the distances, and two close trials again.
   const double trials = static_cast<double>(c.run.runs) * static_cast<double>(c.groups.size()) * c.infants *
                         c.protocol.sequences * (static_cast<double>(c.protocol.distances.size()) + 4.0);
-  return {trials, trials * 64.0, "trials"};
+  WorkEstimate w{trials, trials * 64.0, "trials"};
+  // Intervals over the cohorts (runs), per group, distance and time: at most one per trial.
+  w.resampled = bootstrap_work(static_cast<double>(c.groups.size()) * static_cast<double>(c.protocol.distances.size()) *
+                                   c.protocol.sequences,
+                               static_cast<double>(c.run.runs), c.run.bootstrap);
+  return w;
 }
 std::size_t infants_tasks(const InfantsConfig& c) { return static_cast<std::size_t>(c.run.runs); }
 }  // namespace

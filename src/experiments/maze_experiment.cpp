@@ -626,7 +626,11 @@ WorkEstimate maze_work(const MazeExperimentConfig& c) {
   // Every epoch capped is the most a run can take; one CSV row (~64 bytes) per epoch, and per
   // step of a traced run (~80 bytes, held in memory and written to trace.csv).
   const double traced = static_cast<double>(c.agents.size()) * c.trace_runs * c.epochs * (c.cap + 1.0);
-  return {runs * c.epochs * (c.cap + 1.0) + traced, runs * c.epochs * 64.0 + traced * 80.0};
+  WorkEstimate w{runs * c.epochs * (c.cap + 1.0) + traced, runs * c.epochs * 64.0 + traced * 80.0};
+  w.trace_bytes = traced * 80.0;
+  // One bootstrap interval per (agent, epoch), over the runs.
+  w.resampled = bootstrap_work(static_cast<double>(c.agents.size()) * c.epochs, static_cast<double>(c.run.runs), c.run.bootstrap);
+  return w;
 }
 std::size_t maze_tasks(const MazeExperimentConfig& c) { return c.agents.size() * static_cast<std::size_t>(c.run.runs); }
 nlohmann::json maze_engine_record(const MazeExperimentConfig& c, int threads) {

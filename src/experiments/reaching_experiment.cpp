@@ -441,7 +441,12 @@ bool plot_reaching(const fs::path& dir) {
 namespace {
 WorkEstimate reaching_work(const ReachingConfig& c) {
   const double trials = static_cast<double>(c.run.runs) * c.sessions * c.trials_per_session();
-  return {trials, trials * 64.0, "trials"};
+  WorkEstimate w{trials, trials * 64.0, "trials"};
+  // One bootstrap interval per trial (over the runs), and the probe's per stage and presentation.
+  const double runs = static_cast<double>(c.run.runs);
+  w.resampled = bootstrap_work(static_cast<double>(c.sessions) * c.trials_per_session(), runs, c.run.bootstrap) +
+                bootstrap_work(2.0 * c.repeats, runs * c.sessions, c.run.bootstrap);
+  return w;
 }
 std::size_t reaching_tasks(const ReachingConfig& c) { return static_cast<std::size_t>(c.run.runs); }
 }  // namespace

@@ -62,8 +62,8 @@ bool redraw_one(const fs::path& dir, const ExperimentDef& def) {
   if (m.value("experiment", "") != def.name) {
     throw ConfigError(fmt::format("{}/manifest.json: expected a {} output", dir.string(), def.name));
   }
-  // A private folder inside DIR: the inputs are copied in (regular files only, with
-  // the input limits), the figures drawn there, then renamed into DIR.
+  // A private folder inside DIR: the inputs are copied in (regular files only), the figures drawn
+  // there, then renamed into DIR.
   const TemporaryFolder folder(dir, ".soc-plot-");
   const fs::path& work = folder.path();
   std::set<std::string> inputs;
@@ -72,8 +72,9 @@ bool redraw_one(const fs::path& dir, const ExperimentDef& def) {
     const std::string name = e.path().filename().string();
     const bool input = name == "manifest.json" || e.path().extension() == ".csv";
     if (!input || !fs::is_regular_file(fs::symlink_status(e.path(), ec))) continue;
-    const std::string text = read_input_file(e.path(), "an output file");
-    std::ofstream(work / name, std::ios::binary) << text;
+    // Copied as they are, whatever their size: each reader applies its own limit (the CSV tables and
+    // the manifest are read whole, with the input limits; a step-by-step trace is streamed).
+    fs::copy_file(e.path(), work / name, fs::copy_options::overwrite_existing);
     inputs.insert(name);
   }
   bool ok = false;

@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 
 #include "soc/experiments/registry.hpp"
+#include "soc/io/files.hpp"
 #include "soc/io/output_dir.hpp"
+#include "soc/io/parse.hpp"
 #include "soc/version.hpp"
 
 namespace soc {
@@ -91,9 +93,9 @@ int replicate(const RunOptions& options) {
     md << fmt::format("\nRun in {:.1f} s. Data: `{}/*.csv`; the resolved configuration, every default included, is in "
                       "[`{}/manifest.json`]({}/manifest.json):\n\n",
                       r.wall_seconds, r.experiment, r.experiment, r.experiment);
-    std::ifstream manifest(r.out / "manifest.json");
-    const nlohmann::json m = nlohmann::json::parse(manifest, nullptr, false);
-    if (!m.is_discarded() && m.contains("config")) {
+    const nlohmann::json m = parse_json(read_input_file(r.out / "manifest.json", "the manifest"),
+                                        (r.out / "manifest.json").string());
+    if (m.is_object() && m.contains("config")) {
       md << "<details><summary>configuration</summary>\n\n```json\n" << m["config"].dump(2) << "\n```\n</details>\n";
     }
   }

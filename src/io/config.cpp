@@ -13,6 +13,7 @@
 #include "soc/core/error.hpp"
 #include "soc/io/files.hpp"
 #include "soc/io/names.hpp"
+#include "soc/io/parse.hpp"
 
 namespace soc {
 
@@ -135,12 +136,8 @@ Config::~Config() = default;
 
 Config Config::from_string(std::string_view text, const std::string& source) {
   Config c;
-  try {
-    c.impl_->doc = toml::parse(text, source);
-    c.impl_->file_doc = c.impl_->doc;
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}: {}", location(e.source()), e.description()));
-  }
+  c.impl_->doc = parse_toml(text, source);
+  c.impl_->file_doc = c.impl_->doc;
   c.file_ = source;
   return c;
 }
@@ -157,22 +154,69 @@ void Config::layer_file(const std::filesystem::path& file, const std::vector<std
   file_ = file;
 }
 
+namespace {
+// A control character (a newline, a tab, ...) in a --set: TOML would read a newline as the start of
+// a second assignment, so "maze.cap=5\nrun.runs=3" would set two keys.
+void refuse_control(std::string_view text, std::string_view where) {
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      throw ConfigError(fmt::format("{} \"{}\": holds a control character (a newline, a tab, ...); one --set is "
+                                    "one key=value on one line", where, printable(text)));
+    }
+  }
+}
+
+// The key parts of a table that is one chain of single keys ending in a value (what one
+// assignment parses to); empty when it is not that.
+std::vector<std::string> single_chain(const toml::table& t) {
+  std::vector<std::string> parts;
+  const toml::table* at = &t;
+  while (true) {
+    if (at->size() != 1) return {};
+    const auto entry = at->begin();
+    const toml::node& v = entry->second;
+    parts.emplace_back(entry->first.str());
+    if (!v.is_table() || v.as_table()->is_inline()) return v.is_table() ? std::vector<std::string>{} : parts;
+    at = v.as_table();
+  }
+}
+}  // namespace
+
+std::vector<std::string> key_parts(std::string_view key, std::string_view where) {
+  refuse_control(key, where);
+  std::vector<std::string> parts;
+  try {
+    parts = single_chain(parse_toml(std::string(key) + " = 0", "the key"));
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{} \"{}\": not a valid key ({})", where, printable(key), e.what()));
+  }
+  if (parts.empty()) throw ConfigError(fmt::format("{} \"{}\": not one key", where, printable(key)));
+  return parts;
+}
+
 void Config::set(std::string_view assignment) {
+  refuse_control(assignment, "--set");
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0) {
-    throw ConfigError(fmt::format("--set expects key=value, got \"{}\"", assignment));
+    throw ConfigError(fmt::format("--set expects key=value, got \"{}\"", printable(assignment)));
   }
   const std::string key(assignment.substr(0, eq));
   const std::string value(assignment.substr(eq + 1));
   toml::table parsed;
   try {
-    parsed = toml::parse(std::string_view(key + " = " + value), std::string_view("--set"));
-  } catch (const toml::parse_error&) {
+    parsed = parse_toml(key + " = " + value, "--set");
+  } catch (const ConfigError&) {
     try {
-      parsed = toml::parse(std::string_view(key + " = " + quote_toml_string(value)), std::string_view("--set"));
-    } catch (const toml::parse_error& e) {
-      throw ConfigError(fmt::format("--set {}: not a valid key ({})", assignment, e.description()));
+      parsed = parse_toml(key + " = " + quote_toml_string(value), "--set");
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("--set {}: not a valid key ({})", printable(assignment), e.what()));
     }
+  }
+  // One key and one value: "a=1, b=2" or an inline table would set several.
+  if (single_chain(parsed).empty()) {
+    throw ConfigError(fmt::format("--set {}: sets one key to one value (a number, a bool, a string or an array); "
+                                  "give each key a --set of its own", printable(assignment)));
   }
   auto note = [&](auto&& self, const toml::table& t, std::vector<std::string> prefix) -> void {
     for (auto&& [k, v] : t) {

@@ -23,6 +23,7 @@
 
 #include "soc/core/error.hpp"
 #include "soc/io/files.hpp"
+#include "soc/io/parse.hpp"
 
 namespace soc {
 
@@ -59,8 +60,8 @@ bool is_hex_id(std::string_view s) {
 
 std::optional<nlohmann::json> read_manifest(const fs::path& dir) {
   try {
-    nlohmann::json m = nlohmann::json::parse(read_input_file(dir / "manifest.json", "the manifest"), nullptr, false);
-    if (m.is_discarded() || !m.is_object()) return std::nullopt;
+    nlohmann::json m = parse_json(read_input_file(dir / "manifest.json", "the manifest"), (dir / "manifest.json").string());
+    if (!m.is_object()) return std::nullopt;
     return m;
   } catch (const ConfigError&) {
     return std::nullopt;
@@ -180,6 +181,16 @@ void remove_staging_on_signals() {
       ::_exit(128 + sig);
     }).detach();
   });
+}
+
+RemovedOnSignals::RemovedOnSignals(fs::path path) : path_(std::move(path)) {
+  std::lock_guard<std::mutex> lock(live_mutex);
+  live_staging().insert(path_);
+}
+
+RemovedOnSignals::~RemovedOnSignals() {
+  std::lock_guard<std::mutex> lock(live_mutex);
+  live_staging().erase(path_);
 }
 
 TemporaryFolder::TemporaryFolder(const fs::path& parent, const std::string& prefix) {

@@ -1,14 +1,25 @@
 #include "store.hpp"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "soc/core/error.hpp"
+#include "soc/experiments/registry.hpp"
 #include "soc/io/csv.hpp"
+#include "soc/io/names.hpp"
+#include "soc/io/parse.hpp"
 
 namespace soc::sweep {
 
@@ -32,26 +43,309 @@ nlohmann::json stored_value(const std::string& cell) {
   return cell;
 }
 
-Store::Store(const std::filesystem::path& file) : file_(file) {
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw std::runtime_error(fmt::format("{}: cannot open the store: {}", file.string(), message));
+namespace fs = std::filesystem;
+
+namespace {
+
+// A file: URI for SQLite: the absolute path with every byte but the unreserved ones and '/'
+// percent-encoded, so that '#', '?', '%' or a space in a name stay part of the name.
+std::string file_uri(const fs::path& file, bool immutable) {
+  std::string out = "file:";
+  for (unsigned char c : fs::absolute(file).lexically_normal().string()) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '/' ||
+                       c == '-' || c == '_' || c == '.' || c == '~';
+    out += plain ? std::string(1, static_cast<char>(c)) : fmt::format("%{:02X}", c);
   }
-  sqlite3_busy_timeout(db_, 10'000);
-  // A crash or power loss between transactions loses no committed cell and leaves no partial one.
-  exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
+  return out + (immutable ? "?mode=ro&immutable=1" : "?mode=ro");
 }
 
-Store::~Store() { sqlite3_close(db_); }
+std::string text_of(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : std::string(); }
+
+// The pid written in a lock file, or "?".
+std::string lock_owner(int fd) {
+  char buffer[32] = {};
+  const ssize_t n = ::pread(fd, buffer, sizeof buffer - 1, 0);
+  std::string pid(buffer, n > 0 ? static_cast<std::size_t>(n) : 0);
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  return pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos ? "?" : pid;
+}
+
+fs::path sibling(const fs::path& file, const std::string& suffix, const std::string& prefix = "") {
+  return file.parent_path() / (prefix + file.filename().string() + suffix);
+}
+
+// Refuses what a store may not be: a symbolic link (the store would be another file than the one
+// named), or a folder, a FIFO, a device.
+void check_kind(const fs::path& file, bool must_exist) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (fs::is_symlink(st)) {
+    throw ConfigError(fmt::format("{}: is a symbolic link; soc opens a store for writing only by its own name, "
+                                  "never through a link", file.string()));
+  }
+  if (!fs::exists(st)) {
+    if (must_exist) throw ConfigError(fmt::format("{}: no such store", file.string()));
+    return;
+  }
+  if (!fs::is_regular_file(st)) throw ConfigError(fmt::format("{}: not a soc sweep store (not a regular file)", file.string()));
+}
+
+// Whether a writer holds the store's lock (the lock file exists and is locked).
+bool writer_active(const fs::path& lock_file) {
+  const int fd = ::open(lock_file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // also drops the shared lock, if it was taken
+  return held;
+}
+
+}  // namespace
+
+fs::path scratch_of(const fs::path& store) { return sibling(store, ".scratch", "."); }
+
+void Store::fail(int rc, const std::string& context) {
+  const int primary = rc & 0xff;
+  const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+  // What shows the file is not a store soc can read, as opposed to a failure of the machine.
+  switch (primary) {
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+    case SQLITE_FORMAT:
+      throw ConfigError(fmt::format("{}: not a readable soc sweep store ({}{})", file_.string(), message, context));
+    case SQLITE_CANTOPEN:
+    case SQLITE_READONLY:
+    case SQLITE_PERM:
+    case SQLITE_AUTH:
+      throw ConfigError(fmt::format("{}: {}{}", file_.string(), message, context));
+    default:
+      throw std::runtime_error(fmt::format("{}: {}{}", file_.string(), message, context));
+  }
+}
+
+void Store::open_db(const fs::path& file, StoreMode mode) {
+  file_ = file;
+  int rc = SQLITE_OK;
+  if (mode == StoreMode::kRead) {
+    // Immutable where the folder cannot be written: SQLite would otherwise need to make its -shm
+    // there for a store in WAL mode, and fail.
+    // Read as immutable (SQLite then makes no -shm or -wal file beside it and takes no lock) where
+    // the folder cannot be written, or where no writer is at work: no writer holds the lock and no
+    // -wal file holds transactions not yet in the store. Otherwise as a reader beside the writer.
+    const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+    std::error_code ec;
+    const bool immutable = ::access(dir.c_str(), W_OK) != 0 ||
+                           (!fs::exists(sibling(file, "-wal"), ec) && !writer_active(sibling(file, ".lock")));
+    info_.uri = file_uri(file, immutable);
+    rc = sqlite3_open_v2(info_.uri.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+  } else {
+    rc = sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOFOLLOW, nullptr);
+  }
+  if (rc != SQLITE_OK) {
+    if (db_ == nullptr) throw std::runtime_error(fmt::format("{}: cannot open the store: out of memory", file.string()));
+    fail(rc, "");
+  }
+  sqlite3_busy_timeout(db_, 10'000);
+  check();
+  if (mode == StoreMode::kWrite) {
+    // A crash or power loss between transactions loses no committed cell and leaves no partial one.
+    exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
+    if (query("PRAGMA application_id").at(0).at(0) == 0) exec(fmt::format("PRAGMA application_id = {}", kStoreApplicationId));
+  }
+}
+
+void Store::check() {
+  const std::string not_soc = fmt::format("{}: not a soc sweep store", file_.string());
+  {
+    std::ifstream in(file_, std::ios::binary);
+    char magic[16] = {};
+    in.read(magic, sizeof magic);
+    if (in.gcount() == 0) throw ConfigError(not_soc + " (an empty file; soc makes a new store only where no file is)");
+    if (std::string(magic, sizeof magic) != std::string("SQLite format 3\0", 16)) throw ConfigError(not_soc + " (not an SQLite file)");
+  }
+  const std::int64_t app = query("PRAGMA application_id").at(0).at(0).get<std::int64_t>();
+  if (app != 0 && app != kStoreApplicationId) {
+    throw ConfigError(fmt::format("{} (an SQLite database of another application: application id {:#x})", not_soc, app));
+  }
+  const auto integrity = query("PRAGMA quick_check(1)");
+  if (integrity.empty() || text_of(integrity[0][0]) != "ok") {
+    throw ConfigError(fmt::format("{}: the store is damaged (SQLite's quick_check: {})", file_.string(),
+                                  integrity.empty() ? std::string("no answer") : printable(text_of(integrity[0][0]))));
+  }
+  if (!has_table("meta") || !has_table("cells")) throw ConfigError(not_soc + " (no meta and cells tables)");
+  std::map<std::string, std::string> meta;
+  for (const auto& row : query("SELECT key, value FROM meta")) {
+    if (!row[0].is_string() || !row[1].is_string()) throw ConfigError(not_soc + " (meta holds a value that is not text)");
+    meta[row[0].get<std::string>()] = row[1].get<std::string>();
+  }
+  for (const char* key : {"format", "experiment", "axes"}) {
+    if (meta.count(key) == 0) throw ConfigError(fmt::format("{} (meta has no {})", not_soc, key));
+  }
+  if (meta["format"] != std::to_string(kStoreFormat)) {
+    throw ConfigError(fmt::format("{}: a store of format {}; this soc reads format {}", file_.string(),
+                                  printable(meta["format"]), kStoreFormat));
+  }
+  info_.format = kStoreFormat;
+  info_.experiment = meta["experiment"];
+  try {
+    find_experiment(info_.experiment);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{} (meta: {})", not_soc, e.what()));
+  }
+  const nlohmann::json axes = parse_json(meta["axes"], file_.string() + ": meta axes");
+  if (!axes.is_array()) throw ConfigError(not_soc + " (meta axes is not an array of keys)");
+  info_.axes.clear();
+  for (const auto& a : axes) {
+    if (!a.is_string() || a.get<std::string>().empty()) throw ConfigError(not_soc + " (meta axes is not an array of keys)");
+    info_.axes.push_back(a.get<std::string>());
+  }
+  std::vector<std::string> want = {"cell"};
+  want.insert(want.end(), info_.axes.begin(), info_.axes.end());
+  for (const char* c : {"identity", "config", "hash", "done"}) want.emplace_back(c);
+  if (columns("cells") != want) {
+    throw ConfigError(fmt::format("{} (the cells table's columns are not cell, the axes of meta, identity, config, "
+                                  "hash, done)", not_soc));
+  }
+  const auto bad = query(
+      "SELECT cell FROM cells WHERE typeof(cell) != 'integer' OR typeof(identity) != 'text' OR typeof(config) != 'text' "
+      "OR typeof(hash) != 'text' OR typeof(done) != 'integer' OR done NOT IN (0, 1) LIMIT 1");
+  if (!bad.empty()) throw ConfigError(not_soc + " (a row of the cells table has values of the wrong type)");
+  const auto counts = query("SELECT count(*), COALESCE(sum(done), 0) FROM cells");
+  info_.cells = counts.at(0).at(0).get<std::int64_t>();
+  info_.done = counts.at(0).at(1).get<std::int64_t>();
+  info_.tables.clear();
+  for (const auto& row : query("SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name")) {
+    info_.tables.push_back(text_of(row[0]));
+  }
+}
+
+Store::Store(const fs::path& file, StoreMode mode) {
+  file_ = file;
+  check_kind(file, true);
+  if (mode == StoreMode::kWrite) take_lock();
+  try {
+    open_db(file, mode);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void Store::take_lock() {
+  lock_file_ = sibling(file_, ".lock");
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = ::open(lock_file_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      throw ConfigError(fmt::format("{}: cannot make the store's lock file {}: {}", file_.string(), lock_file_.string(),
+                                    std::strerror(errno)));
+    }
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int e = errno;
+      const std::string pid = lock_owner(fd);
+      ::close(fd);
+      if (e == EWOULDBLOCK) {
+        throw ConfigError(fmt::format("{}: store in use by pid {} (another soc sweep is writing it); wait for it to "
+                                      "finish, or give another --store", file_.string(), pid));
+      }
+      throw std::runtime_error(fmt::format("{}: cannot lock {}: {}", file_.string(), lock_file_.string(), std::strerror(e)));
+    }
+    // The file locked must still be the one of that name: a writer that finished removes its lock
+    // file, and one that had opened it just before would otherwise hold a lock nobody else sees.
+    struct stat held {}, named {};
+    if (::fstat(fd, &held) == 0 && ::stat(lock_file_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+        held.st_dev == named.st_dev) {
+      const std::string pid = fmt::format("{}\n", ::getpid());
+      if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+        ::close(fd);
+        throw std::runtime_error(fmt::format("{}: cannot write {}", file_.string(), lock_file_.string()));
+      }
+      lock_fd_ = fd;
+      // On SIGINT, SIGTERM or SIGHUP both go too; the lock itself is held until the process ends.
+      signal_guard_[0] = std::make_unique<RemovedOnSignals>(scratch_of(file_));
+      signal_guard_[1] = std::make_unique<RemovedOnSignals>(lock_file_);
+      // What a writer killed before it finished left beside the store: only a lock holder writes there.
+      std::error_code ec;
+      fs::remove_all(scratch_of(file_), ec);
+      return;
+    }
+    ::close(fd);
+  }
+  throw std::runtime_error(fmt::format("{}: cannot lock {}", file_.string(), lock_file_.string()));
+}
+
+void Store::release() noexcept {
+  if (db_ != nullptr) sqlite3_close(db_);
+  db_ = nullptr;
+  if (lock_fd_ >= 0) {
+    std::error_code ec;
+    fs::remove_all(scratch_of(file_), ec);
+    ::unlink(lock_file_.c_str());
+    signal_guard_[0].reset();
+    signal_guard_[1].reset();
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+  }
+}
+
+std::unique_ptr<Store> Store::create_or_open(const fs::path& file,
+                                             const std::vector<std::pair<std::string, std::string>>& meta,
+                                             const std::string& cells_sql) {
+  std::unique_ptr<Store> s(new Store());
+  s->file_ = file;
+  check_kind(file, false);
+  s->take_lock();
+  try {
+    check_kind(file, false);
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(file, ec))) {
+      // Made whole under a private name, then linked into place: the store appears complete or not
+      // at all, and link() never replaces a file that appeared meanwhile.
+      const fs::path fresh = sibling(file, fmt::format(".new-{}", ::getpid()), ".");
+      fs::remove(fresh, ec);
+      {
+        sqlite3* db = nullptr;
+        const int rc = sqlite3_open_v2(fresh.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOFOLLOW | SQLITE_OPEN_EXCLUSIVE, nullptr);
+        s->db_ = db;
+        s->file_ = fresh;
+        if (rc != SQLITE_OK) s->fail(rc, " (making a new store)");
+        s->exec(fmt::format("PRAGMA application_id = {}; PRAGMA journal_mode = DELETE;", kStoreApplicationId));
+        s->exec("BEGIN IMMEDIATE");
+        s->exec("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
+        for (const auto& [k, v] : meta) s->run("INSERT INTO meta VALUES (?1, ?2)", params(k, v));
+        s->exec(cells_sql);
+        s->exec("COMMIT");
+        sqlite3_close(s->db_);
+        s->db_ = nullptr;
+        s->file_ = file;
+      }
+      if (::link(fresh.c_str(), file.c_str()) != 0) {
+        const int e = errno;
+        fs::remove(fresh, ec);
+        if (e == EEXIST) throw ConfigError(fmt::format("{}: a file appeared there while soc made the store; left as it is", file.string()));
+        throw std::runtime_error(fmt::format("{}: cannot make the store: {}", file.string(), std::strerror(e)));
+      }
+      fs::remove(fresh, ec);
+    }
+    s->open_db(file, StoreMode::kWrite);
+  } catch (...) {
+    const fs::path fresh = sibling(file, fmt::format(".new-{}", ::getpid()), ".");
+    std::error_code ec;
+    if (s->db_ != nullptr) sqlite3_close(s->db_);
+    s->db_ = nullptr;
+    fs::remove(fresh, ec);
+    s->release();
+    throw;
+  }
+  return s;
+}
+
+Store::~Store() { release(); }
 
 void Store::exec(const std::string& sql) {
   char* error = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error != nullptr ? error : "unknown error";
+  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error);
+  if (rc != SQLITE_OK) {
     sqlite3_free(error);
-    throw std::runtime_error(fmt::format("{}: {} (in: {})", file_.string(), message, sql.substr(0, 200)));
+    fail(rc, fmt::format(" (in: {})", sql.substr(0, 200)));
   }
 }
 
@@ -85,22 +379,28 @@ void bind_params(sqlite3* db, sqlite3_stmt* s, const std::vector<nlohmann::json>
 
 std::vector<std::vector<nlohmann::json>> Store::query(const std::string& sql, const std::vector<nlohmann::json>& params) {
   Statement st;
-  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr) != SQLITE_OK) {
-    throw std::runtime_error(fmt::format("{}: {} (in: {})", file_.string(), sqlite3_errmsg(db_), sql.substr(0, 200)));
+  if (const int rc = sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr); rc != SQLITE_OK) {
+    fail(rc, fmt::format(" (in: {})", sql.substr(0, 200)));
   }
   bind_params(db_, st.s, params, file_);
   std::vector<std::vector<nlohmann::json>> rows;
   while (true) {
     const int rc = sqlite3_step(st.s);
     if (rc == SQLITE_DONE) break;
-    if (rc != SQLITE_ROW) throw std::runtime_error(fmt::format("{}: {}", file_.string(), sqlite3_errmsg(db_)));
+    if (rc != SQLITE_ROW) fail(rc, "");
     std::vector<nlohmann::json> row;
     for (int c = 0; c < sqlite3_column_count(st.s); ++c) {
       switch (sqlite3_column_type(st.s, c)) {
         case SQLITE_NULL: row.emplace_back(nullptr); break;
         case SQLITE_INTEGER: row.emplace_back(static_cast<std::int64_t>(sqlite3_column_int64(st.s, c))); break;
         case SQLITE_FLOAT: row.emplace_back(sqlite3_column_double(st.s, c)); break;
-        default: row.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(st.s, c))); break;
+        default: {
+          // Text (or a blob, read as its bytes): never a null pointer, whatever the store holds.
+          const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(st.s, c));
+          row.emplace_back(text != nullptr ? std::string(text, static_cast<std::size_t>(sqlite3_column_bytes(st.s, c)))
+                                           : std::string());
+          break;
+        }
       }
     }
     rows.push_back(std::move(row));

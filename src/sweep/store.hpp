@@ -4,11 +4,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "soc/io/output_dir.hpp"
+#include "soc/sweep/sweep.hpp"
 
 struct sqlite3;
 
@@ -26,10 +30,27 @@ struct CellResult {
   double steps = 0.0;  ///< agent steps (for the progress line)
 };
 
-/// The raw C API, wrapped for errors: every failure throws std::runtime_error naming the store.
+/// What a store's opener is for.
+enum class StoreMode {
+  kRead,   ///< read-only, and immutable where the folder cannot be written: nothing is ever changed
+  kWrite,  ///< the one writer: holds the store's lock (STORE.lock) as long as it is open
+};
+
+/// A soc sweep store: an SQLite file soc can prove is its own. The raw C API, wrapped for errors:
+/// what shows that the file is not a readable soc store (not SQLite, truncated, corrupted, another
+/// application's, a format this soc does not read) is soc::ConfigError naming the file; any other
+/// failure throws std::runtime_error naming it.
 class Store {
  public:
-  explicit Store(const std::filesystem::path& file);
+  /// Opens an existing store, checked as inspect_store does (sweep.hpp). kWrite first takes the lock:
+  /// a second writer is soc::ConfigError "store in use by pid N" at once.
+  Store(const std::filesystem::path& file, StoreMode mode);
+  /// The writer's opener: the existing store (checked), or, where no file exists, a new one made
+  /// whole under a private name (the application id, meta and cells from `meta` and `cells_sql`)
+  /// and linked into place only if still nothing is there. Never through a symbolic link.
+  static std::unique_ptr<Store> create_or_open(const std::filesystem::path& file,
+                                               const std::vector<std::pair<std::string, std::string>>& meta,
+                                               const std::string& cells_sql);
   ~Store();
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
@@ -46,12 +67,34 @@ class Store {
   /// Inserts a finished cell's tables and marks it done, in one transaction.
   void commit_cell(const CellResult& result);
   [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
+  /// What the store says of itself (checked when it was opened).
+  [[nodiscard]] const StoreInfo& info() const noexcept { return info_; }
 
  private:
+  Store() = default;
+  void open_db(const std::filesystem::path& file, StoreMode mode);
+  void check();
+  void take_lock();
+  void release() noexcept;
+  [[noreturn]] void fail(int rc, const std::string& context);
   void insert_csv(std::size_t cell, const CellTable& table);
   sqlite3* db_ = nullptr;
   std::filesystem::path file_;
+  StoreInfo info_;
+  int lock_fd_ = -1;
+  std::unique_ptr<RemovedOnSignals> signal_guard_[2];  ///< the lock file and the scratch folder
+  std::filesystem::path lock_file_;
 };
+
+/// The private folder beside a store (.NAME.scratch) where its cells are run: only the lock holder's
+/// sweep writes there, so what is left there is from a writer that was killed, and the next writer
+/// removes it when it takes the lock.
+std::filesystem::path scratch_of(const std::filesystem::path& store);
+
+/// The application id soc writes into a store's header ("soc1"); 0 in stores of soc before it.
+inline constexpr std::int32_t kStoreApplicationId = 0x736f6331;
+/// The store format this soc reads and writes (meta.format).
+inline constexpr int kStoreFormat = 1;
 
 /// Query parameters, one per argument (a braced list of JSON values can turn into one JSON array).
 template <class... Ts>

@@ -9,13 +9,17 @@
 
 #include "soc/core/error.hpp"
 #include "soc/experiments/registry.hpp"
+#include "soc/io/config.hpp"
 #include "soc/io/files.hpp"
 #include "soc/io/names.hpp"
+#include "soc/io/parse.hpp"
 #include "soc/sweep/sweep.hpp"
 
 namespace soc {
 
 namespace {
+
+constexpr std::int64_t kMaxExactInteger = std::int64_t{1} << 53;
 
 std::string where(const std::filesystem::path& file, const toml::node& n) {
   return n.source().begin.line > 0 ? fmt::format("{}:{}", file.string(), n.source().begin.line) : file.string();
@@ -45,9 +49,17 @@ std::vector<nlohmann::json> spaced(const std::filesystem::path& file, const toml
   if (a == nullptr || a->size() != 3 || !(*a)[0].is_number() || !(*a)[1].is_number() || !(*a)[2].is_integer()) {
     throw ConfigError(fmt::format("{}: {} must be [from, to, count] (count an integer)", where(file, n), name));
   }
-  const double from = (*a)[0].value<double>().value();
-  const double to = (*a)[1].value<double>().value();
-  const std::int64_t count = (*a)[2].value<std::int64_t>().value();
+  // Integers past 2^53 have no exact double: the grid's values would not be the numbers written.
+  for (std::size_t e = 0; e < 2; ++e) {
+    if (const auto* i = (*a)[e].as_integer(); i != nullptr && (i->get() > kMaxExactInteger || i->get() < -kMaxExactInteger)) {
+      throw ConfigError(fmt::format("{}: {}: {} is past 2^53 = {}, beyond which a number has no exact double; give the "
+                                    "values as a list (values = [...]) to keep integers exact",
+                                    where(file, (*a)[e]), name, i->get(), kMaxExactInteger));
+    }
+  }
+  const double from = *(*a)[0].value<double>();
+  const double to = *(*a)[1].value<double>();
+  const std::int64_t count = (*a)[2].as_integer()->get();
   if (count < 1 || count > 100'000) {
     throw ConfigError(fmt::format("{}: {}: count {} must be in [1, 100000]", where(file, n), name, count));
   }
@@ -104,12 +116,7 @@ std::string toml_value(const nlohmann::json& v) {
 Sweep read_sweep(const std::filesystem::path& file) {
   Sweep s;
   s.file = file;
-  toml::table doc;
-  try {
-    doc = toml::parse(read_input_file(file, "the sweep file"), file.string());
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}:{}: {}", file.string(), e.source().begin.line, e.description()));
-  }
+  const toml::table doc = parse_toml(read_input_file(file, "the sweep file"), file.string());
   const std::set<std::string> known = {"experiment", "config", "runs", "seed", "agents", "set", "axis"};
   for (auto&& [k, v] : doc) {
     if (known.count(std::string(k.str())) == 0) {
@@ -161,10 +168,20 @@ Sweep read_sweep(const std::filesystem::path& file) {
       s.agents.push_back(e.as_string()->get());
     }
   }
+  std::vector<std::pair<std::string, int>> fixed_keys;  // canonical key, line
   if (const toml::node* fixed = doc.get("set")) {
     const toml::table* t = fixed->as_table();
     if (t == nullptr) throw ConfigError(fmt::format("{}: [set] must be a table of keys", where(file, *fixed)));
-    for (auto&& [k, v] : *t) s.fixed.push_back(fmt::format("{}={}", k.str(), toml_value(to_json(file, v))));
+    for (auto&& [k, v] : *t) {
+      const std::string key = dotted_key(key_parts(k.str(), where(file, v) + ": [set] key"));
+      for (const auto& [other, line] : fixed_keys) {
+        if (other == key) {
+          throw ConfigError(fmt::format("{}: [set] key {} is already set (line {})", where(file, v), key, line));
+        }
+      }
+      fixed_keys.emplace_back(key, static_cast<int>(v.source().begin.line));
+      s.fixed.push_back(fmt::format("{}={}", key, toml_value(to_json(file, v))));
+    }
   }
   const toml::node* axes = doc.get("axis");
   if (axes != nullptr) {
@@ -187,7 +204,9 @@ Sweep read_sweep(const std::filesystem::path& file) {
       if (key == nullptr || !key->is_string() || key->as_string()->get().empty()) {
         throw ConfigError(fmt::format("{}:{}: an [[axis]] needs key = \"a.configuration.key\"", file.string(), axis.line));
       }
-      axis.key = key->as_string()->get();
+      // The key as TOML reads it: two spellings of one key are one key (agents."frustration".leak is
+      // agents.frustration.leak), in the store's columns and in the check below.
+      axis.key = dotted_key(key_parts(key->as_string()->get(), where(file, *key) + ": axis key"));
       int given = 0;
       if (const toml::node* v = t.get("values")) {
         ++given;
@@ -209,11 +228,32 @@ Sweep read_sweep(const std::filesystem::path& file) {
         throw ConfigError(fmt::format("{}:{}: axis {}: give exactly one of values, linspace, logspace", file.string(),
                                       axis.line, axis.key));
       }
+      {
+        // Sorted (numbers compare by value, 1 == 1.0), so that a repeated value is found in n log n.
+        std::vector<std::size_t> order(axis.values.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t x, std::size_t y) { return axis.values[x] < axis.values[y]; });
+        for (std::size_t k = 1; k < order.size(); ++k) {
+          const std::size_t i = order[k - 1], j = order[k];
+          if (axis.values[i] == axis.values[j]) {
+            throw ConfigError(fmt::format("{}:{}: axis {}: the value {} is given twice (values {} and {}); each cell "
+                                          "must be another configuration", file.string(), axis.line, axis.key,
+                                          toml_value(axis.values[j]), std::min(i, j) + 1, std::max(i, j) + 1));
+          }
+        }
+      }
       if (const toml::node* z = t.get("zip")) {
         if (!z->is_string() || z->as_string()->get().empty()) {
           throw ConfigError(fmt::format("{}: zip must be a group name", where(file, *z)));
         }
         axis.zip = z->as_string()->get();
+      }
+      for (const auto& [other, line] : fixed_keys) {
+        if (other == axis.key) {
+          throw ConfigError(fmt::format("{}:{}: axis {} is also set in [set] (line {}); a key is either fixed or swept",
+                                        file.string(), axis.line, axis.key, line));
+        }
       }
       for (const SweepAxis& other : s.axes) {
         if (other.key == axis.key) {

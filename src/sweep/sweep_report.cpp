@@ -35,6 +35,11 @@ std::string cell_text(const nlohmann::json& v) {
   return v.dump();
 }
 
+// Past this magnitude a number in a store's runs table is not one a soc run wrote (its metrics are
+// counts of steps, trials or attempts, or means of them); a mean over 10^7 runs of such values
+// stays far from overflowing.
+constexpr double kMaxStoredMetric = 1e15;
+
 void export_table(Store& db, const std::string& table, const std::filesystem::path& file) {
   const std::vector<std::string> cols = db.columns(table);
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
@@ -42,7 +47,14 @@ void export_table(Store& db, const std::string& table, const std::filesystem::pa
   out << '\n';
   const std::string order = table == "cells" ? "cell" : table == "meta" ? "key" : "cell, row";
   for (const auto& row : db.query(fmt::format("SELECT * FROM {} ORDER BY {}", quoted(table), order))) {
-    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_escape(cell_text(row[c]));
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      // SQLite keeps inf (and soc never writes it; a CSV cell of soc's is a finite number or empty).
+      if (row[c].is_number_float() && !std::isfinite(row[c].get<double>())) {
+        throw ConfigError(fmt::format("{}: table {}, column {}: {} is not a value soc writes", db.file().string(), table,
+                                      cols[c], row[c].get<double>()));
+      }
+      out << (c ? "," : "") << csv_escape(cell_text(row[c]));
+    }
     out << '\n';
   }
   if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", file.string()));
@@ -66,24 +78,28 @@ bool log_scale(const std::vector<double>& xs) {
 
 }  // namespace
 
+StoreInfo inspect_store(const std::filesystem::path& store) {
+  return Store(store, sweep::StoreMode::kRead).info();
+}
+
+namespace {
+void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet);
+}  // namespace
+
 void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet) {
-  if (!std::filesystem::is_regular_file(store)) throw ConfigError(fmt::format("--report {}: no such store", store.string()));
-  {
-    std::ifstream in(store, std::ios::binary);
-    char magic[16] = {};
-    in.read(magic, sizeof magic);
-    if (std::string(magic, sizeof magic) != std::string("SQLite format 3\0", 16)) {
-      throw ConfigError(fmt::format("--report {}: not a soc sweep store (not an SQLite file)", store.string()));
-    }
+  Store db(store, sweep::StoreMode::kRead);
+  try {
+    write_report(db, store, out_dir, quiet);
+  } catch (const nlohmann::json::exception& e) {
+    // A value of another type than soc writes where a number or text was expected.
+    throw ConfigError(fmt::format("{}: not a store soc wrote ({})", store.string(), e.what()));
   }
-  Store db(store);
-  if (!db.has_table("meta") || !db.has_table("cells")) {
-    throw ConfigError(fmt::format("--report {}: not a soc sweep store (no meta and cells tables)", store.string()));
-  }
-  std::map<std::string, std::string> meta;
-  for (const auto& row : db.query("SELECT key, value FROM meta")) meta[row[0].get<std::string>()] = row[1].get<std::string>();
-  const std::string experiment = meta["experiment"];
-  const std::vector<std::string> axes = nlohmann::json::parse(meta["axes"]).get<std::vector<std::string>>();
+}
+
+namespace {
+void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet) {
+  const std::string experiment = db.info().experiment;
+  const std::vector<std::string> axes = db.info().axes;
   OutputDir out(out_dir, false);
   const std::filesystem::path dir = out.staging();
   for (const char* table : {"meta", "cells", "runs", "summary", "claims", "epochs"}) {
@@ -109,10 +125,20 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
     if (!has(m.metric)) throw ConfigError(fmt::format("{}: the runs table has no column {}", store.string(), m.metric));
     const std::string group = has(m.group) ? quoted(m.group) : "''";
     const std::string facet = !m.facet.empty() && has(m.facet) ? quoted(m.facet) : "''";
-    for (const auto& row : db.query(fmt::format("SELECT cell, {}, {}, {} FROM runs ORDER BY cell, row", facet, group,
-                                                quoted(m.metric)))) {
+    // The runs of finished cells only: rows of a cell not done (a hand-edited or foreign store)
+    // have no axis values to be drawn at.
+    for (const auto& row : db.query(fmt::format("SELECT cell, {}, {}, {}, row FROM runs WHERE cell IN (SELECT cell FROM "
+                                                "cells WHERE done = 1) ORDER BY cell, row",
+                                                facet, group, quoted(m.metric)))) {
       if (!row[3].is_number()) continue;  // no value (a run that never recovered)
-      samples[{row[0].get<std::int64_t>(), cell_text(row[1]), cell_text(row[2])}].push_back(row[3].get<double>());
+      const double x = row[3].get<double>();
+      // What soc's runs write is a count or a mean of counts; a value past this is not from a run.
+      if (!(std::abs(x) <= kMaxStoredMetric)) {
+        throw ConfigError(fmt::format("{}: runs row {} of cell {}: {} = {} is not a value a soc run writes (at most {:g} "
+                                      "in magnitude)", store.string(), cell_text(row[4]), cell_text(row[0]), m.metric,
+                                      x, kMaxStoredMetric));
+      }
+      samples[{row[0].get<std::int64_t>(), cell_text(row[1]), cell_text(row[2])}].push_back(x);
     }
   }
   // metric.csv
@@ -137,7 +163,7 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
       const Interval ci = bootstrap_mean_ci(xs, 1000, 0.95, rng);
       points.push_back({key, mean(xs), ci.low, ci.high, xs.size()});
       f << key.cell;
-      for (const auto& v : axis_values[key.cell]) f << ',' << csv_escape(cell_text(v));
+      for (const auto& v : axis_values.at(key.cell)) f << ',' << csv_escape(cell_text(v));
       f << ',' << csv_escape(key.facet) << ',' << csv_escape(key.group) << ',' << xs.size() << ',' << points.back().mean
         << ',' << ci.low << ',' << ci.high << '\n';
     }
@@ -148,6 +174,10 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
   for (const Point& p : points) {
     facets.insert(p.key.facet);
     groups.insert(p.key.group);
+  }
+  // Names go into figure titles and legends: the rules of the names soc's experiments write.
+  for (const std::string& g : groups) {
+    if (!g.empty()) require_text(db.file().string() + ": the runs table", fmt::format("a {} name", m.group), g, TextKind::kName);
   }
   auto numeric_axis = [&](std::size_t a) {
     std::vector<double> xs;
@@ -168,11 +198,11 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
       std::string plots;
       std::size_t i = 0;
       for (const std::string& g : groups) {
-        dat << "# " << g << "\n";
+        dat << "# " << printable(g) << "\n";
         std::size_t k = 0;
         for (const Point& p : points) {
           if (p.key.facet != facet || p.key.group != g) continue;
-          const nlohmann::json& v = axis_values[p.key.cell][0];
+          const nlohmann::json& v = axis_values.at(p.key.cell)[0];
           dat << (xs.empty() ? static_cast<double>(k) : v.get<double>()) << ' ' << p.mean << ' ' << p.low << ' '
               << p.high << '\n';
           ++k;
@@ -202,22 +232,22 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
     for (const Point& p : points) {
       if (p.key.facet != facet) continue;
       std::string rest;
-      for (std::size_t a = 2; a < axes.size(); ++a) rest += fmt::format("{}={} ", axes[a], cell_text(axis_values[p.key.cell][a]));
+      for (std::size_t a = 2; a < axes.size(); ++a) rest += fmt::format("{}={} ", axes[a], cell_text(axis_values.at(p.key.cell)[a]));
       by_rest[p.key.group + "|" + rest].push_back(&p);
     }
     for (const auto& [label, pts] : by_rest) {
       std::vector<std::string> xv, yv;
       for (const Point* p : pts) {
-        const std::string x = cell_text(axis_values[p->key.cell][0]), y = cell_text(axis_values[p->key.cell][1]);
+        const std::string x = cell_text(axis_values.at(p->key.cell)[0]), y = cell_text(axis_values.at(p->key.cell)[1]);
         if (std::find(xv.begin(), xv.end(), x) == xv.end()) xv.push_back(x);
         if (std::find(yv.begin(), yv.end(), y) == yv.end()) yv.push_back(y);
       }
       const std::string name = fmt::format("sweep{}_{}", suffix, ++figure);
       std::ofstream dat(dir / (name + ".dat"), std::ios::binary | std::ios::trunc);
-      dat << "# x-index y-index mean (" << label << ")\n";
+      dat << "# x-index y-index mean (" << printable(label) << ")\n";
       for (const Point* p : pts) {
-        const auto xi = std::find(xv.begin(), xv.end(), cell_text(axis_values[p->key.cell][0])) - xv.begin();
-        const auto yi = std::find(yv.begin(), yv.end(), cell_text(axis_values[p->key.cell][1])) - yv.begin();
+        const auto xi = std::find(xv.begin(), xv.end(), cell_text(axis_values.at(p->key.cell)[0])) - xv.begin();
+        const auto yi = std::find(yv.begin(), yv.end(), cell_text(axis_values.at(p->key.cell)[1])) - yv.begin();
         dat << xi << ' ' << yi << ' ' << p->mean << '\n';
       }
       dat.close();
@@ -248,5 +278,7 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
                axis_values.size(), drawn.empty() ? std::string("none") : fmt::format("{}", fmt::join(drawn, ", ")));
   }
 }
+
+}  // namespace
 
 }  // namespace soc

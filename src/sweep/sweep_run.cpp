@@ -1,6 +1,9 @@
 // soc sweep: validation of every cell, the store's cells, and the cells run one after the other
 // (each on every thread), or by the ranks of an MPI job (sweep_mpi.cpp).
 #include <algorithm>
+#include <atomic>
+#include <map>
+#include <memory>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -11,7 +14,9 @@
 #include "soc/core/error.hpp"
 #include "soc/experiments/common.hpp"
 #include "soc/experiments/registry.hpp"
+#include "soc/experiments/runner.hpp"
 #include "soc/io/files.hpp"
+#include "soc/io/output_dir.hpp"
 #include "soc/io/progress.hpp"
 #include "soc/sweep/sweep.hpp"
 #include "store.hpp"
@@ -39,7 +44,9 @@ RunOptions cell_options(const Sweep& s, const SweepCell& c, const SweepOptions& 
   r.threads = o.threads;
   r.quiet = true;
   r.figures = false;
-  r.yes = true;  // the sweep checks its total work itself
+  // Each cell is checked against the run limits (and the sweep's total against its own) by
+  // validate(), with the sweep's --yes; the cells themselves then run without asking again.
+  r.yes = true;
   r.force = true;
   r.command_line = fmt::format("soc sweep {} (cell {})", s.file.string(), c.index);
   return r;
@@ -55,12 +62,35 @@ std::string describe(const Sweep& s, const SweepCell& c) {
 
 CellResult run_cell(const Sweep& s, const SweepCell& c, const SweepOptions& o) {
   const ExperimentDef& def = find_experiment(s.experiment);
-  const TempDir dir("soc-sweep");
+  // The cell's outputs go to a folder beside the store, under the writer's lock: what a killed
+  // sweep leaves there is removed when the store is next opened (store.cpp), not left in /tmp.
+  const std::filesystem::path scratch = scratch_of(o.store);
+  std::filesystem::create_directories(scratch);
+  const TemporaryFolder dir(scratch, "cell-");
   RunOptions r = cell_options(s, c, o);
   r.out = dir.path() / "cell";
   ProgressMonitor monitor;
   r.monitor = &monitor;
-  const ExperimentResult result = def.run(r);
+  ExperimentResult result;
+  try {
+    result = def.run(r);
+  } catch (const std::exception& e) {
+    // The scratch folder is gone when the message is read: name the cell instead.
+    std::string message = e.what();
+    const std::string place = dir.path().string();
+    // "<scratch>/cell-XXXXXX/.cell.tmp-PID/steps.csv: write error" becomes "steps.csv: write error".
+    for (std::size_t at = message.find(place); at != std::string::npos; at = message.find(place)) {
+      std::size_t end = at + place.size();
+      while (end < message.size() && message[end] != ':' && message[end] != ' ') ++end;
+      const std::size_t slash = message.rfind('/', end);
+      const std::size_t name = slash != std::string::npos && slash >= at + place.size() ? slash + 1 : end;
+      message.replace(at, name - at, name == end ? "the cell's output" : "");
+    }
+    message = fmt::format("cell {} ({}): {}", c.index, describe(s, c), message);
+    if (dynamic_cast<const ConfigError*>(&e) != nullptr) throw ConfigError(message);
+    if (dynamic_cast<const Cancelled*>(&e) != nullptr) throw;
+    throw std::runtime_error(message);
+  }
   CellResult out;
   out.cell = c.index;
   out.steps = monitor.latest().steps_done;
@@ -85,33 +115,79 @@ namespace {
 
 using sweep::Store;
 
+// Past this many agent steps in all a sweep needs --yes: 10^13, some 2 days of the maze engine on 2
+// cores (each cell is also held to the run limits, common.hpp).
+constexpr double kMaxSweepSteps = 1e13;
+
 // Every cell's configuration, as the experiment reads it: a bad key or value is the sweep file's
-// error, at the line of the axis (or [set]) that gave it.
+// error, at the line of the axis (or [set]) that gave it. Each cell's work is held to the limits of
+// one run, the total to the sweep's, and two cells may not be one configuration. Cells are checked
+// on the thread pool (the first bad cell in grid order is the one reported, whatever the threads),
+// with a progress line: a big grid takes ~2 ms a cell.
 void validate(Sweep& s, const SweepOptions& o) {
   const ExperimentDef& def = find_experiment(s.experiment);
+  std::vector<std::string> errors(s.cells.size());
+  std::atomic<std::size_t> first_bad{s.cells.size()};
+  const bool worker = sweep::mpi_launched() && sweep::mpi_rank() != 0;
+  Progress progress("sweep: checking cells", s.cells.size(), !o.quiet && !worker && s.cells.size() >= 1000);
+  auto line_of = [&](const std::string& message) {
+    int line = 0;
+    for (const SweepAxis& a : s.axes) {
+      if (message.find(a.key) != std::string::npos) line = a.line;
+    }
+    return line;
+  };
+  parallel_for(
+      s.cells.size(), o.threads,
+      [&](std::size_t i) {
+        if (i > first_bad.load()) return;
+        SweepCell& c = s.cells[i];
+        RunOptions r = sweep::cell_options(s, c, o);
+        r.print_config = true;
+        try {
+          const ExperimentResult printed = def.run(r);
+          c.config = printed.printed_config;
+          c.hash = sha256_hex(c.config);
+          c.work = printed.work.steps;
+          const std::string past = work_past_limits(printed.work);
+          if (!past.empty() && !o.yes) {
+            throw ConfigError(fmt::format("this cell would take {}; lower runs or the sizes, or pass --yes", past));
+          }
+        } catch (const ConfigError& e) {
+          const std::string message = e.what();
+          const int line = line_of(message);
+          errors[i] = fmt::format("{}{}: cell {} ({}): {}", s.file.string(), line > 0 ? fmt::format(":{}", line) : "",
+                                  c.index, sweep::describe(s, c), message);
+          std::size_t seen = first_bad.load();
+          while (i < seen && !first_bad.compare_exchange_weak(seen, i)) {
+          }
+        }
+      },
+      &progress);
+  progress.finish();
+  if (first_bad.load() < s.cells.size()) throw ConfigError(errors[first_bad.load()]);
   double work = 0.0;
-  for (SweepCell& c : s.cells) {
-    RunOptions r = sweep::cell_options(s, c, o);
-    r.print_config = true;
-    try {
-      const ExperimentResult printed = def.run(r);
-      c.config = printed.printed_config;
-      c.hash = sha256_hex(c.config);
-      c.work = printed.work;
-      work += printed.work;
-    } catch (const ConfigError& e) {
-      const std::string message = e.what();
-      int line = 0;
-      for (const SweepAxis& a : s.axes) {
-        if (message.find(a.key) != std::string::npos) line = a.line;
+  std::map<std::string, std::size_t> seen;
+  for (const SweepCell& c : s.cells) {
+    work += c.work;
+    const auto [it, fresh] = seen.emplace(c.hash, c.index);
+    if (!fresh) {
+      const SweepCell& other = s.cells[it->second];
+      std::vector<std::string> lines;
+      for (std::size_t a = 0; a < s.axes.size(); ++a) {
+        if (!(c.values[a] == other.values[a])) lines.push_back(fmt::format("{} (line {})", s.axes[a].key, s.axes[a].line));
       }
-      throw ConfigError(fmt::format("{}{}: cell {} ({}): {}", s.file.string(), line > 0 ? fmt::format(":{}", line) : "",
-                                    c.index, sweep::describe(s, c), message));
+      throw ConfigError(fmt::format("{}: cells {} ({}) and {} ({}) are one configuration (SHA-256 {}): {} {} change "
+                                    "nothing the experiment reads (a value written twice, as 1 and 1.0, or a key "
+                                    "another key overrides)",
+                                    s.file.string(), other.index, sweep::describe(s, other), c.index,
+                                    sweep::describe(s, c), c.hash.substr(0, 12), fmt::join(lines, ", "),
+                                    lines.size() == 1 ? "changes" : "change"));
     }
   }
-  if (work > 1e13 && !o.yes) {
-    throw ConfigError(fmt::format("{}: the sweep would take up to {:.3g} agent steps ({} cells); pass --yes to run it",
-                                  s.file.string(), work, s.cells.size()));
+  if (work > kMaxSweepSteps && !o.yes) {
+    throw ConfigError(fmt::format("{}: the sweep would take up to {:.3g} agent steps ({} cells; the limit is {:.0e}); "
+                                  "pass --yes to run it", s.file.string(), work, s.cells.size(), kMaxSweepSteps));
   }
 }
 
@@ -120,23 +196,12 @@ void validate(Sweep& s, const SweepOptions& o) {
 std::vector<std::size_t> prepare_store(Store& db, Sweep& s) {
   nlohmann::json axes = nlohmann::json::array();
   for (const SweepAxis& a : s.axes) axes.push_back(a.key);
-  if (!db.has_table("meta")) {
-    db.exec("BEGIN IMMEDIATE");
-    db.exec("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
-    db.run("INSERT INTO meta VALUES ('format', '1'), ('experiment', ?1), ('axes', ?2)", sweep::params(s.experiment, axes.dump()));
-    std::string cols = "cell INTEGER PRIMARY KEY";
-    for (const SweepAxis& a : s.axes) cols += ", " + sweep::quoted(a.key);
-    cols += ", identity TEXT NOT NULL UNIQUE, config TEXT NOT NULL, hash TEXT NOT NULL, done INTEGER NOT NULL";
-    db.exec(fmt::format("CREATE TABLE cells ({})", cols));
-    db.exec("COMMIT");
-  }
-  std::map<std::string, std::string> meta;
-  for (const auto& row : db.query("SELECT key, value FROM meta")) meta[row[0].get<std::string>()] = row[1].get<std::string>();
-  if (meta["experiment"] != s.experiment || meta["axes"] != axes.dump()) {
+  const StoreInfo& info = db.info();
+  if (info.experiment != s.experiment || nlohmann::json(info.axes) != axes) {
     throw ConfigError(fmt::format("{}: the store holds a sweep of {} over the axes {}; {} sweeps {} over {}. Use "
                                   "another --store, or the sweep file that made it",
-                                  db.file().string(), meta["experiment"], meta["axes"], s.file.string(), s.experiment,
-                                  axes.dump()));
+                                  db.file().string(), info.experiment, nlohmann::json(info.axes).dump(), s.file.string(),
+                                  s.experiment, axes.dump()));
   }
   std::int64_t next = 0;
   for (const auto& row : db.query("SELECT COALESCE(MAX(cell) + 1, 0) FROM cells")) next = row[0].get<std::int64_t>();
@@ -224,7 +289,17 @@ std::size_t run_sweep(const Sweep& file_sweep, const SweepOptions& options) {
 namespace {
 std::size_t run_store(Sweep& s, const SweepOptions& options, bool mpi) {
   if (!options.store.parent_path().empty()) std::filesystem::create_directories(options.store.parent_path());
-  Store db(options.store);
+  nlohmann::json axes = nlohmann::json::array();
+  std::string cols = "cell INTEGER PRIMARY KEY";
+  for (const SweepAxis& a : s.axes) {
+    axes.push_back(a.key);
+    cols += ", " + sweep::quoted(a.key);
+  }
+  cols += ", identity TEXT NOT NULL UNIQUE, config TEXT NOT NULL, hash TEXT NOT NULL, done INTEGER NOT NULL";
+  const std::unique_ptr<Store> store = Store::create_or_open(
+      options.store, {{"format", std::to_string(sweep::kStoreFormat)}, {"experiment", s.experiment}, {"axes", axes.dump()}},
+      fmt::format("CREATE TABLE cells ({})", cols));
+  Store& db = *store;
   const std::vector<std::size_t> todo = prepare_store(db, s);
   if (!options.quiet) {
     fmt::print(stderr, "sweep: {} cells, {} to run ({} runs each) into {}\n", s.cells.size(), todo.size(), s.runs,

@@ -5,7 +5,8 @@
 source "$(dirname "$0")/lib.sh"
 cd "$work"
 dump() { sqlite3 "$1" .dump | sort; }
-cells_done() { sqlite3 "$1" "SELECT count(*) FROM cells WHERE done = 1" 2>/dev/null || echo 0; }
+# (sqlite3 would make an empty file where none is, and soc makes a store only where no file is.)
+cells_done() { [ -s "$1" ] && sqlite3 "$1" "SELECT count(*) FROM cells WHERE done = 1" 2>/dev/null || echo 0; }
 
 cat > grid.toml <<'TOML'
 experiment = "maze"
@@ -67,7 +68,7 @@ expect "a longer axis runs only the new cells" 0 "ran 6 of 24 cells" -- sweep mo
 sed 's/runs = 12/runs = 13/' grid.toml > other.toml
 expect "changed shared cells are refused" 2 "18 of the cells this sweep shares with the store have another configuration" \
   -- sweep other.toml --store b.sqlite --quiet
-sed 's/key = "maze.cap"/key = "maze.epochs"/' grid.toml > axes.toml
+sed 's/key = "maze.cap"/key = "run.bootstrap"/' grid.toml > axes.toml
 expect "other axes are refused" 2 "the store holds a sweep of maze over the axes" -- sweep axes.toml --store b.sqlite --quiet
 
 # Bad sweep files: exit 2, the file's line, nothing written.

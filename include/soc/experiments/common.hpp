@@ -2,6 +2,7 @@
 // What every experiment shares: the options of the command line, loading the
 // configuration with its overrides, finding the shipped data, and the manifest.
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -39,10 +40,19 @@ struct RunOptions {
   ProgressMonitor* monitor = nullptr;           ///< watches the runs and can stop them (soc.run)
 };
 
+/// What a run will cost, estimated from its configuration before it starts.
+struct WorkEstimate {
+  double steps = 0.0;  ///< agent steps (maze steps, trials, attempts): an upper bound
+  double bytes = 0.0;  ///< results held in memory and written to the CSV files
+  const char* unit = "agent steps";
+  double resampled = 0.0;   ///< the bootstrap intervals' work (bootstrap_work): values drawn and sorted
+  double trace_bytes = 0.0; ///< of them, the step-by-step traces (maze trace.csv), also counted in bytes
+};
+
 struct ExperimentResult {
   std::string experiment;
   std::string printed_config;  ///< --print-config: the resolved configuration; nothing was run or written
-  double work = 0.0;           ///< with --print-config: the run's estimated agent steps (an upper bound)
+  WorkEstimate work;           ///< with --print-config: the run's estimated work (upper bounds)
   std::filesystem::path out;
   std::vector<Claim> claims;
   std::vector<std::string> figures;  ///< file names of the figures drawn (SVG)
@@ -68,22 +78,30 @@ struct RunSettings {
   double confidence = 0.95; ///< level of the intervals
   nlohmann::json engine;    ///< what stepped the runs (manifest "engine"); null: not recorded
 };
-/// What a run will cost, estimated from its configuration before it starts.
-struct WorkEstimate {
-  double steps = 0.0;  ///< agent steps (maze steps, trials, attempts): an upper bound
-  double bytes = 0.0;  ///< results held in memory and written to the CSV files
-  const char* unit = "agent steps";
-};
 /// Past these a run needs --yes: 10^11 agent steps (about 15 minutes of the maze engine at
 /// 50-60 M steps/s per core on 2 cores, 40 minutes of the one-step loop) or 8 GiB of results.
 inline constexpr double kMaxSteps = 1e11;
 inline constexpr double kMaxBytes = 8.0 * 1024 * 1024 * 1024;
+/// The work of `intervals` bootstrap intervals of `n` values each with `resamples` resamples: every
+/// resample draws n values, and the resample means are sorted (log2 of their number per mean).
+inline double bootstrap_work(double intervals, double n, double resamples) {
+  return intervals * resamples * (n + std::log2(resamples + 1.0));
+}
+/// Bootstrap work past which a run needs --yes: 5 x 10^11, some 10 minutes on 2 cores at the ~2 ns
+/// a unit costs (measured: `soc compare --runs 2 --set run.bootstrap=1000000`, 1.9 x 10^10 units, 42 s).
+inline constexpr double kMaxResampled = 5e11;
+/// A step-by-step trace (maze output.trace_runs) past 1 GiB needs --yes: a trace is for looking at
+/// a few runs (soc plot draws it), and it is held in memory while it is written.
+inline constexpr double kMaxTraceBytes = 1024.0 * 1024 * 1024;
 /// The most trials (or attempts) one run of the reaching or helplessness experiment
 /// may have: they are kept in memory, 10^8 x ~40 bytes = 4 GB, and counted in ints.
 inline constexpr std::int64_t kMaxTrialsPerRun = 100'000'000;
 /// Throws soc::ConfigError stating the estimate and the limits when `work` is past
 /// them and --yes was not given.
 void check_work(const RunOptions& options, const WorkEstimate& work);
+/// What of `work` is past the limits, as words ("up to 7e+12 agent steps (the limit is 1e+11), ..."),
+/// or empty when nothing is.
+std::string work_past_limits(const WorkEstimate& work);
 
 /// Reads [run] runs, seed, bootstrap, confidence.
 RunSettings read_run_settings(ConfigSection run, std::int64_t default_runs);

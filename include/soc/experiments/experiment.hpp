@@ -69,7 +69,7 @@ ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, cons
   const Setup setup = spec.parse(config);
   if (options.print_config) {
     ExperimentResult printed = printed_config_result(spec.name, config);
-    printed.work = spec.work(setup).steps;
+    printed.work = spec.work(setup);
     return printed;
   }
   check_work(options, spec.work(setup));

@@ -53,6 +53,11 @@ class Config;
 /// Joins key parts into a dotted TOML key, quoting the parts that need it.
 std::string dotted_key(const std::vector<std::string>& parts);
 
+/// The parts of a dotted TOML key as TOML reads them: `agents."frustration".leak` and
+/// `agents.frustration.leak` are both {agents, frustration, leak}. soc::ConfigError naming `where`
+/// when `key` is not one key (empty, not TOML, or holding a newline or other control character).
+std::vector<std::string> key_parts(std::string_view key, std::string_view where);
+
 /// A table of the document (possibly absent, then every getter returns its default).
 class ConfigSection {
  public:

@@ -61,6 +61,20 @@ class TemporaryFolder {
   std::filesystem::path path_;
 };
 
+/// A file or folder of this process (a sweep store's lock file and scratch folder) removed, like a
+/// staging folder, on SIGINT, SIGTERM or SIGHUP while the guard lives; the guard itself removes
+/// nothing.
+class RemovedOnSignals {
+ public:
+  explicit RemovedOnSignals(std::filesystem::path path);
+  RemovedOnSignals(const RemovedOnSignals&) = delete;
+  RemovedOnSignals& operator=(const RemovedOnSignals&) = delete;
+  ~RemovedOnSignals();
+
+ private:
+  std::filesystem::path path_;
+};
+
 class OutputDir {
  public:
   /// Checks that `dir` can be (re)placed and creates the staging folder with its

@@ -86,6 +86,25 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options);
 /// True in the ranks of an MPI job that compute (not rank 0): they print nothing of the result.
 bool sweep_is_worker();
 
+/// What a store says of itself, once soc has checked that it is one of its own.
+struct StoreInfo {
+  int format = 0;                   ///< the store's format (meta.format); this soc reads format 1
+  std::string experiment;           ///< meta.experiment
+  std::vector<std::string> axes;    ///< meta.axes: the swept keys, in the cells table's column order
+  std::vector<std::string> tables;  ///< the tables it holds (meta, cells, runs, summary, claims, epochs)
+  std::int64_t cells = 0, done = 0; ///< cells in the grid, cells finished
+  /// How it was read: an SQLite file: URI (its path percent-encoded), read-only, and immutable where
+  /// its folder cannot be written or no writer is at work (no -wal file, nobody holds STORE.lock);
+  /// a reader of the same store in another language opens it by this to change nothing either.
+  std::string uri;
+};
+
+/// Opens `store` read-only (immutable when its folder cannot be written, so nothing is ever changed,
+/// the journal mode included) and checks that it is a soc sweep store of a format this soc reads:
+/// SQLite's header and quick_check, the application id, meta's keys and the cells table's columns.
+/// Anything else is soc::ConfigError naming the file and what is wrong.
+StoreInfo inspect_store(const std::filesystem::path& store);
+
 /// soc sweep --report STORE: CSV exports of every table and the figures, into `out`.
 void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out, bool quiet);
 
