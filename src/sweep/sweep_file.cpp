@@ -20,6 +20,7 @@ namespace soc {
 namespace {
 
 constexpr std::int64_t kMaxExactInteger = std::int64_t{1} << 53;
+constexpr std::size_t kMaxCells = 100'000;
 
 std::string where(const std::filesystem::path& file, const toml::node& n) {
   return n.source().begin.line > 0 ? fmt::format("{}:{}", file.string(), n.source().begin.line) : file.string();
@@ -288,7 +289,14 @@ Sweep read_sweep(const std::filesystem::path& file) {
   }
   double cells = 1.0;
   for (const auto& g : groups) cells *= static_cast<double>(s.axes[g.front()].values.size());
-  if (cells > 1'000'000) throw ConfigError(fmt::format("{}: the grid has {:.0f} cells; at most 10^6", file.string(), cells));
+  // Every cell is resolved and checked before anything runs (about 1.5 ms a cell on one core of the
+  // machine in bench/README.md), is a row of the store and one transaction: 10^5 cells take about a
+  // minute to check on 2 cores. A bigger grid is several sweep files (or stores).
+  if (cells > static_cast<double>(kMaxCells)) {
+    throw ConfigError(fmt::format("{}: the grid has {:.0f} cells; at most {} (every cell is checked before anything "
+                                  "runs, ~1.5 ms a cell); split it into several sweep files",
+                                  file.string(), cells, kMaxCells));
+  }
   // The grid, the first group varying slowest.
   std::vector<std::size_t> at(groups.size(), 0);
   for (std::size_t index = 0; index < static_cast<std::size_t>(cells); ++index) {
