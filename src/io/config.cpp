@@ -187,7 +187,16 @@ std::vector<std::string> key_parts(std::string_view key, std::string_view where)
   refuse_control(key, where);
   std::vector<std::string> parts;
   try {
-    parts = single_chain(parse_toml(std::string(key) + " = 0", "the key"));
+    const toml::table t = parse_toml(std::string(key) + " = 0", "the key");
+    parts = single_chain(t);
+    // The value must be the 0 appended, where it was appended: "maze.cap = 7 #" is a key, a value and
+    // a comment, not a key.
+    const toml::node* leaf = &t;
+    for (const std::string& p : parts) leaf = leaf->as_table()->get(p);
+    if (parts.empty() || leaf == nullptr || !leaf->is_integer() ||
+        leaf->source().begin.column != static_cast<toml::source_index>(key.size() + 4)) {
+      parts.clear();
+    }
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("{} \"{}\": not a valid key ({})", where, printable(key), e.what()));
   }

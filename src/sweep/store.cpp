@@ -51,7 +51,7 @@ namespace {
 // percent-encoded, so that '#', '?', '%' or a space in a name stay part of the name.
 std::string file_uri(const fs::path& file, bool immutable) {
   std::string out = "file:";
-  for (unsigned char c : fs::absolute(file).lexically_normal().string()) {
+  for (unsigned char c : fs::absolute(file).string()) {
     const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '/' ||
                        c == '-' || c == '_' || c == '.' || c == '~';
     out += plain ? std::string(1, static_cast<char>(c)) : fmt::format("%{:02X}", c);
@@ -74,14 +74,17 @@ fs::path sibling(const fs::path& file, const std::string& suffix, const std::str
   return file.parent_path() / (prefix + file.filename().string() + suffix);
 }
 
-// Refuses what a store may not be: a symbolic link (the store would be another file than the one
-// named), or a folder, a FIFO, a device.
-void check_kind(const fs::path& file, bool must_exist) {
+// Refuses what a store may not be: for writing, a symbolic link (the store would be another file
+// than the one named, and its lock beside another name); for either, a folder, a FIFO, a device.
+void check_kind(const fs::path& file, bool must_exist, StoreMode mode) {
   std::error_code ec;
-  const fs::file_status st = fs::symlink_status(file, ec);
+  const fs::file_status st = mode == StoreMode::kWrite ? fs::symlink_status(file, ec) : fs::status(file, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    throw ConfigError(fmt::format("{}: cannot be read: {}", file.string(), ec.message()));
+  }
   if (fs::is_symlink(st)) {
-    throw ConfigError(fmt::format("{}: is a symbolic link; soc opens a store for writing only by its own name, "
-                                  "never through a link", file.string()));
+    throw ConfigError(fmt::format("{}: is a symbolic link; soc writes a store only by its own name, never through "
+                                  "a link", file.string()));
   }
   if (!fs::exists(st)) {
     if (must_exist) throw ConfigError(fmt::format("{}: no such store", file.string()));
@@ -90,13 +93,12 @@ void check_kind(const fs::path& file, bool must_exist) {
   if (!fs::is_regular_file(st)) throw ConfigError(fmt::format("{}: not a soc sweep store (not a regular file)", file.string()));
 }
 
-// Whether a writer holds the store's lock (the lock file exists and is locked).
-bool writer_active(const fs::path& lock_file) {
-  const int fd = ::open(lock_file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-  if (fd < 0) return false;
-  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
-  ::close(fd);  // also drops the shared lock, if it was taken
-  return held;
+// The tables a soc store may hold.
+bool known_table(const std::string& name) {
+  for (const char* t : {"meta", "cells", "runs", "summary", "claims", "epochs"}) {
+    if (name == t) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -124,33 +126,45 @@ void Store::fail(int rc, const std::string& context) {
 
 void Store::open_db(const fs::path& file, StoreMode mode) {
   file_ = file;
-  int rc = SQLITE_OK;
-  if (mode == StoreMode::kRead) {
-    // Immutable where the folder cannot be written: SQLite would otherwise need to make its -shm
-    // there for a store in WAL mode, and fail.
-    // Read as immutable (SQLite then makes no -shm or -wal file beside it and takes no lock) where
-    // the folder cannot be written, or where no writer is at work: no writer holds the lock and no
-    // -wal file holds transactions not yet in the store. Otherwise as a reader beside the writer.
-    const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-    std::error_code ec;
-    const bool immutable = ::access(dir.c_str(), W_OK) != 0 ||
-                           (!fs::exists(sibling(file, "-wal"), ec) && !writer_active(sibling(file, ".lock")));
-    info_.uri = file_uri(file, immutable);
-    rc = sqlite3_open_v2(info_.uri.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
-  } else {
-    rc = sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOFOLLOW, nullptr);
-  }
+  // Read as immutable (SQLite then makes no -shm or -wal file and takes no lock) only where the
+  // folder cannot be written, so nothing can change the store while it is read; elsewhere as a
+  // reader beside any writer. A writer leaves its store in DELETE mode when it ends (release()),
+  // so reading a finished store makes nothing beside it either.
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  const bool immutable = ::access(dir.c_str(), W_OK) != 0;
+  info_.uri = file_uri(file, immutable);
+  // A writer proves the file is a store on a read-only connection first: a connection that can
+  // write would checkpoint a user's WAL database, or roll back its hot journal, before refusing it.
+  int rc = sqlite3_open_v2(info_.uri.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
   if (rc != SQLITE_OK) {
     if (db_ == nullptr) throw std::runtime_error(fmt::format("{}: cannot open the store: out of memory", file.string()));
     fail(rc, "");
   }
-  sqlite3_busy_timeout(db_, 10'000);
+  harden();
   check();
-  if (mode == StoreMode::kWrite) {
-    // A crash or power loss between transactions loses no committed cell and leaves no partial one.
-    exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
-    if (query("PRAGMA application_id").at(0).at(0) == 0) exec(fmt::format("PRAGMA application_id = {}", kStoreApplicationId));
+  if (mode == StoreMode::kRead) return;
+  sqlite3_close(db_);
+  db_ = nullptr;
+  // By its absolute name: this SQLite reads a name that starts with "file:" as a URI.
+  rc = sqlite3_open_v2(fs::absolute(file).c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOFOLLOW, nullptr);
+  if (rc != SQLITE_OK) {
+    if (db_ == nullptr) throw std::runtime_error(fmt::format("{}: cannot open the store: out of memory", file.string()));
+    fail(rc, "");
   }
+  harden();
+  check();
+  // A crash or power loss between transactions loses no committed cell and leaves no partial one.
+  exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
+  if (query("PRAGMA application_id").at(0).at(0) == 0) exec(fmt::format("PRAGMA application_id = {}", kStoreApplicationId));
+}
+
+void Store::harden() {
+  // A store is data: its schema runs no SQL function of a hostile file's choosing, and nothing can
+  // write to the schema or to the file's header through SQL.
+  sqlite3_busy_timeout(db_, 10'000);
+  sqlite3_db_config(db_, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr);
+  sqlite3_db_config(db_, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
+  sqlite3_db_config(db_, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 0, nullptr);
 }
 
 void Store::check() {
@@ -172,6 +186,13 @@ void Store::check() {
                                   integrity.empty() ? std::string("no answer") : printable(text_of(integrity[0][0]))));
   }
   if (!has_table("meta") || !has_table("cells")) throw ConfigError(not_soc + " (no meta and cells tables)");
+  // Only soc's tables and SQLite's own indexes of them: no trigger, view or other table, which the
+  // writer's statements would otherwise run or read.
+  for (const auto& row : query("SELECT type, name FROM sqlite_master")) {
+    const std::string type = text_of(row[0]), name = text_of(row[1]);
+    const bool ok = (type == "table" && known_table(name)) || (type == "index" && name.rfind("sqlite_autoindex_", 0) == 0);
+    if (!ok) throw ConfigError(fmt::format("{} (it holds the {} {}, which soc never makes)", not_soc, printable(type), printable(name)));
+  }
   std::map<std::string, std::string> meta;
   for (const auto& row : query("SELECT key, value FROM meta")) {
     if (!row[0].is_string() || !row[1].is_string()) throw ConfigError(not_soc + " (meta holds a value that is not text)");
@@ -207,7 +228,8 @@ void Store::check() {
   }
   const auto bad = query(
       "SELECT cell FROM cells WHERE typeof(cell) != 'integer' OR typeof(identity) != 'text' OR typeof(config) != 'text' "
-      "OR typeof(hash) != 'text' OR typeof(done) != 'integer' OR done NOT IN (0, 1) LIMIT 1");
+      "OR typeof(hash) != 'text' OR typeof(done) != 'integer' OR done NOT IN (0, 1) OR cell < 0 OR cell > 1000000000 "
+      "LIMIT 1");
   if (!bad.empty()) throw ConfigError(not_soc + " (a row of the cells table has values of the wrong type)");
   const auto counts = query("SELECT count(*), COALESCE(sum(done), 0) FROM cells");
   info_.cells = counts.at(0).at(0).get<std::int64_t>();
@@ -220,7 +242,7 @@ void Store::check() {
 
 Store::Store(const fs::path& file, StoreMode mode) {
   file_ = file;
-  check_kind(file, true);
+  check_kind(file, true, mode);
   if (mode == StoreMode::kWrite) take_lock();
   try {
     open_db(file, mode);
@@ -235,6 +257,11 @@ void Store::take_lock() {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const int fd = ::open(lock_file_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd < 0) {
+      const int e = errno;
+      if (e != EACCES && e != EROFS && e != ELOOP && e != EPERM && e != ENOENT && e != ENOTDIR) {
+        throw std::runtime_error(fmt::format("{}: cannot make the store's lock file {}: {}", file_.string(),
+                                             lock_file_.string(), std::strerror(e)));
+      }
       throw ConfigError(fmt::format("{}: cannot make the store's lock file {}: {}", file_.string(), lock_file_.string(),
                                     std::strerror(errno)));
     }
@@ -259,11 +286,17 @@ void Store::take_lock() {
         throw std::runtime_error(fmt::format("{}: cannot write {}", file_.string(), lock_file_.string()));
       }
       lock_fd_ = fd;
-      // On SIGINT, SIGTERM or SIGHUP both go too; the lock itself is held until the process ends.
-      signal_guard_[0] = std::make_unique<RemovedOnSignals>(scratch_of(file_));
-      signal_guard_[1] = std::make_unique<RemovedOnSignals>(lock_file_);
-      // What a writer killed before it finished left beside the store: only a lock holder writes there.
+      // What a killed writer left under a private name beside the store.
+      const std::string fresh_prefix = "." + file_.filename().string() + ".new-";
+      const fs::path dir = file_.parent_path().empty() ? fs::path(".") : file_.parent_path();
       std::error_code ec;
+      for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (e.path().filename().string().rfind(fresh_prefix, 0) == 0) fs::remove(e.path(), ec);
+      }
+      // On SIGINT, SIGTERM or SIGHUP the scratch folder goes too. The lock file stays until the
+      // process has ended: the lock is released only then, and a file nobody holds is harmless.
+      signal_guard_ = std::make_unique<RemovedOnSignals>(scratch_of(file_));
+      // What a writer killed before it finished left beside the store: only a lock holder writes there.
       fs::remove_all(scratch_of(file_), ec);
       return;
     }
@@ -273,14 +306,18 @@ void Store::take_lock() {
 }
 
 void Store::release() noexcept {
+  if (db_ != nullptr && lock_fd_ >= 0) {
+    // Back to one file: a reader of the finished store then makes no -wal or -shm beside it. (With
+    // a reader still at work this fails and the store stays in WAL mode, which is as good.)
+    sqlite3_exec(db_, "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr);
+  }
   if (db_ != nullptr) sqlite3_close(db_);
   db_ = nullptr;
   if (lock_fd_ >= 0) {
     std::error_code ec;
     fs::remove_all(scratch_of(file_), ec);
     ::unlink(lock_file_.c_str());
-    signal_guard_[0].reset();
-    signal_guard_[1].reset();
+    signal_guard_.reset();
     ::close(lock_fd_);
     lock_fd_ = -1;
   }
@@ -291,22 +328,28 @@ std::unique_ptr<Store> Store::create_or_open(const fs::path& file,
                                              const std::string& cells_sql) {
   std::unique_ptr<Store> s(new Store());
   s->file_ = file;
-  check_kind(file, false);
+  check_kind(file, false, StoreMode::kWrite);
   s->take_lock();
   try {
-    check_kind(file, false);
+    check_kind(file, false, StoreMode::kWrite);
     std::error_code ec;
     if (!fs::exists(fs::symlink_status(file, ec))) {
       // Made whole under a private name, then linked into place: the store appears complete or not
       // at all, and link() never replaces a file that appeared meanwhile.
       const fs::path fresh = sibling(file, fmt::format(".new-{}", ::getpid()), ".");
-      fs::remove(fresh, ec);
       {
+        // Made by this process alone (O_EXCL, no link followed), then opened by its absolute name.
+        const int fd = ::open(fresh.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+        if (fd < 0) {
+          throw std::runtime_error(fmt::format("{}: cannot make {}: {}", file.string(), fresh.string(), std::strerror(errno)));
+        }
+        ::close(fd);
         sqlite3* db = nullptr;
-        const int rc = sqlite3_open_v2(fresh.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOFOLLOW | SQLITE_OPEN_EXCLUSIVE, nullptr);
+        const int rc = sqlite3_open_v2(fs::absolute(fresh).c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOFOLLOW, nullptr);
         s->db_ = db;
         s->file_ = fresh;
         if (rc != SQLITE_OK) s->fail(rc, " (making a new store)");
+        s->harden();
         s->exec(fmt::format("PRAGMA application_id = {}; PRAGMA journal_mode = DELETE;", kStoreApplicationId));
         s->exec("BEGIN IMMEDIATE");
         s->exec("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
@@ -445,7 +488,7 @@ void Store::insert_csv(std::size_t cell, const CellTable& table) {
   sql += ")";
   Statement st;
   if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr) != SQLITE_OK) {
-    throw std::runtime_error(fmt::format("{}: {}", file_.string(), sqlite3_errmsg(db_)));
+    fail(sqlite3_errcode(db_), "");
   }
   std::vector<nlohmann::json> params(t.header.size() + 2);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -453,7 +496,7 @@ void Store::insert_csv(std::size_t cell, const CellTable& table) {
     params[1] = static_cast<std::int64_t>(r);
     for (std::size_t c = 0; c < t.header.size(); ++c) params[c + 2] = stored_value(t.rows[r][c]);
     bind_params(db_, st.s, params, file_);
-    if (sqlite3_step(st.s) != SQLITE_DONE) throw std::runtime_error(fmt::format("{}: {}", file_.string(), sqlite3_errmsg(db_)));
+    if (const int rc = sqlite3_step(st.s); rc != SQLITE_DONE) fail(rc, "");
     sqlite3_reset(st.s);
   }
 }

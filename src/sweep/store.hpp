@@ -32,7 +32,7 @@ struct CellResult {
 
 /// What a store's opener is for.
 enum class StoreMode {
-  kRead,   ///< read-only, and immutable where the folder cannot be written: nothing is ever changed
+  kRead,   ///< read-only (immutable where the folder cannot be written): nothing is ever changed
   kWrite,  ///< the one writer: holds the store's lock (STORE.lock) as long as it is open
 };
 
@@ -74,6 +74,7 @@ class Store {
   Store() = default;
   void open_db(const std::filesystem::path& file, StoreMode mode);
   void check();
+  void harden();
   void take_lock();
   void release() noexcept;
   [[noreturn]] void fail(int rc, const std::string& context);
@@ -82,7 +83,7 @@ class Store {
   std::filesystem::path file_;
   StoreInfo info_;
   int lock_fd_ = -1;
-  std::unique_ptr<RemovedOnSignals> signal_guard_[2];  ///< the lock file and the scratch folder
+  std::unique_ptr<RemovedOnSignals> signal_guard_;  ///< the scratch folder
   std::filesystem::path lock_file_;
 };
 

@@ -1,6 +1,7 @@
 // The sweep file: experiment, base configuration, runs, seed, fixed keys and axes, and the grid.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -21,6 +22,20 @@ namespace {
 
 constexpr std::int64_t kMaxExactInteger = std::int64_t{1} << 53;
 constexpr std::size_t kMaxCells = 100'000;
+
+// A value as an exact key: an integral double within 2^53 is the integer it equals, any other
+// number its shortest round-trip text; strings, booleans and arrays their JSON.
+std::string value_key(const nlohmann::json& v) {
+  if (v.is_number_integer()) return "i" + std::to_string(v.get<std::int64_t>());
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (std::trunc(d) == d && std::abs(d) <= static_cast<double>(kMaxExactInteger)) {
+      return "i" + std::to_string(static_cast<std::int64_t>(d));
+    }
+    return fmt::format("f{}", d);
+  }
+  return "j" + v.dump();
+}
 
 std::string where(const std::filesystem::path& file, const toml::node& n) {
   return n.source().begin.line > 0 ? fmt::format("{}:{}", file.string(), n.source().begin.line) : file.string();
@@ -83,7 +98,8 @@ std::vector<nlohmann::json> spaced(const std::filesystem::path& file, const toml
     double v = logarithmic ? std::exp(std::log(from) + t * (std::log(to) - std::log(from))) : from + t * (to - from);
     if (i == count - 1) v = to;  // the end exactly
     // Twelve significant digits: 0.1 stays 0.1, not 0.10000000000000002, in the store and the cell keys.
-    out.emplace_back(std::stod(fmt::format("{:.12g}", v)));
+    // (strtod, not std::stod: a subnormal value is a value, not an out_of_range exception.)
+    out.emplace_back(std::strtod(fmt::format("{:.12g}", v).c_str(), nullptr));
   }
   return out;
 }
@@ -230,17 +246,14 @@ Sweep read_sweep(const std::filesystem::path& file) {
                                       axis.line, axis.key));
       }
       {
-        // Sorted (numbers compare by value, 1 == 1.0), so that a repeated value is found in n log n.
-        std::vector<std::size_t> order(axis.values.size());
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t x, std::size_t y) { return axis.values[x] < axis.values[y]; });
-        for (std::size_t k = 1; k < order.size(); ++k) {
-          const std::size_t i = order[k - 1], j = order[k];
-          if (axis.values[i] == axis.values[j]) {
+        // By an exact key of each value: 1 and 1.0 are one value, two integers past 2^53 two.
+        std::map<std::string, std::size_t> seen;
+        for (std::size_t i = 0; i < axis.values.size(); ++i) {
+          const auto [it, fresh] = seen.emplace(value_key(axis.values[i]), i);
+          if (!fresh) {
             throw ConfigError(fmt::format("{}:{}: axis {}: the value {} is given twice (values {} and {}); each cell "
                                           "must be another configuration", file.string(), axis.line, axis.key,
-                                          toml_value(axis.values[j]), std::min(i, j) + 1, std::max(i, j) + 1));
+                                          toml_value(axis.values[i]), it->second + 1, i + 1));
           }
         }
       }

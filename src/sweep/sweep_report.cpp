@@ -98,6 +98,8 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
 
 namespace {
 void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet) {
+  // One read transaction: one snapshot of the store, even while a writer commits cells.
+  db.exec("BEGIN");
   const std::string experiment = db.info().experiment;
   const std::vector<std::string> axes = db.info().axes;
   OutputDir out(out_dir, false);
@@ -272,6 +274,7 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
     std::ofstream mf(dir / "manifest.json", std::ios::binary | std::ios::trunc);
     mf << manifest.dump(2) << '\n';
   }
+  db.exec("COMMIT");
   out.commit();
   if (!quiet) {
     fmt::print("sweep report: wrote {} ({} cells done; tables as CSV, metric.csv; figures: {})\n", out_dir.string(),

@@ -138,7 +138,7 @@ void validate(Sweep& s, const SweepOptions& o) {
     return line;
   };
   parallel_for(
-      s.cells.size(), o.threads,
+      s.cells.size(), resolve_threads(o.threads),
       [&](std::size_t i) {
         if (i > first_bad.load()) return;
         SweepCell& c = s.cells[i];

@@ -53,6 +53,8 @@ cp good.sqlite orphan.sqlite
 sqlite3 orphan.sqlite 'PRAGMA foreign_keys = OFF; INSERT INTO runs SELECT 7, row, agent, run, post_mean_steps, total_steps FROM runs WHERE cell = 0' 2>/dev/null \
   || sqlite3 orphan.sqlite "DELETE FROM cells WHERE cell = 1"
 expect "report: runs of a cell not in cells" 0 "sweep report: wrote" -- sweep --report orphan.sqlite --out r1b
+[ "$(tail -n +2 r1b/metric.csv | cut -d, -f1 | sort -u | tr '\n' ' ')" = "0 " ] \
+  && ok "report: metric.csv has the cell in cells only" || bad "report: metric.csv has the cell in cells only" "$(cat r1b/metric.csv)"
 no_leftovers "the reports"
 
 # --- 2. a manifest nested 200 000 deep
@@ -65,11 +67,23 @@ PY
 expect "soc plot: a manifest nested 200 000 deep" 2 "" -- plot deep
 [ -z "$(ls -a deep | grep soc-plot)" ] && ok "soc plot: no private folder left" || bad "soc plot: a private folder left"
 python3 -c "print('a = ' + '[' * 300 + ']' * 300)" > deep1.toml
-expect "a configuration nested 300 deep" 2 "deep1.toml:1: .*nested" -- maze --config deep1.toml --runs 2 --out x
+expect "a configuration nested 300 deep" 2 "deep1.toml: nests deeper than 64 levels" -- maze --config deep1.toml --runs 2 --out x
 python3 -c "print('[' + '.'.join(['a'] * 100000) + ']'); print('x = 1')" > deep2.toml
-expect "a table header of 10^5 dotted parts" 2 "deep2.toml: a dotted key has 64 or more parts" -- maze --config deep2.toml --runs 2 --out x
+expect "a table header of 10^5 dotted parts" 2 "deep2.toml: nests deeper than 64 levels" -- maze --config deep2.toml --runs 2 --out x
 python3 -c "print('x = ' + '{a=' * 100 + '1' + '}' * 100)" > deep3.toml
 expect "inline tables 100 deep" 2 "deep3.toml: nests deeper than 64 levels" -- maze --config deep3.toml --runs 2 --out x
+# A multi-line string may end in two more quotes; what follows it is still read.
+python3 -c "print('a = \"\"\"x\"\"\"\"'); print('[' + '.'.join(['b'] * 100000) + ']'); print('c = \"y\"')" > deep5.toml
+expect "a deep header after a string ending in four quotes" 2 "deep5.toml: nests deeper than 64 levels" -- maze --config deep5.toml --runs 2 --out x
+python3 -c "print(\"a = '''x''''\"); print('[' + '.'.join(['b'] * 100000) + ']')" > deep6.toml
+expect "a deep header after a literal string ending in four quotes" 2 "deep6.toml: nests deeper than 64 levels" -- maze --config deep6.toml --runs 2 --out x
+# Inline tables under long dotted keys: 255 levels of 63 parts each is 16 000 tables deep.
+python3 -c "k = '.'.join(['a'] * 63); print('x = ' + ('{' + k + ' = ') * 255 + '1' + '}' * 255)" > deep7.toml
+expect "inline tables under dotted keys" 2 "deep7.toml: nests deeper than 64 levels" -- maze --config deep7.toml --runs 2 --out x
+# A number past a double's range in JSON is not JSON soc reads (it was exit 3).
+must "an output to redraw" "$soc" maze --runs 2 --quiet --out big
+sed -i 's/"runs": 2/"runs": 1e400/' big/manifest.json
+expect "soc plot: a manifest with 1e400" 2 "" -- plot big
 { cat s.toml; python3 -c "print('[[axis]]'); print('key = \"maze.maze_seed\"'); print('values = [' + '[' * 100 + ']' * 100 + ']')"; } > deep4.toml
 expect "a sweep file's value nested 100 deep" 2 "deep4.toml: nests deeper than 64" -- sweep deep4.toml --store x.sqlite
 
@@ -92,6 +106,31 @@ expect "--store: a dangling symbolic link" 2 "dangling.sqlite: is a symbolic lin
 [ ! -e nowhere.sqlite ] && ok "--store: the link's target is not created" || bad "--store: the link's target was created"
 mkdir dir.sqlite
 expect "--store: a folder" 2 "dir.sqlite: not a soc sweep store \(not a regular file\)" -- sweep s.toml --store dir.sqlite
+# This SQLite reads a name that starts with "file:" as a URI: soc opens a store by its absolute path.
+mkdir -p "file:dir"
+expect "--store named file:..." 0 "ran 2 of 2 cells" -- sweep s.toml --store "file:dir/u.sqlite?nolock=1" --quiet
+[ -e "file:dir/u.sqlite?nolock=1" ] && [ ! -e u.sqlite ] && [ ! -e dir ] && ok "--store file:...: the store is the file so named" \
+  || bad "--store file:...: the store is the file so named" "$(ls -a; ls -a file:dir)"
+# A user's WAL database with transactions not yet checkpointed: refused, and neither it nor its -wal changes.
+python3 - <<'PY'
+import os, sqlite3
+db = sqlite3.connect("walapp.db")
+db.execute("PRAGMA journal_mode = WAL")
+db.execute("PRAGMA wal_autocheckpoint = 0")
+db.execute("CREATE TABLE users (name TEXT)")
+db.executemany("INSERT INTO users VALUES (?)", [("u%d" % i,) for i in range(100)])
+db.commit()
+os._exit(0)  # no close: the -wal keeps its transactions, as a running or crashed program leaves them
+PY
+walsum=$(cat walapp.db walapp.db-wal | sha256sum | cut -d' ' -f1)
+expect "--store: a user's WAL database" 2 "walapp.db: not a soc sweep store" -- sweep s.toml --store walapp.db
+[ -s walapp.db-wal ] && [ "$(cat walapp.db walapp.db-wal | sha256sum | cut -d' ' -f1)" = "$walsum" ] \
+  && ok "--store: the WAL database and its -wal are unchanged" || bad "--store: the WAL database or its -wal changed"
+cp good.sqlite trigger.sqlite
+sqlite3 trigger.sqlite "CREATE TRIGGER t AFTER UPDATE ON cells BEGIN UPDATE cells SET done = 1; END"
+expect "--store: a store with a trigger" 2 "trigger.sqlite: not a soc sweep store \(it holds the trigger t" -- sweep s.toml --store trigger.sqlite
+cp good.sqlite extra.sqlite; sqlite3 extra.sqlite "CREATE TABLE notes (x)"
+expect "report: a store with a table soc never makes" 2 "extra.sqlite: not a soc sweep store \(it holds the table notes" -- sweep --report extra.sqlite --out r3
 printf 'SQLite format 3\0garbage' > fake.sqlite
 expect "--store: not SQLite past its header" 2 "fake.sqlite: not a readable soc sweep store" -- sweep s.toml --store fake.sqlite
 
@@ -183,14 +222,15 @@ for _ in $(seq 100); do [ -s busy.sqlite.lock ] && break; sleep 0.1; done
 expect "a second writer" 2 "busy.sqlite: store in use by pid $first" -- sweep slow.toml --store busy.sqlite
 expect "a reader beside the writer" 0 "sweep report: wrote" -- sweep --report busy.sqlite --out rbusy
 kill "$first"; wait "$first" 2>/dev/null
-[ ! -e busy.sqlite.lock ] && ok "a killed writer's lock file is gone (SIGTERM)" || ok "a killed writer leaves a lock file nobody holds"
+[ ! -d .busy.sqlite.scratch ] && ok "SIGTERM: the writer's scratch folder is gone" || bad "SIGTERM: the scratch folder is left" "$(ls -a)"
+expect "SIGTERM: the lock is free again" 2 "another configuration" -- sweep s.toml --store busy.sqlite --quiet
 "$soc" sweep slow.toml --store busy2.sqlite --quiet >/dev/null 2>&1 &
 first=$!
 for _ in $(seq 100); do [ -s busy2.sqlite.lock ] && [ -d .busy2.sqlite.scratch ] && break; sleep 0.1; done
 kill -9 "$first"; wait "$first" 2>/dev/null
 [ -d .busy2.sqlite.scratch ] && ok "kill -9 leaves the scratch folder beside the store" || bad "kill -9: no scratch folder to clean" "$(ls -a)"
 printf 'experiment = "maze"\nruns = 2\nagents = ["frustration"]\n[[axis]]\nkey = "agents.frustration.leak"\nvalues = [0.5, 1.0, 2.0]\n' > slow2.toml
-expect "a store whose writer was killed is resumed" 2 "the store holds|another configuration" -- sweep slow2.toml --store busy2.sqlite
+expect "kill -9: the next writer takes the lock (and refuses another sweep's cells)" 2 "another configuration" -- sweep slow2.toml --store busy2.sqlite
 [ ! -d .busy2.sqlite.scratch ] && ok "the next writer removes what a killed one left" || bad "the scratch folder is still there"
 
 # --- 10. reading changes nothing
@@ -213,6 +253,8 @@ grep -q "rc=0" <<<"$out" && [ -z "$(ls -A ro | grep -v '^s.sqlite$')" ] && ok "r
 # --- 11. smaller
 expect "--set with a newline sets nothing" 2 'holds a control character' -- maze --runs 2 --out x --set $'maze.cap=5\nrun.runs=3'
 expect "--set of two keys in one" 2 'sets one key to one value' -- maze --runs 2 --out x --set 'maze.cap={a=1}'
+printf 'experiment = "maze"\nruns = 2\n[[axis]]\nkey = "maze.cap = 7 #"\nvalues = [10]\n' > keyval.toml
+expect "an axis key holding a value and a comment" 2 'keyval.toml:4: axis key "maze.cap = 7 #": not one key' -- sweep keyval.toml --store x.sqlite
 printf 'experiment = "maze"\nruns = 2\n[set]\n"maze.cap\\nrun.runs" = 3\n' > nl.toml
 expect "a [set] key with a newline" 2 'nl.toml:4: \[set\] key "maze.cap\\x0arun.runs": holds a control character' -- sweep nl.toml --store x.sqlite
 cp good.sqlite label.sqlite; sqlite3 label.sqlite "UPDATE runs SET agent = 'a' || char(10) || 'plot' WHERE cell = 0"

@@ -94,14 +94,15 @@ struct StoreInfo {
   std::vector<std::string> tables;  ///< the tables it holds (meta, cells, runs, summary, claims, epochs)
   std::int64_t cells = 0, done = 0; ///< cells in the grid, cells finished
   /// How it was read: an SQLite file: URI (its path percent-encoded), read-only, and immutable where
-  /// its folder cannot be written or no writer is at work (no -wal file, nobody holds STORE.lock);
-  /// a reader of the same store in another language opens it by this to change nothing either.
+  /// its folder cannot be written; a reader of the same store in another language opens it by this
+  /// to change nothing either.
   std::string uri;
 };
 
-/// Opens `store` read-only (immutable when its folder cannot be written, so nothing is ever changed,
+/// Opens `store` read-only (immutable when its folder cannot be written; nothing is ever changed,
 /// the journal mode included) and checks that it is a soc sweep store of a format this soc reads:
-/// SQLite's header and quick_check, the application id, meta's keys and the cells table's columns.
+/// SQLite's header and quick_check, the application id, soc's tables only, meta's keys and the cells
+/// table's columns and types.
 /// Anything else is soc::ConfigError naming the file and what is wrong.
 StoreInfo inspect_store(const std::filesystem::path& store);
 
