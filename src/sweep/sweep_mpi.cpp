@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "soc/core/error.hpp"
 #include "soc/io/progress.hpp"
 #include "sweep_internal.hpp"
 
@@ -80,7 +81,9 @@ CellResult deserialize(const std::string& bytes) {
 #ifdef SOC_HAVE_MPI
 
 namespace {
-enum Tag : int { kRequest = 1, kTask = 2, kStop = 3, kResult = 4, kFailed = 5 };
+// kRefused: the cell failed with soc::ConfigError (a bad input, exit 2 on rank 0 as in one process);
+// kFailed: any other failure (exit 3).
+enum Tag : int { kRequest = 1, kTask = 2, kStop = 3, kResult = 4, kFailed = 5, kRefused = 6 };
 
 int world_size() {
   int n = 1;
@@ -195,6 +198,7 @@ void mpi_scheduler(const Sweep& s, const SweepOptions& o, const std::vector<std:
     const std::string bytes = receive(st);
     const auto rank = static_cast<std::size_t>(st.MPI_SOURCE);
     if (st.MPI_TAG == kFailed) throw std::runtime_error(fmt::format("rank {}: {}", rank, bytes));
+    if (st.MPI_TAG == kRefused) throw ConfigError(fmt::format("rank {}: {}", rank, bytes));
     if (st.MPI_TAG == kResult) {
       const CellResult r = deserialize(bytes);
       db.commit_cell(r);
@@ -235,7 +239,8 @@ std::size_t mpi_worker(const Sweep& s, const SweepOptions& o) {
       ++done;
     } catch (const std::exception& e) {
       const std::string message = e.what();
-      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kFailed, MPI_COMM_WORLD);
+      const int tag = dynamic_cast<const ConfigError*>(&e) != nullptr ? kRefused : kFailed;
+      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
       return done;
     }
   }
