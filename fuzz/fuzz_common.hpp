@@ -4,15 +4,21 @@
 // a finding. It is printed with its type and message and then abort() is called, so that libFuzzer
 // and the replay driver (replay_main.cpp) both see a crash and keep the input.
 #include <cxxabi.h>
+#include <signal.h>
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <typeinfo>
+
+#include <unistd.h>
 
 #include "soc/core/error.hpp"
 #include "soc/io/config.hpp"
@@ -25,6 +31,27 @@ inline const std::string kConfigSource = SOC_SOURCE_DIR "/configs/fuzz.toml";
 
 inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};
+}
+
+/// The prefix of a private folder of this process (soc::TempDir(private_prefix("soc-fuzz-x")) makes
+/// soc-fuzz-x-<pid>-XXXXXX under $TMPDIR or /tmp). A process that ends on a finding (abort, a
+/// sanitizer report) never removes its folder, so the folders of `prefix` whose process is gone
+/// are removed here first.
+inline std::string private_prefix(const std::string& prefix) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string start = prefix + "-";
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::temp_directory_path(ec), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.compare(0, start.size(), start) != 0) continue;
+    const std::size_t end = name.find('-', start.size());
+    if (end == std::string::npos || end == start.size()) continue;
+    const std::string pid = name.substr(start.size(), end - start.size());
+    if (pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    std::error_code gone;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), gone);
+  }
+  return start + std::to_string(::getpid());
 }
 
 [[noreturn]] inline void unexpected(const char* type, const char* what) {

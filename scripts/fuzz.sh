@@ -10,15 +10,15 @@
 # A campaign starts from fuzz/corpus/TARGET (never written) and grows build-fuzz/corpus/TARGET;
 # crashes, timeouts and leaks land in build-fuzz/artifacts/TARGET/. An input worth keeping goes
 # to fuzz/regressions/TARGET/ under a name that says what it does; ./test.sh replays that folder
-# and the seeds with the normal build (fuzz/CMakeLists.txt). Defaults: -max_len=4096 -timeout=10
-# -rss_limit_mb=2048 and the target's dictionary if it has one; later arguments win. Builds and
-# runs at nice 10 (FUZZ_NICE) so that other work on the machine keeps its share.
+# and the seeds with the normal build (fuzz/CMakeLists.txt). Defaults: -max_len=4096 (store:
+# 65536) -timeout=10 -rss_limit_mb=2048 and the target's dictionary if it has one; later arguments
+# win. Builds and runs at nice 10 (FUZZ_NICE) so that other work on the machine keeps its share.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$PWD
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 nice=(nice -n "${FUZZ_NICE:-10}")
-targets=(config_maze config_compare config_reaching config_infants config_helplessness maze_layout csv)
+targets=(config_maze config_compare config_reaching config_infants config_helplessness maze_layout csv sweep_file store)
 
 usage() { sed -n '5,8s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 [ $# -ge 1 ] || usage
@@ -60,4 +60,5 @@ fi
 mkdir -p "$build/corpus/$target" "$build/artifacts/$target"
 defaults=(-max_len=4096 -timeout=10 -rss_limit_mb=2048 "-artifact_prefix=$build/artifacts/$target/")
 [ -f "fuzz/dict/$target.dict" ] && defaults+=("-dict=fuzz/dict/$target.dict")
+[ "$target" = store ] && defaults+=(-max_len=65536)  # a store of a few cells is 10-60 KiB
 exec "${nice[@]}" "$program" "${defaults[@]}" "$@" "$build/corpus/$target" "fuzz/corpus/$target"

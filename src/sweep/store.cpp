@@ -168,6 +168,17 @@ void Store::harden() {
 }
 
 void Store::check() {
+  // Until it is proved a store, any failure to read the file is the file's: exit 2, naming it.
+  try {
+    check_store();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ConfigError(fmt::format("{}: not a readable soc sweep store ({})", file_.string(), e.what()));
+  }
+}
+
+void Store::check_store() {
   const std::string not_soc = fmt::format("{}: not a soc sweep store", file_.string());
   {
     std::ifstream in(file_, std::ios::binary);

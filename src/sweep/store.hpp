@@ -74,6 +74,7 @@ class Store {
   Store() = default;
   void open_db(const std::filesystem::path& file, StoreMode mode);
   void check();
+  void check_store();
   void harden();
   void take_lock();
   void release() noexcept;

@@ -83,13 +83,14 @@ StoreInfo inspect_store(const std::filesystem::path& store) {
 }
 
 namespace {
-void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet);
+void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet,
+                  int resamples);
 }  // namespace
 
-void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet) {
+void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet, int resamples) {
   Store db(store, sweep::StoreMode::kRead);
   try {
-    write_report(db, store, out_dir, quiet);
+    write_report(db, store, out_dir, quiet, resamples);
   } catch (const nlohmann::json::exception& e) {
     // A value of another type than soc writes where a number or text was expected.
     throw ConfigError(fmt::format("{}: not a store soc wrote ({})", store.string(), e.what()));
@@ -97,7 +98,8 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
 }
 
 namespace {
-void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet) {
+void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet,
+                  int resamples) {
   // One read transaction: one snapshot of the store, even while a writer commits cells.
   db.exec("BEGIN");
   const std::string experiment = db.info().experiment;
@@ -162,7 +164,7 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
     f << "\n";
     for (const auto& [key, xs] : samples) {
       Rng rng = make_stream(0, "sweep/report", key.facet + "/" + key.group, static_cast<std::uint64_t>(key.cell));
-      const Interval ci = bootstrap_mean_ci(xs, 1000, 0.95, rng);
+      const Interval ci = bootstrap_mean_ci(xs, resamples, 0.95, rng);
       points.push_back({key, mean(xs), ci.low, ci.high, xs.size()});
       f << key.cell;
       for (const auto& v : axis_values.at(key.cell)) f << ',' << csv_escape(cell_text(v));

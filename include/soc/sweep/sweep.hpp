@@ -107,6 +107,8 @@ struct StoreInfo {
 StoreInfo inspect_store(const std::filesystem::path& store);
 
 /// soc sweep --report STORE: CSV exports of every table and the figures, into `out`.
-void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out, bool quiet);
+/// `resamples`: of metric.csv's bootstrap intervals (the fuzz target asks for fewer, to go faster).
+void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out, bool quiet,
+                  int resamples = 1000);
 
 }  // namespace soc
