@@ -165,5 +165,10 @@ def test_open_sweep_reads_beside_a_sweep_at_work(store, tmp_path):
             check_store(s)
     (tmp_path / "fresh").mkdir()
     shutil.copy(store, tmp_path / "fresh" / "s.sqlite")
-    # No writer: nothing to share, nothing made beside it.
-    assert soc._soc.inspect_store(str(tmp_path / "fresh" / "s.sqlite"))["uri"].endswith("?mode=ro&immutable=1")
+    # In a folder that can be written it is read as a reader beside any writer, never as immutable
+    # (a writer may start); a finished store is in DELETE mode, so nothing is made beside it.
+    fresh = tmp_path / "fresh" / "s.sqlite"
+    assert soc._soc.inspect_store(str(fresh))["uri"].endswith("?mode=ro")
+    with soc.open_sweep(fresh) as s:
+        check_store(s)
+    assert sorted(p.name for p in fresh.parent.iterdir()) == ["s.sqlite"]
