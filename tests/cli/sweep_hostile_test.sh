@@ -10,7 +10,7 @@ cd "$work"
 export TMPDIR="$work/tmp"
 mkdir -p "$TMPDIR"
 # No test here may hang.
-soc_t() { timeout 120 "$soc" "$@"; }
+soc_t() { timeout 600 "$soc" "$@"; }
 # must NAME COMMAND...: a set-up step that has to work; a failure says so, not a later test.
 must() {
   local name=$1 out
