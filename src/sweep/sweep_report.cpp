@@ -142,7 +142,14 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
                                       "in magnitude)", store.string(), cell_text(row[4]), cell_text(row[0]), m.metric,
                                       x, kMaxStoredMetric));
       }
-      samples[{row[0].get<std::int64_t>(), cell_text(row[1]), cell_text(row[2])}].push_back(x);
+      const std::int64_t cell = row[0].get<std::int64_t>();
+      // A damaged file can answer the two queries differently (SQLite's quick_check does not check
+      // that a table's key order holds): a run of a cell that is not a finished one is the file's fault.
+      if (axis_values.count(cell) == 0) {
+        throw ConfigError(fmt::format("{}: not a readable soc sweep store (runs of cell {}, which is not a finished "
+                                      "cell of the cells table: the file is damaged)", store.string(), cell));
+      }
+      samples[{cell, cell_text(row[1]), cell_text(row[2])}].push_back(x);
     }
   }
   // metric.csv
