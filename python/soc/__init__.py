@@ -187,7 +187,7 @@ class Sweep:
         self._tables = set(info["tables"])
         self._counts = (int(info["done"]), int(info["cells"]))
         # Read by the URI soc read it by: read-only, its path percent-encoded ('#', '?', '%' and spaces are
-        # part of the name), and immutable where nothing can change it, so that nothing is made beside it.
+        # part of the name), and immutable where its folder cannot be written (SQLite could make no -shm there).
         uri = info["uri"]
         self._db = sqlite3.connect(uri, uri=True)
         self._frames = {}
