@@ -38,7 +38,8 @@ cmake --build "$build" --parallel
 # is also soc's "a claim failed", which some tests accept. Leaks are reported too (LeakSanitizer,
 # on by default with ASan on x86-64).
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-abort_on_error=1:halt_on_error=1:print_stacktrace=1}
-# The engine's tests leave out the capped agents' 300 000-step runs here (maze_engine_test.cpp).
+# The engine's byte tests run a short maze here, and its tests of the paper's claims skip: its vector
+# code runs about 20 times slower under the sanitizers (tests/engine/maze_engine_test.cpp).
 export SOC_SANITIZED=1
 asan=abort_on_error=1:check_initialization_order=1:strict_init_order=1
 if [ $# -gt 0 ]; then
@@ -49,8 +50,8 @@ fi
 # Two passes over every test but the install test, which together run each test once. The
 # stack-use-after-return check (references to the locals of a function that has returned, such as
 # a string_view of a temporary) is on for all but the engine's tests: they take most of the
-# stage's test time (1,116 of 1,282 test-seconds, measured), and the check made one of them 45%
-# slower. The engine's tests still run under ASan and UBSan; a test whose name the pattern does
+# stage's test time (before their short maze, 1,116 of 1,282 test-seconds; with it, 169 s of wall
+# time on 2 cores), and the check made one of them 45% slower. The engine's tests still run under ASan and UBSan; a test whose name the pattern does
 # not match runs in the first pass, with every check.
 engine='^(Hwy/|MazeEngine[.]|EnginePhilox[.]|EngineExp[.])'
 status=0

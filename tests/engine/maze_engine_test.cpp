@@ -5,7 +5,8 @@
 //     integrators), every branch of the regime classifier, epsilon-greedy,
 //     VDBE-Softmax and both meta-learners;
 //   - the same bytes at widths 1, 4, 8 and 16, on 1 and 2 threads, and on every Highway target
-//     compiled in and supported by this CPU, for 37 runs (odd, so lanes refill unevenly);
+//     compiled in and supported by this CPU (each against the best target), for 37 runs (odd,
+//     so lanes refill unevenly); under the sanitizers a short maze and 13 runs;
 //   - the paper's claims on the changing maze (M1-M3 of include/soc/experiments/maze.hpp);
 //   - the same distribution as the scalar engine, soc::run_maze_once, at 200 runs per agent.
 #include "soc/engine/maze_engine.hpp"
@@ -55,11 +56,12 @@ const NamedAgent& agent_named(const MazeExperimentConfig& c, std::string_view na
 
 // The paper's four agents and two more: frustration with learning_rate = "frustration", and
 // epsilon-greedy.
-// Under the sanitizers (scripts/sanitize.sh sets SOC_SANITIZED=1) the per-agent loops leave out
-// the agents whose runs are capped after the switch (300 000 steps a run: annealed-0.001,
-// annealed-0.05, VDBE), which made up most of the sanitizer stage: the sanitizers look for memory
-// and undefined-behaviour errors, and the other agents' runs go through the same code, every
-// kind of lane included. The plain build runs every agent.
+// Under the sanitizers (scripts/sanitize.sh sets SOC_SANITIZED=1) the engine runs about 20 times
+// slower than in the plain build (its vector code instrumented load by load), so the byte tests
+// there run a short maze (see fixture()), and the tests of the paper's claims and of the scalar
+// engine's distribution, which need the whole paper maze, run in the plain build only. The
+// sanitizers look for memory and undefined-behaviour errors, and the short maze takes every agent,
+// every kind of lane, the switch and the cap through the same code.
 bool sanitized() { return std::getenv("SOC_SANITIZED") != nullptr; }
 
 std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
@@ -127,11 +129,6 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
   agents.push_back({"meta", MetaSpec{.q = {}, .perturb = true, .beta0 = 10.0, .mu = 0.5, .noise = 1.0, .hold = 7,
                                      .beta_min = 0.5, .beta_max = 50.0}});
   agents.push_back({"meta-simple", MetaSpec{.q = {}, .perturb = false, .beta_scale = 20.0}});
-  if (sanitized()) {
-    std::erase_if(agents, [](const NamedAgent& a) {
-      return a.name == "annealed-0.001" || a.name == "annealed-0.05" || a.name == "vdbe";
-    });
-  }
   return agents;
 }
 
@@ -350,32 +347,57 @@ std::vector<std::uint64_t> run_indices(std::size_t n, std::uint64_t first = 0) {
   return v;
 }
 
+// The paper's maze (140 epochs, the switch after 80, the cap 5000 steps).
 struct Fixture {
-  MazeExperimentConfig config = paper();
+  explicit Fixture(MazeExperimentConfig c) : config(std::move(c)) {}
+  MazeExperimentConfig config;
   MazeTables maze{config.schedule, config.cap, config.rewards, config.epochs};
   std::vector<NamedAgent> agents = test_agents(config);
 };
-const Fixture& fixture() {
-  static const Fixture f;
+const Fixture& paper_fixture() {
+  static const Fixture f{paper()};
   return f;
 }
+// What the byte tests run: the paper's maze, or under the sanitizers the paper's two layouts
+// shortened to 30 epochs, the switch after 15 and the cap at 1000 steps (the annealed agents still
+// reach it after the switch).
+const Fixture& fixture() {
+  if (!sanitized()) return paper_fixture();
+  static const Fixture f{[] {
+    MazeExperimentConfig c = paper();
+    c.epochs = 30;
+    c.schedule.switch_after = {15};
+    c.cap = 1000;
+    return c;
+  }()};
+  return f;
+}
+// The tests of the paper's claims skip under the sanitizers (see sanitized()).
+#define SKIP_UNDER_SANITIZERS()                                                                  \
+  if (sanitized()) GTEST_SKIP() << "runs the whole paper maze: the plain build's test (about 20 " \
+                                   "times slower under the sanitizers)"
 
-constexpr std::size_t kRuns = 37;
+// Odd, so lanes refill unevenly; under the sanitizers fewer than the 16 lanes of the widest
+// vector, and three batches of 5.
+const std::size_t kRuns = sanitized() ? 13 : 37;
 
-// The 37 runs of every test agent at width 1, one thread, on the default target: the reference
-// bytes the other widths, threads and targets must reproduce.
-const std::map<std::string, std::vector<std::string>>& width1() {
-  static const auto results = [] {
+// The kRuns runs of a test agent at width 1, one thread, on the best target of this CPU (whatever
+// target a test has restricted dispatch to): the reference bytes the other widths, threads and
+// targets must reproduce. Made when first asked for.
+const std::vector<std::string>& width1(const std::string& name) {
+  static std::map<std::string, std::vector<std::string>> made;
+  auto it = made.find(name);
+  if (it == made.end()) {
+    const std::int64_t restricted = hwy::SupportedTargets();
+    hwy::SetSupportedTargetsForTest(0);
     const Fixture& fx = fixture();
-    std::map<std::string, std::vector<std::string>> r;
-    const auto runs = run_indices(kRuns);
-    for (const NamedAgent& a : fx.agents) {
-      r[a.name] = bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs,
-                                        {.width = 1, .threads = 1}));
-    }
-    return r;
-  }();
-  return results;
+    const NamedAgent& a = agent_named_in(fx.agents, name);
+    it = made.emplace(name, bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name},
+                                                  run_indices(kRuns), {.width = 1, .threads = 1})))
+             .first;
+    hwy::SetSupportedTargetsForTest(restricted);
+  }
+  return it->second;
 }
 
 // --- Tests --------------------------------------------------------------------------------------
@@ -399,13 +421,14 @@ TEST(MazeEngine, OutputsHaveTheShapeOfMazeRun) {
   const std::vector<std::uint64_t> one{0};
   for (const NamedAgent& a : fx.agents) {
     const MazeRun r = run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, one).at(0);
-    ASSERT_EQ(r.steps.size(), 140u);
+    const auto epochs = static_cast<std::size_t>(fx.config.epochs);
+    ASSERT_EQ(r.steps.size(), epochs);
     const bool frustration = a.name.starts_with("frustration");
-    EXPECT_EQ(r.frustration_mean.size(), frustration ? 140u : 0u) << a.name;
-    EXPECT_EQ(r.regime.size(), frustration ? 140u : 0u) << a.name;
+    EXPECT_EQ(r.frustration_mean.size(), frustration ? epochs : 0u) << a.name;
+    EXPECT_EQ(r.regime.size(), frustration ? epochs : 0u) << a.name;
     for (int s : r.steps) {
       EXPECT_GE(s, 12);
-      EXPECT_LE(s, 5001);
+      EXPECT_LE(s, fx.config.cap + 1);
     }
   }
 }
@@ -433,7 +456,7 @@ TEST(MazeEngine, WidthsAndThreadsGiveTheSameBytes) {
   const Fixture& fx = fixture();
   const auto runs = run_indices(kRuns);
   for (const NamedAgent& a : fx.agents) {
-    const auto& expected = width1().at(a.name);
+    const auto& expected = width1(a.name);
     // Under the sanitizers two widths on two threads (odd, so lanes refill unevenly; and wide).
     const std::vector<std::size_t> widths = sanitized() ? std::vector<std::size_t>{5, 16}
                                                         : std::vector<std::size_t>{4, 8, 16, 5};
@@ -455,12 +478,13 @@ TEST(MazeEngine, WidthsAndThreadsGiveTheSameBytes) {
 TEST(MazeEngine, ARunDoesNotDependOnTheOtherRunsOfItsBatch) {
   const Fixture& fx = fixture();
   const NamedAgent& a = agent_named(fx.config, "frustration");
-  // Runs 20..36 alone, in reverse order, against their place among the 37.
-  std::vector<std::uint64_t> runs = run_indices(17, 20);
+  // The last runs alone (20..36 of 37), in reverse order, against their place among all.
+  const std::size_t first = kRuns / 2 + 2;
+  std::vector<std::uint64_t> runs = run_indices(kRuns - first, first);
   std::reverse(runs.begin(), runs.end());
   const auto got =
       bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs, {.width = 4}));
-  const auto& all = width1().at(a.name);
+  const auto& all = width1(a.name);
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(got[i], all[runs[i]]) << runs[i];
 }
 
@@ -632,7 +656,7 @@ TEST_P(MazeEngineTargets, EveryTargetGivesTheSameBytes) {
     for (std::size_t width : sanitized() ? std::vector<std::size_t>{16} : std::vector<std::size_t>{1, 8, 16}) {
       const auto got = bytes(
           run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs, {.width = width}));
-      EXPECT_EQ(got, width1().at(a.name))
+      EXPECT_EQ(got, width1(a.name))
           << a.name << " width " << width << " on " << dispatch_target_name();
     }
   }
@@ -651,7 +675,8 @@ double mean_over(const std::vector<MazeRun>& runs, int first, int last) {
 
 // The claims M1-M3 of include/soc/experiments/maze.hpp on 50 runs of the batched engine.
 TEST(MazeEngine, ReproducesThePapersChangingMaze) {
-  const Fixture& fx = fixture();
+  SKIP_UNDER_SANITIZERS();
+  const Fixture& fx = paper_fixture();
   const auto runs = run_indices(50);
   const EngineOptions options{.width = 16, .threads = 2};
   const auto fru = run_maze_engine(fx.maze, *maze_agent(agent_named(fx.config, "frustration").spec),
@@ -673,7 +698,8 @@ TEST(MazeEngine, ReproducesThePapersChangingMaze) {
 // 0 on the goal. The agent learns M1's path, and after the switch it hardly ever hits the cap: the
 // longer the old path fails, the more it explores, until it finds M2's.
 TEST(MazeEngine, TheNonRewardVariantRelearnsAfterTheSwitch) {
-  const Fixture& fx = fixture();
+  SKIP_UNDER_SANITIZERS();
+  const Fixture& fx = paper_fixture();
   const NamedAgent& nr = agent_named_in(fx.agents, "frustration-nonreward");
   const auto runs = run_indices(50);
   const auto out = run_maze_engine(fx.maze, *maze_agent(nr.spec), {.agent = nr.name}, runs, {.width = 16, .threads = 2});
@@ -701,8 +727,9 @@ TEST(MazeEngine, TheNonRewardVariantRelearnsAfterTheSwitch) {
 // An agent whose runs all have the same value in both engines (every epoch capped) passes when
 // the two means are equal.
 TEST(MazeEngine, SameDistributionAsTheScalarEngine) {
-  const Fixture& fx = fixture();
-  const std::size_t kN = sanitized() ? 60 : 200;  // the test holds at any n; 200 gives it power
+  SKIP_UNDER_SANITIZERS();
+  const Fixture& fx = paper_fixture();
+  const std::size_t kN = 200;  // the test holds at any n; 200 gives it power
   const auto runs = run_indices(kN);
   for (const NamedAgent& a : fx.agents) {
     const auto batched = run_maze_engine(fx.maze, *maze_agent(a.spec), {.agent = a.name}, runs,
