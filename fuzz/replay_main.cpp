@@ -1,7 +1,9 @@
 // Replays fuzz inputs without libFuzzer: runs a target's LLVMFuzzerTestOneInput over every file of
 // the folders (or the files) named on the command line, in name order. A target aborts on a
-// finding, so a crash, an unexpected exception or a sanitizer report ends this program with a
-// failure; the name of the input it was running is printed before each run. Files whose name
+// finding, so a crash, an unexpected exception or a failed check of the target's own ends this
+// program with a failure; a sanitizer report does too where there is a sanitizer, that is in the
+// sanitizer stage's build (scripts/sanitize.sh), not in ./test.sh's. The name of the input it
+// was running is printed before each run. Files whose name
 // starts with '.' are skipped (.gitkeep keeps an empty regressions folder in git).
 #include <algorithm>
 #include <chrono>

@@ -147,8 +147,8 @@ code=$?
 [ "$code" -eq 0 ] && grep -q '^cap = 3000' printed.toml && grep -q '^\[agents.frustration\]' printed.toml \
   && grep -q '^leak = 1' printed.toml && [ ! -e results ] && ok "--print-config prints the resolved TOML and writes nothing" \
   || bad "--print-config prints the resolved TOML and writes nothing" "exit $code: $(head -20 printed.toml) $(cat printed.err)"
-"$soc" maze --config printed.toml --quiet --out tprinted >/dev/null 2>&1
-"$soc" maze --runs 3 --set maze.cap=3000 --quiet --out tunprinted >/dev/null 2>&1
+setup "maze --out tprinted" -- maze --config printed.toml --quiet --out tprinted
+setup "maze --out tunprinted" -- maze --runs 3 --set maze.cap=3000 --quiet --out tunprinted
 cmp -s tprinted/steps.csv tunprinted/steps.csv && ok "the printed configuration runs the same runs" \
   || bad "the printed configuration runs the same runs"
 expect "--print-config checks the configuration" 2 "maze.capp" -- maze --print-config --set maze.capp=3
@@ -156,10 +156,10 @@ expect "run.engine must be lanes or reference" 2 "run.engine" -- maze --runs 2 -
 [ ! -e tbad ] && ok "a bad run.engine writes nothing" || bad "a bad run.engine writes nothing"
 expect "the reference engine runs" 0 "wrote" -- maze --runs 2 --quiet --out tref --set 'run.engine="reference"'
 grep -q '"frustration": "reference"' tref/manifest.json && ok "manifest says reference" || bad "manifest says reference"
-"$soc" maze --runs 12 --threads 2 --quiet --out t2 >/dev/null 2>&1 || bad "maze on 2 threads"
+setup "maze --out t2" -- maze --runs 12 --threads 2 --quiet --out t2
 cmp -s t1/steps.csv t2/steps.csv && cmp -s t1/summary.csv t2/summary.csv && cmp -s t1/claims.csv t2/claims.csv \
   && ok "same seed, 1 and 2 threads: identical bytes" || bad "same seed, 1 and 2 threads: identical bytes"
-"$soc" maze --runs 12 --seed 7 --quiet --out t3 >/dev/null 2>&1 || bad "maze with seed 7"
+setup "maze --out t3" -- maze --runs 12 --seed 7 --quiet --out t3
 if [ -s t3/steps.csv ] && ! cmp -s t1/steps.csv t3/steps.csv; then ok "another seed differs"; else bad "another seed differs"; fi
 # A completed run exits 0 whatever its claims say; --strict exits 1 on a failed claim. An annealed
 # agent whose temperature never falls below 1 does not get stuck after the switch: M2 fails.
@@ -173,6 +173,58 @@ expect "--strict: a failed claim exits 1" 1 "M2: measured" -- maze --runs 2 --qu
 expect "--strict with every claim passing exits 0" 0 "4 of 4 tested claims reproduced" -- maze --runs 2 --quiet --out tfail \
   --strict --agents frustration,annealed-0.001
 expect "a two-sided claim prints its band" 0 "M4 +FAIL +0.2.* in \[0.5, 1\]" -- maze --runs 4 --quiet --out tband
+# --strict, for every experiment and replicate: exit 1 exactly when claims.csv holds a failed claim
+# (whatever the claims of a 3-run run say), 0 otherwise, and the run written either way. Both
+# outcomes must occur among these runs, so the check cannot pass on one branch alone.
+strict_seen=""
+for e in maze compare reaching infants helplessness replicate; do
+  "$soc" "$e" --runs 3 --quiet --strict --out "strict_$e" >"strict_$e.log" 2>&1
+  code=$?
+  failed=$(python3 -c 'import csv, sys; print(sum(r["pass"] == "false" for f in sys.argv[1:] for r in csv.DictReader(open(f))))' \
+    $(ls "strict_$e"/claims.csv "strict_$e"/*/claims.csv 2>/dev/null))
+  want=$([ "$failed" -gt 0 ] && echo 1 || echo 0)
+  strict_seen="$strict_seen $want"
+  [ "$code" -eq "$want" ] && [ -s "strict_$e/manifest.json" ] \
+    && ok "--strict: $e exits $code with $failed failed claims, its run written" \
+    || bad "--strict: $e exits $code with $failed failed claims (expected $want)" "$(tail -5 "strict_$e.log")"
+done
+grep -qw 0 <<<"$strict_seen" && grep -qw 1 <<<"$strict_seen" && ok "--strict: runs with and without a failed claim" \
+  || bad "--strict: only one outcome among the runs ($strict_seen)"
+# --print-config, for every experiment: the printed configuration runs the same runs, file for file.
+for e in maze compare reaching infants helplessness; do
+  "$soc" "$e" --print-config --runs 3 >"printed_$e.toml" 2>"printed_$e.err" || bad "--print-config: $e" "$(cat "printed_$e.err")"
+  setup "$e --config printed_$e.toml" -- "$e" --config "printed_$e.toml" --quiet --out "pc_$e"
+  setup "$e --runs 3" -- "$e" --runs 3 --quiet --out "npc_$e"
+  diffs=""
+  files=$(cd "npc_$e" && ls *.csv)
+  for f in $files; do cmp -s "npc_$e/$f" "pc_$e/$f" || diffs="$diffs $f"; done
+  [ -n "$files" ] && [ -z "$diffs" ] && [ "$(cd "pc_$e" && ls *.csv)" = "$files" ] \
+    && ok "--print-config: $e's printed configuration runs the same runs ($(wc -w <<<"$files") tables)" \
+    || bad "--print-config: $e's printed configuration runs other runs:$diffs" "$(ls "pc_$e" "npc_$e")"
+done
+# Exit 3, any other failure: a write that fails (a file size limit, with SIGXFSZ ignored, so writes
+# fail with EFBIG) names the file, and the half-written output is removed.
+out=$(trap '' XFSZ; ulimit -f 100; "$soc" maze --runs 20 --quiet --out tfull 2>&1)
+code=$?
+[ "$code" -eq 3 ] && grep -q "steps.csv: write error" <<<"$out" && [ -z "$(ls -a | grep -E '^\.?tfull')" ] \
+  && ok "a failed write: exit 3, the file named, nothing left" || bad "a failed write (exit $code)" "$out $(ls -a | grep tfull)"
+# --yes: a run past the limits goes ahead. A cap of 10^9 steps on a maze the agent has learned asks
+# for 2.8e11 steps it will not take; traces of a 10^6 cap, 20.9 GiB it will not write.
+onemaze=(--agents frustration --set "maze.layouts=[\"$src/data/mazes/m1.txt\"]" --set 'maze.switch_after=[]')
+expect "past 10^11 steps: refused" 2 "up to 2.8e\+11 agent steps.*pass --yes" -- maze --runs 2 --quiet --out tyes \
+  "${onemaze[@]}" --set maze.cap=1000000000
+expect "past 10^11 steps with --yes: runs" 0 "1 of 1 tested claims reproduced" -- maze --runs 2 --quiet --out tyes \
+  "${onemaze[@]}" --set maze.cap=1000000000 --yes
+expect "past 8 GiB and a 1 GiB trace: refused" 2 "about 20.9 GiB of results.*a trace of about 20.9 GiB" -- maze --runs 2 \
+  --quiet --out tyes2 "${onemaze[@]}" --set maze.cap=1000000 --set output.trace_runs=2
+expect "past 8 GiB and a 1 GiB trace with --yes: runs" 0 "wrote" -- maze --runs 2 --out tyes2 "${onemaze[@]}" \
+  --set maze.cap=1000000 --set output.trace_runs=2 --yes
+[ -s tyes2/trace.csv ] && ok "--yes: the trace written" || bad "--yes: the trace written" "$(ls tyes2)"
+# A run that would take hours goes ahead with --yes (stopped here after 3 s: nothing left behind).
+timeout 3 "$soc" maze --runs 10000000 --agents frustration --quiet --yes --out tlong >tlong.log 2>&1
+code=$?
+[ "$code" -eq 124 ] && [ -z "$(ls -a | grep -E '^\.?tlong($|\.tmp)')" ] && ok "10^7 runs with --yes start, and SIGTERM leaves nothing" \
+  || bad "10^7 runs with --yes (exit $code)" "$(cat tlong.log; ls -a | grep tlong)"
 # --config is layered over the experiment's own configuration: [maze] alone keeps the paper's agents;
 # a file that names agents replaces them, and its relative paths are relative to the file.
 mkdir -p layer
@@ -198,7 +250,7 @@ expect "output.trace_runs writes trace.csv" 0 "wrote" -- maze --runs 3 --quiet -
 [ "$(head -1 ttrace/trace.csv)" = "agent,run,epoch,step,state,action,outcome,frustration,temperature,regime" ] \
   && [ -s ttrace/trace.svg ] && [ -s ttrace/trace.png ] && ok "trace.csv and the trace figure" \
   || bad "trace.csv and the trace figure" "$(ls ttrace; head -2 ttrace/trace.csv)"
-"$soc" maze --runs 3 --quiet --out tnotrace --agents frustration,constant-0.1 >/dev/null 2>&1
+setup "maze --out tnotrace" -- maze --runs 3 --quiet --out tnotrace --agents frustration,constant-0.1
 cmp -s ttrace/steps.csv tnotrace/steps.csv && ok "tracing changes no run" || bad "tracing changes no run"
 # Each traced run's steps per epoch, counted from trace.csv, are steps.csv's (capped epochs: cap + 1).
 awk -F, 'NR > 1 { n[$1 "," $3]++ } END { for (k in n) print k "," n[k] }' ttrace/trace.csv | sort > trace_counts
@@ -259,7 +311,7 @@ for f in trials.csv sessions.csv summary.csv probe.csv claims.csv manifest.json 
 done
 head -1 r1/trials.csv | grep -qx 'run,session,trial,distance_cm,reached_for,success,prediction,frustration,regime' \
   && ok "trials.csv header" || bad "trials.csv header" "$(head -1 r1/trials.csv)"
-"$soc" reaching --runs 20 --threads 2 --quiet --out r2 >/dev/null 2>&1 || bad "reaching on 2 threads"
+setup "reaching --out r2" -- reaching --runs 20 --threads 2 --quiet --out r2
 cmp -s r1/trials.csv r2/trials.csv && cmp -s r1/summary.csv r2/summary.csv && ok "reaching: identical bytes on 1 and 2 threads" \
   || bad "reaching: identical bytes on 1 and 2 threads"
 

@@ -33,7 +33,7 @@ expect "an agent name with a newline" 2 'the name "a\\x0ab" is not allowed' \
 nothing_left "name injection"
 
 # soc plot reads only what soc writes, and checks it again.
-"$soc" infants --runs 2 --quiet --out inf >/dev/null 2>&1 || true
+setup "infants --out inf" -- infants --runs 2 --quiet --out inf
 python3 - inf/manifest.json <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
@@ -42,7 +42,7 @@ json.dump(m, open(sys.argv[1], "w"))
 PY
 expect "soc plot: a colour injected into the manifest" 2 "colour .* is not allowed" -- plot inf
 [ -e inf/pwned3 ] || [ -e pwned3 ] && bad "soc plot ran a command" || ok "soc plot ran no command"
-"$soc" maze --runs 2 --quiet --out mz >/dev/null 2>&1 || true
+setup "maze --out mz" -- maze --runs 2 --quiet --out mz
 python3 - mz/summary.csv <<'PY'
 import sys
 lines = open(sys.argv[1]).read().split("\n")
@@ -52,25 +52,25 @@ PY
 expect "soc plot: an agent name injected into a CSV" 2 "summary.csv: column agent: .* is not allowed" -- plot mz
 [ -e mz/pwned4 ] || [ -e pwned4 ] && bad "soc plot ran a command (CSV)" || ok "soc plot ran no command (CSV)"
 # The trace figure reads trace.csv a line at a time, with the same checks.
-"$soc" maze --runs 1 --quiet --out mzt --agents frustration --set output.trace_runs=1 --set maze.epochs=3 \
-  --set 'maze.switch_after=[1]' >/dev/null 2>&1 || true
+setup "maze --out mzt" -- maze --runs 1 --quiet --out mzt --agents frustration --set output.trace_runs=1 --set maze.epochs=3 \
+  --set 'maze.switch_after=[1]'
 sed -i '2s/^frustration,/x'"'"' . system("touch pwned5") . '"'"',/' mzt/trace.csv
 expect "soc plot: an agent name injected into trace.csv" 2 "trace.csv:2: the agent .* is not allowed" -- plot mzt
 [ -e mzt/pwned5 ] || [ -e pwned5 ] && bad "soc plot ran a command (trace)" || ok "soc plot ran no command (trace)"
-"$soc" maze --runs 1 --quiet --out mzt --agents frustration --set output.trace_runs=1 --set maze.epochs=3 \
-  --set 'maze.switch_after=[1]' >/dev/null 2>&1 || true
+setup "maze --out mzt" -- maze --runs 1 --quiet --out mzt --agents frustration --set output.trace_runs=1 --set maze.epochs=3 \
+  --set 'maze.switch_after=[1]'
 sed -i '3s/,control$/,calm/' mzt/trace.csv
 expect "soc plot: a malformed trace line names its line" 2 "trace.csv:3: not a step of a soc trace" -- plot mzt
 
 # soc plot never writes through a symlink or outside its folder.
-"$soc" maze --runs 2 --quiet --out mz2 >/dev/null 2>&1 || true
+setup "maze --out mz2" -- maze --runs 2 --quiet --out mz2
 echo precious > victim.txt
 rm mz2/fig5.svg mz2/fig5.dat && ln -s ../victim.txt mz2/fig5.svg && ln -s ../victim.txt mz2/fig5.dat
 expect "soc plot beside symlinks" 0 "redrew" -- plot mz2
 [ "$(cat victim.txt)" = precious ] && ok "the symlinks' target is untouched" || bad "the symlinks' target was written"
 [ -f mz2/fig5.svg ] && [ ! -L mz2/fig5.svg ] && [ ! -L mz2/fig5.dat ] && ok "the figure replaced the symlinks" \
   || bad "the figure replaced the symlinks" "$(ls -l mz2)"
-"$soc" replicate --runs 2 --quiet --out rep >/dev/null 2>&1 || true
+setup "replicate --out rep" -- replicate --runs 2 --quiet --out rep
 python3 - rep/manifest.json "$work/elsewhere" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
@@ -90,7 +90,7 @@ echo '{"experiment": "maze", "version": "0.1.0", "files": ["thesis.tex"]}' > for
 expect "a foreign manifest with soc's fields" 2 "not a soc output; it holds manifest.json, thesis.tex" \
   -- maze --runs 2 --quiet --out foreign
 [ "$(cat foreign/thesis.tex)" = precious ] && ok "the foreign folder is untouched" || bad "the foreign folder was changed"
-"$soc" maze --runs 2 --quiet --out mine >/dev/null 2>&1 || true
+setup "maze --out mine" -- maze --runs 2 --quiet --out mine
 echo "my analysis" > mine/notes.md
 expect "a soc output with a file the user added" 2 "files soc did not write; it holds notes.md.*--force" \
   -- maze --runs 2 --quiet --out mine
@@ -147,10 +147,10 @@ expect "an Euler integrator that diverges" 2 "euler scheme needs leak \\* dt <= 
   -- maze --runs 2 --quiet --out out --set agents.frustration.scheme='"euler"' --set agents.frustration.leak=3
 nothing_left "refused numbers"
 # A metric with no value (no run recovers within the epochs) is an empty field, never "nan".
-"$soc" compare --runs 2 --quiet --out cmp --set agents.frustration.floor=0.000001 --set mazes.blocking.epochs=30 \
+setup "compare --out cmp" -- compare --runs 2 --quiet --out cmp --set agents.frustration.floor=0.000001 --set mazes.blocking.epochs=30 \
   --set mazes.blocking.switch_after=20 --set mazes.shortcut.epochs=30 --set mazes.shortcut.switch_after=20 \
   --set mazes.detour.epochs=30 --set mazes.detour.switch_after=20 --set mazes.large.epochs=30 \
-  --set mazes.large.switch_after=20 >/dev/null 2>&1 || true
+  --set mazes.large.switch_after=20
 if grep -qi 'nan\|inf' cmp/metrics.csv cmp/curves.csv; then bad "no nan or inf in compare's CSV files" "$(grep -i 'nan\|inf' cmp/metrics.csv | head -3)"
 elif grep -q ',,' cmp/metrics.csv; then ok "a metric with no value is an empty field"
 else bad "expected an empty field in metrics.csv (a run that never recovers)" "$(head -5 cmp/metrics.csv)"; fi

@@ -27,6 +27,21 @@ expect() {
   fi
 }
 
+# setup NAME -- ARGS...: a soc command that later checks build on; it must exit 0. A failure is
+# reported as the set-up's, with its output, rather than showing up as a confusing later failure.
+setup() {
+  local name=$1
+  shift 2
+  local out rc
+  out=$("$soc" "$@" 2>&1)
+  rc=$?
+  if [ "$rc" -ne 0 ]; then
+    bad "set-up: $name: exit $rc" "$out"
+    return 1
+  fi
+  return 0
+}
+
 # The end of every test script: the counts, and the exit status.
 finish() {
   echo "$pass passed, $fail failed"

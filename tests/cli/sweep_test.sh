@@ -97,10 +97,10 @@ expect "an integer linspace of maze seeds" 0 "ran 3 of 3 cells" -- sweep seeds.t
 
 # --store-epochs: the raw per-epoch rows too.
 printf 'experiment = "maze"\nruns = 3\nagents = ["frustration"]\n[set]\n"maze.epochs" = 20\n"maze.switch_after" = [10]\n[[axis]]\nkey = "maze.cap"\nvalues = [500, 800]\n' > ep.toml
-"$soc" sweep ep.toml --store ep.sqlite --quiet --store-epochs >/dev/null 2>&1
+setup "sweep --store ep.sqlite" -- sweep ep.toml --store ep.sqlite --quiet --store-epochs
 [ "$(sqlite3 ep.sqlite 'SELECT count(*) FROM epochs')" = $((2 * 3 * 20)) ] && ok "--store-epochs: the per-epoch rows" \
   || bad "--store-epochs: the per-epoch rows" "$(sqlite3 ep.sqlite '.tables')"
-"$soc" sweep ep.toml --store ep2.sqlite --quiet >/dev/null 2>&1
+setup "sweep --store ep2.sqlite" -- sweep ep.toml --store ep2.sqlite --quiet
 [ -z "$(sqlite3 ep2.sqlite "SELECT name FROM sqlite_master WHERE name = 'epochs'")" ] && ok "no epochs table without --store-epochs" \
   || bad "no epochs table without --store-epochs"
 
@@ -111,13 +111,18 @@ for f in cells.csv runs.csv summary.csv claims.csv metric.csv manifest.json; do
 done
 [ "$(ls rep/sweep_*.svg | wc -l)" -ge 6 ] && ok "the report's heatmaps" || bad "the report's heatmaps" "$(ls rep)"
 printf 'experiment = "maze"\nruns = 8\nagents = ["frustration"]\n[set]\n"maze.epochs" = 40\n"maze.switch_after" = [20]\n[[axis]]\nkey = "agents.frustration.leak"\nlogspace = [0.1, 10, 3]\n' > one.toml
-"$soc" sweep one.toml --store one.sqlite --quiet >/dev/null 2>&1
+setup "sweep --store one.sqlite" -- sweep one.toml --store one.sqlite --quiet
 expect "the report of one axis" 0 "figures: sweep.svg" -- sweep --report one.sqlite --out rep1
 expect "the report replaces its own folder" 0 "figures: sweep.svg" -- sweep --report one.sqlite --out rep1
 expect "a report of a non-store" 2 "not a soc sweep store" -- sweep --report grid.toml --out rep2
 
-# MPI: rank 0 schedules and writes, ranks 1 and 2 compute; the same store as one process.
-if [ "${SOC_MPI:-OFF}" = ON ] && command -v mpirun >/dev/null; then
+# MPI: rank 0 schedules and writes, ranks 1 and 2 compute; the same store as one process. A build
+# without MPI (the sanitizer stage's) says that it skips these; a build with MPI needs mpirun.
+if [ "${SOC_MPI:-OFF}" != ON ]; then
+  echo "skip the MPI checks: soc was built without MPI (SOC_MPI=${SOC_MPI:-OFF})"
+elif ! command -v mpirun >/dev/null; then
+  bad "mpirun: soc was built with MPI but mpirun is not on PATH (scripts/setup.sh installs openmpi-bin)"
+else
   mpirun --allow-run-as-root --oversubscribe -n 3 "$soc" sweep grid.toml --store mpi.sqlite --quiet --threads 1 \
     >mpi.log 2>&1 && ok "mpirun -n 3 soc sweep" || bad "mpirun -n 3 soc sweep" "$(cat mpi.log)"
   [ "$(dump a.sqlite)" = "$(dump mpi.sqlite)" ] && ok "mpirun -n 3: the same store as one process" \

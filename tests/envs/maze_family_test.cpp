@@ -3,8 +3,32 @@
 
 #include <gtest/gtest.h>
 
+#include <deque>
+#include <vector>
+
 namespace soc {
 namespace {
+
+// Breadth-first search from the start to the goal through the cells free in both layouts (four
+// neighbours, as the maze's actions move); the number of steps, or -1 if there is no such path.
+int shortest_path_through_both(const MazeLayout& a, const MazeLayout& b) {
+  const auto free = [&](Cell c) { return a.inside(c) && !a.is_wall(c) && !b.is_wall(c); };
+  std::vector<int> dist(static_cast<std::size_t>(a.rows() * a.cols()), -1);
+  std::deque<Cell> queue{a.start()};
+  dist[static_cast<std::size_t>(a.index(a.start()))] = 0;
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    const int d = dist[static_cast<std::size_t>(a.index(c))];
+    if (c.row == a.goal().row && c.col == a.goal().col) return d;
+    for (const Cell n : {Cell{c.row - 1, c.col}, Cell{c.row + 1, c.col}, Cell{c.row, c.col - 1}, Cell{c.row, c.col + 1}}) {
+      if (!free(n) || dist[static_cast<std::size_t>(a.index(n))] >= 0) continue;
+      dist[static_cast<std::size_t>(a.index(n))] = d + 1;
+      queue.push_back(n);
+    }
+  }
+  return -1;
+}
 
 TEST(MazeFamily, EveryFamilyGivesSolvableMazesWithItsChange) {
   for (const std::string& family : maze_families()) {
@@ -27,12 +51,15 @@ TEST(MazeFamily, EveryFamilyGivesSolvableMazesWithItsChange) {
       } else {
         EXPECT_GE(after.shortest_path(), before.shortest_path()) << family << " " << seed;
       }
-      // The learned path is cut (blocking, two-wall): some cell free before is a wall after.
-      bool closed = false;
-      for (int r = 0; r < before.rows(); ++r) {
-        for (int c = 0; c < before.cols(); ++c) closed |= !before.is_wall({r, c}) && after.is_wall({r, c});
+      // The learned path is cut (blocking, two-wall): through the cells free both before and
+      // after, the shortest path is longer than before's, so every shortest path of before has
+      // a cell that is a wall after. A shortcut keeps the old path open.
+      const int both = shortest_path_through_both(before, after);
+      if (family == "shortcut") {
+        EXPECT_EQ(both, before.shortest_path()) << seed;
+      } else {
+        EXPECT_TRUE(both < 0 || both > before.shortest_path()) << family << " " << seed << ": " << both;
       }
-      EXPECT_EQ(closed, family != "shortcut") << family << " " << seed;
     }
   }
 }

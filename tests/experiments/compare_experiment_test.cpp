@@ -120,9 +120,9 @@ TEST(Compare, BadConfigurationsNameTheKey) {
       parse_compare_config(c);
       ADD_FAILURE() << bad << ": no error";
     } catch (const ConfigError& e) {
+      // The whole key, as the user wrote it.
       const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      const std::string last = key.substr(key.rfind('.') + 1);
-      EXPECT_NE(std::string(e.what()).find(last), std::string::npos) << bad << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << bad << ": " << e.what();
     }
   }
 }

@@ -80,7 +80,8 @@ TEST(ReachingExperiment, ElationSlowsLearningFromFailure) {
     before += r.failures_to_give_up[6];  // session 7, the last before onset
     after += r.failures_to_give_up[7];   // session 8, right after onset
   }
-  EXPECT_GT(after, 1.8 * before);
+  // R2: at least twice as many failed reaches right after onset.
+  EXPECT_GE(after, 2.0 * before) << "mean failures before onset " << before / 200.0 << ", after " << after / 200.0;
   // Reachable objects only ever succeed, so their prediction never falls below its start.
   for (const auto& r : runs) {
     for (const ReachTrial& t : r.trials) {
