@@ -23,9 +23,18 @@ foreach(file __init__.py envs.py gym.py)
 endforeach()
 
 if(SOC_BUILD_TESTS)
-  add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # Gymnasium itself (not packaged by Debian 12) for the tests that check soc.gym against it: the
+  # unmodified release in ../shared/vendor beside the source tree, on the tests' path only. Without
+  # it those tests skip and say why (-rs prints the reason of every skip).
+  set(soc_python_path "${PROJECT_BINARY_DIR}/python")
+  set(soc_gymnasium "${PROJECT_SOURCE_DIR}/../shared/vendor/gymnasium-1.4.0")
+  if(EXISTS "${soc_gymnasium}/gymnasium/__init__.py")
+    get_filename_component(soc_gymnasium "${soc_gymnasium}" REALPATH)
+    string(APPEND soc_python_path ":${soc_gymnasium}")
+  endif()
+  add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python PROPERTIES TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SOC_BIN=$<TARGET_FILE:soc>;SOC_SOURCE=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=${soc_python_path};SOC_BIN=$<TARGET_FILE:soc>;SOC_SOURCE=${PROJECT_SOURCE_DIR}")
   # pip install . into a virtual environment (pyproject.toml, setup.py), then import soc from elsewhere.
   add_test(NAME python_pip COMMAND ${CMAKE_COMMAND} -E env SOC_BUILD=${PROJECT_BINARY_DIR}
            SOC_SOURCE=${PROJECT_SOURCE_DIR} bash ${PROJECT_SOURCE_DIR}/tests/install/pip_test.sh)

@@ -62,12 +62,45 @@ def test_reaching_env_contract_and_know_how():
         soc.ReachingEnv(body={"torso": -1.0})
 
 
-def test_gym_registration_when_gymnasium_is_there():
-    gymnasium = pytest.importorskip("gymnasium")
+GYMNASIUM_MISSING = (
+    "Gymnasium is not installed (Debian 12 does not package it): put ../shared/vendor/gymnasium-1.4.0 on "
+    "PYTHONPATH, as the ctest test does when ../shared is beside the source tree"
+)
+
+
+@pytest.mark.parametrize("env_id", sorted(soc.gym.ENVIRONMENTS))
+def test_real_gymnasium_checks_and_runs_every_environment(env_id):
+    """With Gymnasium itself: its check_env passes, gymnasium.make's wrappers (order enforcing, the
+    passive checker, TimeLimit) run the environment, and the wrapped environment steps exactly as
+    soc.gym.make's for the same seed and actions."""
+    try:
+        import gymnasium
+        from gymnasium.utils.env_checker import check_env
+    except ImportError:
+        pytest.skip(GYMNASIUM_MISSING)
     soc.gym.register()
-    env = gymnasium.make("soc/Maze-v0")
-    obs, info = env.reset(seed=0)
-    assert env.action_space.n == 4
+    assert env_id in gymnasium.registry
+    check_env(gymnasium.make(env_id).unwrapped, skip_render_check=False)
+    wrapped = gymnasium.make(env_id, max_episode_steps=7)
+    plain = soc.gym.make(env_id)
+    assert wrapped.observation_space.n == plain.observation_space.n
+    assert wrapped.action_space.n == plain.action_space.n
+    rng = __import__("random").Random(3)
+    for episode in range(3):
+        a, b = wrapped.reset(seed=episode), plain.reset(seed=episode)
+        assert a == b
+        for t in range(1, 8):
+            action = rng.randrange(plain.action_space.n)
+            obs, reward, terminated, truncated, info = wrapped.step(action)
+            expected = plain.step(action)
+            assert (obs, reward, terminated, info) == (expected[0], expected[1], expected[2], expected[4])
+            assert obs in wrapped.observation_space
+            if terminated or expected[3]:
+                break
+            # TimeLimit ends the episode at its 7th step, and only there.
+            assert truncated == (t == 7)
+            if truncated:
+                break
 
 
 def _fake_gymnasium():

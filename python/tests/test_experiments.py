@@ -207,3 +207,56 @@ def test_open_sweep_gives_the_store_as_data_frames(tmp_path):
             s.epochs
     with pytest.raises(FileNotFoundError):
         soc.open_sweep(tmp_path / "none.sqlite")
+
+
+def _same_table(frame, path):
+    """frame (from soc.run) holds the CSV file's table: the same columns in the same order, the same rows,
+    numbers equal to the last bit (the CSV's shortest round-trip decimals), text equal, NaN where the file
+    has an empty field."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    assert list(frame.columns) == header, path
+    assert len(frame) == len(body), path
+    for j, column in enumerate(header):
+        got = frame[column].tolist()
+        for i, text in enumerate(r[j] for r in body):
+            value = got[i]
+            if isinstance(value, (float, np.floating)) and np.isnan(value) or (value == "" and text == ""):
+                assert text == "", (path, column, i, text)
+            elif isinstance(value, (bool, np.bool_)):
+                assert text == ("true" if value else "false") or text == str(int(value)), (path, column, i, text)
+            elif isinstance(value, (int, np.integer)):
+                assert int(text) == value, (path, column, i, text, value)
+            elif isinstance(value, (float, np.floating)):
+                assert float(text) == value, (path, column, i, text, value)
+            else:
+                assert text == str(value), (path, column, i, text, value)
+
+
+@pytest.mark.parametrize("name", ["maze", "compare", "reaching", "infants", "helplessness"])
+def test_run_gives_the_numbers_soc_writes(name, tmp_path):
+    """README: soc.run gives the same numbers as the command. The summary and per-run tables of soc.run,
+    value for value, are the files `soc NAME` writes for the same runs and seed; its claims are claims.csv's
+    (verdict PASS/FAIL/SKIP for pass true/false/skipped)."""
+    runs, seed = 3, 11
+    summary, per_run, claims = soc.run(name, runs=runs, seed=seed, threads=2, per_run=True, with_claims=True,
+                                       progress=False)
+    out = tmp_path / name
+    subprocess.run([SOC_BIN, name, "--runs", str(runs), "--seed", str(seed), "--threads", "1", "--quiet", "--out",
+                    str(out)], check=True, stdout=subprocess.DEVNULL)
+    from soc import _PER_RUN, _SUMMARY  # the file behind each table
+    _same_table(summary, out / f"{_SUMMARY[name]}.csv")
+    _same_table(per_run, out / f"{_PER_RUN[name]}.csv")
+    with open(out / "claims.csv", newline="") as f:
+        written = list(csv.DictReader(f))
+    assert [c["id"] for c in written] == list(claims["id"])
+    verdicts = {"true": "PASS", "false": "FAIL", "skipped": "SKIP"}
+    for c, (_, row) in zip(written, claims.iterrows()):
+        assert verdicts[c["pass"]] == row["verdict"], c["id"]
+        assert c["kind"] == row["kind"] and c["comparison"] == row["comparison"], c["id"]
+        for key in ("value", "threshold", "threshold_high"):
+            if c[key] == "":
+                assert row[key] is None or np.isnan(row[key]), (c["id"], key)
+            else:
+                assert float(c[key]) == row[key], (c["id"], key)
