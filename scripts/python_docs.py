@@ -66,7 +66,10 @@ Examples: `examples/python/bandit.py` (the frustration module in a hand-written 
 `examples/python/maze_steps.py` (the maze step by step, plotted with matplotlib). Errors of
 configuration or parameters raise `soc.ConfigError` (a `ValueError`) with the core's message, which
 names the parameter. With `gymnasium` installed, `soc.gym.register()` registers `soc/Maze-v0` and
-`soc/Reaching-v0` with it.
+`soc/Reaching-v0` with it; `python/tests/test_envs.py` checks what `gymnasium.make` then gives with
+Gymnasium's own `check_env`, its `TimeLimit`, and step for step against `soc.gym.make` (the ctest
+test puts the unmodified Gymnasium 1.4.0 release from `../shared/vendor` on its path when it is
+there, and says so when it skips).
 
 ## API
 """

@@ -100,6 +100,7 @@ def write_agents(stream=sys.stdout):
           file=stream)
     print("# scripts/variants.py agents. Named <kind>_<parameters>; the selection picks one per kind and family.",
           file=stream)
+    print("\n[agents]\nreplace = true  # these candidates alone, not beside configs/maze.toml's agents", file=stream)
     for name, _, table in candidates():
         print(f'\n[agents."{name}"]', file=stream)
         t = dict(table)

@@ -57,13 +57,16 @@ ExperimentResult printed_config_result(const std::string& experiment, const Conf
   return r;
 }
 
-const std::vector<std::string> kReplacedWhole = {"agents", "mazes", "groups", "responses"};
+// The experiments' tables of named entries, and what makes an entry another kind of entry.
+const std::vector<NamedEntries> kNamedEntries = {
+    {"agents", {"type", "temperature"}}, {"mazes", {"family"}}, {"groups", {}}, {"responses", {}}};
 
 Config load_config(const RunOptions& options, const fs::path& default_config) {
   // --config is layered over the experiment's own configuration: a file with only [maze] runs the
-  // paper's agents on its maze; a file that names agents (or mazes, groups, responses) replaces them.
+  // paper's agents on its maze; [agents.frustration] with leak = 0.5 changes that key of that agent;
+  // a new agent is added beside the paper's ([agents] replace = true: the file's agents only).
   Config config = Config::from_file(find_data_file(default_config));
-  if (options.config) config.layer_file(*options.config, kReplacedWhole);
+  if (options.config) config.layer_file(*options.config, kNamedEntries);
   if (options.runs) config.set(fmt::format("run.runs={}", *options.runs));
   if (options.seed) config.set(fmt::format("run.seed={}", *options.seed));
   for (const std::string& s : options.sets) config.set(s);

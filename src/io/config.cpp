@@ -76,17 +76,57 @@ void merge(toml::table& into, const toml::table& from) {
   }
 }
 
-// merge(), moving the nodes of `from` so that they keep their source (file and line); a table
-// named in `replaced` (at the top level) replaces the one of `into` whole.
-void merge_moving(toml::table& into, toml::table& from, const std::vector<std::string>& replaced) {
+// merge(), moving the nodes of `from` so that they keep their source (file and line).
+void merge_moving(toml::table& into, toml::table& from) {
   for (auto&& [k, v] : from) {
     const std::string key(k.str());
     toml::node* existing = into.get(key);
-    const bool whole = std::find(replaced.begin(), replaced.end(), key) != replaced.end();
-    if (v.is_table() && existing != nullptr && existing->is_table() && !whole) {
-      merge_moving(*existing->as_table(), *v.as_table(), {});
+    if (v.is_table() && existing != nullptr && existing->is_table()) {
+      merge_moving(*existing->as_table(), *v.as_table());
     } else {
       v.visit([&](auto&& node) { into.insert_or_assign(key, std::move(node)); });
+    }
+  }
+}
+
+// A string value of `entry` at `key`, or nothing.
+std::optional<std::string> string_at(const toml::table& entry, const std::string& key) {
+  const toml::node* n = entry.get(key);
+  if (n == nullptr || !n->is_string()) return std::nullopt;
+  return n->as_string()->get();
+}
+
+// merge_moving() for a table of named entries (Config::layer_file): the layer's `replace = true`
+// makes its entries the whole set; otherwise an entry of an existing name merges key by key,
+// unless it names another kind (a kind key with another value), and a new name is added.
+void merge_entries(toml::table& into, toml::table& from, const NamedEntries& entries) {
+  if (toml::node* r = from.get("replace")) {
+    if (!r->is_boolean()) {
+      throw ConfigError(fmt::format("{}: {}.replace: must be true (the file's entries are the whole set) or false "
+                                    "(they merge with the defaults)", location(r->source()), entries.section));
+    }
+    const bool whole = r->as_boolean()->get();
+    from.erase("replace");
+    if (whole) {
+      into.clear();
+      merge_moving(into, from);
+      return;
+    }
+  }
+  for (auto&& [k, v] : from) {
+    const std::string name(k.str());
+    toml::node* existing = into.get(name);
+    bool same_kind = existing != nullptr && existing->is_table() && v.is_table();
+    if (same_kind) {
+      for (const std::string& kind : entries.kind_keys) {
+        const auto theirs = string_at(*v.as_table(), kind);
+        if (theirs && theirs != string_at(*existing->as_table(), kind)) same_kind = false;
+      }
+    }
+    if (same_kind) {
+      merge_moving(*existing->as_table(), *v.as_table());
+    } else {
+      v.visit([&](auto&& node) { into.insert_or_assign(name, std::move(node)); });
     }
   }
 }
@@ -146,9 +186,21 @@ Config Config::from_file(const std::filesystem::path& file) {
   return from_string(read_input_file(file, "the configuration file"), file.string());
 }
 
-void Config::layer_file(const std::filesystem::path& file, const std::vector<std::string>& replaced_whole) {
+void Config::layer_file(const std::filesystem::path& file, const std::vector<NamedEntries>& named) {
   Config layer = from_file(file);
-  merge_moving(impl_->doc, layer.impl_->doc, replaced_whole);
+  toml::table& doc = layer.impl_->doc;
+  for (const NamedEntries& entries : named) {
+    toml::node* theirs = doc.get(entries.section);
+    toml::node* ours = impl_->doc.get(entries.section);
+    if (theirs == nullptr || !theirs->is_table()) continue;
+    if (ours == nullptr || !ours->is_table()) {
+      impl_->doc.insert_or_assign(entries.section, toml::table{});
+      ours = impl_->doc.get(entries.section);
+    }
+    merge_entries(*ours->as_table(), *theirs->as_table(), entries);
+    doc.erase(entries.section);
+  }
+  merge_moving(impl_->doc, doc);
   impl_->file_doc = impl_->doc;
   layers_.push_back(file_);
   file_ = file;

@@ -225,8 +225,9 @@ timeout 3 "$soc" maze --runs 10000000 --agents frustration --quiet --yes --out t
 code=$?
 [ "$code" -eq 124 ] && [ -z "$(ls -a | grep -E '^\.?tlong($|\.tmp)')" ] && ok "10^7 runs with --yes start, and SIGTERM leaves nothing" \
   || bad "10^7 runs with --yes (exit $code)" "$(cat tlong.log; ls -a | grep tlong)"
-# --config is layered over the experiment's own configuration: [maze] alone keeps the paper's agents;
-# a file that names agents replaces them, and its relative paths are relative to the file.
+# --config is layered over the experiment's own configuration, key by key: [maze] alone keeps the
+# paper's agents; a new agent is added beside them, [agents] replace = true keeps the file's only;
+# its relative paths are relative to the file.
 mkdir -p layer
 printf '[maze]\ncap = 3000\n' > layer/cap.toml
 expect "--config with [maze] alone" 0 "wrote" -- maze --config layer/cap.toml --runs 2 --quiet --out tlayer
@@ -236,11 +237,44 @@ expect "--config with [maze] alone" 0 "wrote" -- maze --config layer/cap.toml --
 grep -q 'configs/maze.toml' tlayer/manifest.json && grep -q 'layer/cap.toml' tlayer/manifest.json \
   && ok "--config layered: both files hashed in the manifest" || bad "--config layered: both files hashed in the manifest"
 cp "$src/data/mazes/m1.txt" "$src/data/mazes/m2.txt" layer/
-printf '[maze]\nlayouts = ["m2.txt", "m1.txt"]\n[agents.mine]\ntemperature = "constant"\nvalue = 0.2\n' > layer/mine.toml
-expect "--config naming agents" 0 "wrote" -- maze --config layer/mine.toml --runs 2 --quiet --out tmine
+printf '[maze]\nlayouts = ["m2.txt", "m1.txt"]\n[agents]\nreplace = true\n[agents.mine]\ntemperature = "constant"\nvalue = 0.2\n' > layer/mine.toml
+expect "--config with [agents] replace = true" 0 "wrote" -- maze --config layer/mine.toml --runs 2 --quiet --out tmine
 [ "$(cut -d, -f1 tmine/summary.csv | sort -u | tr '\n' ' ')" = "agent mine " ] \
-  && grep -q 'layer/m2.txt' tmine/manifest.json && ok "--config naming agents replaces them; paths relative to the file" \
-  || bad "--config naming agents replaces them; paths relative to the file" "$(cut -d, -f1 tmine/summary.csv | sort -u)"
+  && grep -q 'layer/m2.txt' tmine/manifest.json && ok "--config replace = true: the file's agents only; paths relative to the file" \
+  || bad "--config replace = true: the file's agents only; paths relative to the file" "$(cut -d, -f1 tmine/summary.csv | sort -u)"
+agents_of() { "$soc" maze --print-config --config "$1" | grep '^\[agents\.' | grep -v regimes | tr '\n' ' '; }
+paper_agents="[agents.'annealed-0.001'] [agents.'annealed-0.05'] [agents.'constant-0.1'] [agents.frustration] "
+printf '[agents.const05]\ntemperature = "constant"\nvalue = 0.5\n' > layer/add.toml
+[ "$(agents_of layer/add.toml)" = "[agents.'annealed-0.001'] [agents.'annealed-0.05'] [agents.const05] [agents.'constant-0.1'] [agents.frustration] " ] \
+  && ok "--config: a new agent is added beside the paper's" || bad "--config: a new agent is added beside the paper's" "$(agents_of layer/add.toml)"
+# One key of one agent: --print-config differs from the default's in that line alone.
+printf '[agents.frustration]\nleak = 0.5\n' > layer/leak.toml
+changed=$(diff <("$soc" maze --print-config) <("$soc" maze --print-config --config layer/leak.toml) | grep '^[<>]')
+[ "$changed" = "$(printf '< leak = 1.0\n> leak = 0.5')" ] && [ "$(agents_of layer/leak.toml)" = "$paper_agents" ] \
+  && ok "--config: [agents.frustration] leak = 0.5 changes that key alone" \
+  || bad "--config: [agents.frustration] leak = 0.5 changes that key alone" "$changed"
+expect "--config: one key of one agent runs" 0 "wrote" -- maze --config layer/leak.toml --runs 2 --quiet --out tleak
+grep -q '"leak": 0.5' tleak/manifest.json && ok "--config: the run used leak 0.5" || bad "--config: the run used leak 0.5"
+# An entry of another kind (another temperature) under an existing name replaces it whole.
+printf '[agents.frustration]\ntemperature = "constant"\nvalue = 0.2\n' > layer/kind.toml
+section=$("$soc" maze --print-config --config layer/kind.toml | sed -n '/^\[agents.frustration\]/,/^$/p')
+grep -q "temperature = 'constant'" <<<"$section" && ! grep -q '^leak' <<<"$section" \
+  && ok "--config: another temperature under an existing name is a new agent" \
+  || bad "--config: another temperature under an existing name is a new agent" "$section"
+printf '[agents]\nreplace = "yes"\n' > layer/badreplace.toml
+expect "--config: replace must be a boolean" 2 "layer/badreplace.toml:2: agents.replace: must be true" \
+  -- maze --config layer/badreplace.toml --runs 2 --quiet --out tbadreplace
+# The same for the other named tables: a compare maze, an infants group, a helplessness response.
+printf '[mazes.blocking]\nepochs = 100\n' > layer/maze.toml
+"$soc" compare --print-config --config layer/maze.toml > layer/maze.out
+grep -q '^\[mazes.shortcut\]' layer/maze.out && sed -n '/^\[mazes.blocking\]/,/^$/p' layer/maze.out | grep -q '^epochs = 100' \
+  && sed -n '/^\[mazes.blocking\]/,/^$/p' layer/maze.out | grep -q '^switch_after' \
+  && ok "--config: [mazes.blocking] epochs = 100 keeps its layouts and the other mazes" \
+  || bad "--config: [mazes.blocking] epochs = 100 keeps its layouts and the other mazes" "$(head -40 layer/maze.out)"
+printf '[groups.walkers]\nlabel = "walking"\n' > layer/group.toml
+"$soc" infants --print-config --config layer/group.toml > layer/group.out
+[ "$(grep -c '^\[groups\.[a-z_]*\]$' layer/group.out)" -eq 4 ] && grep -q "^label = 'walking'" layer/group.out \
+  && ok "--config: one key of one infant group" || bad "--config: one key of one infant group" "$(grep -A3 groups layer/group.out)"
 printf '[maze]\ncapp = 3\n' > layer/typo.toml
 expect "--config layered: a typo names its file and line" 2 "layer/typo.toml:2: unknown key maze.capp" \
   -- maze --config layer/typo.toml --runs 2 --quiet --out ttypo
@@ -297,6 +331,8 @@ expect "plot of a non-output" 2 "manifest" -- plot foreign
 cat > one_agent.toml <<TOML
 [maze]
 layouts = ["$src/data/mazes/m1.txt", "$src/data/mazes/m2.txt"]
+[agents]
+replace = true
 [agents.frustration]
 temperature = "frustration"
 TOML

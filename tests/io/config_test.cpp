@@ -1,6 +1,9 @@
 #include "soc/io/config.hpp"
 
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -77,6 +80,60 @@ TEST(Config, ParseErrorsNameTheLine) {
   EXPECT_NE(message([] { Config::from_string("[maze]\ncap = = 3\n", "bad.toml"); }).find("bad.toml:2"),
             std::string::npos);
   EXPECT_NE(message([] { Config::from_file("/nonexistent/x.toml"); }).find("cannot open"), std::string::npos);
+}
+
+// Config::layer_file merges tables of named entries key by key (docs/model.md): one key of one
+// entry, a new entry beside the others, another kind under an old name, replace = true.
+TEST(Config, LayeringMergesNamedEntriesKeyByKey) {
+  const std::filesystem::path dir = soc::testing::scratch_dir("layer");
+  const auto layered = [&](const std::string& text) {
+    std::ofstream(dir / "layer.toml") << text;
+    Config c = Config::from_string(
+        "[agents.a]\ntemperature = \"frustration\"\nleak = 1.0\nfloor = 0.001\n"
+        "[agents.b]\ntemperature = \"constant\"\nvalue = 0.1\n[maze]\ncap = 5000\n",
+        "base.toml");
+    c.layer_file(dir / "layer.toml", {{"agents", {"type", "temperature"}}});
+    return c;
+  };
+  const auto keys = [](Config& c, const std::string& agent) {
+    std::vector<std::string> out;
+    ConfigSection s = c.root().section("agents").section(agent);
+    for (const char* k : {"temperature", "leak", "floor", "value"}) {
+      if (s.has(k)) out.emplace_back(k);
+    }
+    return out;
+  };
+  {  // one key of one entry: the rest of a, and b, stay
+    Config c = layered("[agents.a]\nleak = 0.5\n");
+    EXPECT_EQ(c.root().section("agents").table_keys(), (std::vector<std::string>{"a", "b"}));
+    EXPECT_EQ(c.root().section("agents").section("a").number("leak", 0.0), 0.5);
+    EXPECT_EQ(c.root().section("agents").section("a").number("floor", 0.0), 0.001);
+    EXPECT_EQ(c.root().section("agents").section("a").string("temperature", ""), "frustration");
+    EXPECT_EQ(c.root().section("maze").integer("cap", 0, 0, 10000), 5000);
+  }
+  {  // the same temperature spelled out is the same kind: a merge
+    Config c = layered("[agents.a]\ntemperature = \"frustration\"\nfloor = 0.1\n");
+    EXPECT_EQ(keys(c, "a"), (std::vector<std::string>{"temperature", "leak", "floor"}));
+  }
+  {  // a new entry beside the others
+    Config c = layered("[agents.c]\ntemperature = \"constant\"\nvalue = 0.5\n");
+    EXPECT_EQ(c.root().section("agents").table_keys(), (std::vector<std::string>{"a", "b", "c"}));
+  }
+  {  // another kind under an existing name replaces the entry whole
+    Config c = layered("[agents.a]\ntemperature = \"constant\"\nvalue = 0.2\n");
+    EXPECT_EQ(keys(c, "a"), (std::vector<std::string>{"temperature", "value"}));
+  }
+  {  // replace = true: the file's entries are the whole set; false: a merge
+    Config c = layered("[agents]\nreplace = true\n[agents.c]\ntemperature = \"constant\"\n");
+    EXPECT_EQ(c.root().section("agents").table_keys(), std::vector<std::string>{"c"});
+    Config d = layered("[agents]\nreplace = false\n[agents.c]\ntemperature = \"constant\"\n");
+    EXPECT_EQ(d.root().section("agents").table_keys(), (std::vector<std::string>{"a", "b", "c"}));
+  }
+  // A replace that is not a boolean names its file and line.
+  EXPECT_NE(message([&] { layered("[agents]\n\nreplace = 1\n"); }).find("layer.toml:3: agents.replace: must be true"),
+            std::string::npos)
+      << message([&] { layered("[agents]\n\nreplace = 1\n"); });
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

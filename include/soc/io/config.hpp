@@ -113,6 +113,14 @@ class ConfigSection {
   std::vector<std::string> path_;
 };
 
+/// A top-level table of named entries, for Config::layer_file: its name, and the keys that say what
+/// kind of entry an entry is (an agent's type and temperature), so that an entry of another kind
+/// replaces the old one instead of merging with it.
+struct NamedEntries {
+  std::string section;
+  std::vector<std::string> kind_keys;
+};
+
 class Config {
  public:
   static Config from_file(const std::filesystem::path& file);
@@ -122,11 +130,14 @@ class Config {
   ~Config();
 
   /// Layers the TOML file `file` over this configuration (soc's --config over the experiment's
-  /// default): its values replace these key by key, tables merge, except that a top-level table
-  /// named in `replaced_whole` (the named entries: agents, mazes, ...) replaces this one whole when
-  /// the file has it. Every value keeps its file and line for errors, and a relative path is taken
+  /// default): its values replace these key by key and tables merge. In a table of named entries
+  /// (`named`: [agents], [mazes], ...) an entry of an existing name changes only the keys the file
+  /// gives, unless it gives a kind key (`NamedEntries::kind_keys`, e.g. an agent's temperature) of
+  /// another value, which makes it a new entry under that name, replacing the old one whole; a new
+  /// name is added beside the defaults; and `replace = true` in the file's table makes its entries
+  /// the whole set. Every value keeps its file and line for errors, and a relative path is taken
   /// relative to the folder of the file that set it. Both files count as inputs.
-  void layer_file(const std::filesystem::path& file, const std::vector<std::string>& replaced_whole);
+  void layer_file(const std::filesystem::path& file, const std::vector<NamedEntries>& named);
   /// Applies one "key=value" override (value in TOML syntax; a bare word is a string).
   void set(std::string_view assignment);
   ConfigSection root() { return ConfigSection(this, {}); }
