@@ -5,7 +5,7 @@
 # defaults, e.g. ./run.sh --runs 100 --out results/quick
 set -euo pipefail
 cd "$(dirname "$0")"
-scripts/setup.sh
+scripts/setup.sh soc  # the program alone; ./test.sh builds the rest
 defaults=()
 have() { local a; for a in "${@:2}"; do [[ $a == "$1" || $a == "$1="* ]] && return 0; done; return 1; }
 have --runs "$@" || defaults+=(--runs "${SOC_RUNS:-1000}")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages soc needs (only those missing; quiet when all are
-# there), then configures and builds soc in build/ (Release). Sourced by
-# run.sh and test.sh; safe to run again.
+# there), then configures and builds soc in build/ (Release). Run by run.sh (the
+# soc program alone: scripts/setup.sh soc) and test.sh (everything: no arguments);
+# safe to run again. Arguments: the CMake targets to build.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -20,4 +21,12 @@ install_missing setup "${packages[@]}"
 
 # Debian's Python, whatever else is first on the PATH: the module is built for it.
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython_EXECUTABLE=/usr/bin/python3 ${SOC_CMAKE_ARGS:-} >/dev/null
-cmake --build build --parallel
+# Ninja says which step of how many it is at; a first build of the soc program takes about 4
+# minutes on 2 cores, of everything (tests, benchmarks, fuzz replays, the Python module) about 9.
+if [ $# -gt 0 ]; then
+  ninja -C build -n "$@" | grep -q '^\[' && echo "setup: building $* in build/" >&2
+  cmake --build build --parallel --target "$@"
+else
+  ninja -C build -n | grep -q '^\[' && echo "setup: building soc, its tests and the Python module in build/" >&2
+  cmake --build build --parallel
+fi

@@ -193,6 +193,10 @@ int main(int argc, char** argv) {
   sweep->add_option("file", sweep_file, "the sweep file (TOML; configs/sweeps/ has examples)")->check(CLI::ExistingFile);
   sweep->add_option("--store", sweep_store, "the SQLite store (default: results/sweeps/<file name>.sqlite); a store "
                                             "of the same sweep is resumed");
+  std::int64_t sweep_runs = 0;
+  sweep->add_option("--runs", sweep_runs, "runs per cell, 1 to 10^7, instead of the file's (a trial: the default "
+                                          "store is then results/sweeps/<file name>-runs<N>.sqlite)")
+      ->check(integer_in(1, 10'000'000));
   sweep->add_option("--seed", sweep_seed, "root seed, moving every cell's streams (default: the file's seed)")
       ->type_name("UINT");
   sweep->add_option("--threads", cli.options.threads, "worker threads, 0 to 1024 (default 0: every core)")
@@ -200,9 +204,16 @@ int main(int argc, char** argv) {
   sweep->add_flag("--store-epochs", store_epochs, "also store the per-epoch rows (maze steps.csv, reaching trials.csv)");
   sweep->add_option("--report", sweep_report, "instead: write the CSV exports and figures of this store")
       ->check(CLI::ExistingFile);
+  std::string sweep_metric;
+  sweep->add_option("--metric", sweep_metric, "with --report: the runs table's column to draw (default: the "
+                                              "experiment's, e.g. the maze's post_mean_steps)");
   sweep->add_option("--out", sweep_out, "with --report: the output folder (default: results/sweeps/<store name>)");
   sweep->add_flag("--quiet,-q", cli.options.quiet, "no progress line on stderr");
   sweep->add_flag("--yes", cli.options.yes, "run even when the estimated work is past 10^13 agent steps");
+  sweep->footer(
+      "Exit codes: 0 the sweep (or the report) completed, 2 bad command line, sweep file or store (nothing written\n"
+      "to the store), 3 other failure. A cell's claims are in the store's claims table.\n"
+      "Docs: docs/sweep.md.");
   CLI::App* plot = app.add_subcommand("plot", "redraw the figures of an output folder from its CSV files");
   plot->add_option("dir", cli.plot_dir, "an output folder of soc")->required()->check(CLI::ExistingDirectory);
 
@@ -234,13 +245,22 @@ int main(int argc, char** argv) {
       if (!sweep_report.empty()) {
         const std::filesystem::path store(sweep_report);
         const std::filesystem::path out = sweep_out.empty() ? std::filesystem::path("results/sweeps") / store.stem() : std::filesystem::path(sweep_out);
-        soc::report_sweep(store, out, cli.options.quiet);
+        if (sweep->count("--runs") > 0) throw soc::ConfigError("--runs: for running a sweep, not with --report");
+        soc::report_sweep(store, out, cli.options.quiet, 1000, sweep_metric);
         return 0;
       }
       if (sweep_file.empty()) throw soc::ConfigError("soc sweep: give a sweep file, or --report STORE");
+      if (!sweep_metric.empty()) throw soc::ConfigError("--metric: for --report STORE, not for running a sweep");
       soc::SweepOptions so;
-      const soc::Sweep sw = soc::read_sweep(sweep_file);
-      so.store = sweep_store.empty() ? std::filesystem::path("results/sweeps") / (std::filesystem::path(sweep_file).stem().string() + ".sqlite")
+      soc::Sweep sw = soc::read_sweep(sweep_file);
+      // --runs: another run count is another configuration of every cell (its hash), and by default
+      // another store, so that a small trial never meets the file's own store.
+      std::string stem = std::filesystem::path(sweep_file).stem().string();
+      if (sweep->count("--runs") > 0) {
+        sw.runs = sweep_runs;
+        stem += fmt::format("-runs{}", sweep_runs);
+      }
+      so.store = sweep_store.empty() ? std::filesystem::path("results/sweeps") / (stem + ".sqlite")
                                      : std::filesystem::path(sweep_store);
       if (!sweep_seed.empty()) {
         std::int64_t seed = -1;

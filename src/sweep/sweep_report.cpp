@@ -84,13 +84,14 @@ StoreInfo inspect_store(const std::filesystem::path& store) {
 
 namespace {
 void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet,
-                  int resamples);
+                  int resamples, const std::string& metric);
 }  // namespace
 
-void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet, int resamples) {
+void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet, int resamples,
+                  const std::string& metric) {
   Store db(store, sweep::StoreMode::kRead);
   try {
-    write_report(db, store, out_dir, quiet, resamples);
+    write_report(db, store, out_dir, quiet, resamples, metric);
   } catch (const nlohmann::json::exception& e) {
     // A value of another type than soc writes where a number or text was expected.
     throw ConfigError(fmt::format("{}: not a store soc wrote ({})", store.string(), e.what()));
@@ -99,7 +100,7 @@ void report_sweep(const std::filesystem::path& store, const std::filesystem::pat
 
 namespace {
 void write_report(Store& db, const std::filesystem::path& store, const std::filesystem::path& out_dir, bool quiet,
-                  int resamples) {
+                  int resamples, const std::string& metric) {
   // One read transaction: one snapshot of the store, even while a writer commits cells.
   db.exec("BEGIN");
   const std::string experiment = db.info().experiment;
@@ -109,7 +110,24 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
   for (const char* table : {"meta", "cells", "runs", "summary", "claims", "epochs"}) {
     if (db.has_table(table)) export_table(db, table, dir / fmt::format("{}.csv", table));
   }
-  const MetricSpec m = metric_of(experiment);
+  MetricSpec chosen = metric_of(experiment);
+  if (!metric.empty()) {
+    // --metric: a numeric column of the runs table that is not the cell, row or run index.
+    std::vector<std::string> numeric;
+    if (db.has_table("runs")) {
+      for (const std::string& c : db.columns("runs")) {
+        if (c == "cell" || c == "row" || c == "run") continue;
+        const auto n = db.query(fmt::format("SELECT count(*) FROM runs WHERE typeof({}) IN ('integer', 'real')", quoted(c)));
+        if (!n.empty() && n[0][0].is_number() && n[0][0].get<std::int64_t>() > 0) numeric.push_back(c);
+      }
+    }
+    if (std::find(numeric.begin(), numeric.end(), metric) == numeric.end()) {
+      throw ConfigError(fmt::format("--metric {}: not a numeric column of {}'s runs table; it has: {}", printable(metric),
+                                    store.string(), numeric.empty() ? std::string("none") : fmt::format("{}", fmt::join(numeric, ", "))));
+    }
+    chosen.metric = metric;
+  }
+  const MetricSpec& m = chosen;
   // The metric per (cell, facet, group): its runs' values.
   struct Key {
     std::int64_t cell;

@@ -116,6 +116,29 @@ expect "the report of one axis" 0 "figures: sweep.svg" -- sweep --report one.sql
 expect "the report replaces its own folder" 0 "figures: sweep.svg" -- sweep --report one.sqlite --out rep1
 expect "a report of a non-store" 2 "not a soc sweep store" -- sweep --report grid.toml --out rep2
 
+# --runs N: a trial of the same grid, in a store of its own by default; the file's store untouched.
+mkdir -p trial && cp one.toml trial/one.toml
+before=$(dump one.sqlite)
+(cd trial && "$soc" sweep one.toml --runs 2 --quiet >../trial.log 2>&1) \
+  && [ -s trial/results/sweeps/one-runs2.sqlite ] \
+  && [ "$(sqlite3 trial/results/sweeps/one-runs2.sqlite 'SELECT count(*) FROM runs')" = $((3 * 2)) ] \
+  && ok "--runs 2: 2 runs a cell, in one-runs2.sqlite" || bad "--runs 2: 2 runs a cell, in one-runs2.sqlite" "$(cat trial.log; ls -R trial)"
+expect "--runs into the file's own store: another configuration" 2 "another configuration" \
+  -- sweep one.toml --runs 2 --store one.sqlite --quiet
+[ "$(dump one.sqlite)" = "$before" ] && ok "--runs: the file's own store is untouched" || bad "--runs: the file's own store is untouched"
+# --report --metric: any numeric column of the runs table; anything else lists them.
+expect "--report --metric total_steps" 0 "sweep report: wrote" -- sweep --report one.sqlite --metric total_steps --out repm
+head -1 repm/metric.csv | grep -q '^cell,agents.frustration.leak,facet,group,n,mean' && grep -q '"metric": "total_steps"' repm/manifest.json \
+  && [ "$(awk -F, 'NR == 2 { print ($7 > 100) }' repm/metric.csv)" = 1 ] \
+  && ok "--metric total_steps: metric.csv and the figure of that column" || bad "--metric total_steps" "$(head -3 repm/metric.csv)"
+expect "--metric of a text column" 2 "--metric agent: not a numeric column .* it has: pre_mean_steps, post_mean_steps" \
+  -- sweep --report one.sqlite --metric agent --out repm2
+[ ! -e repm2 ] && ok "a bad --metric writes nothing" || bad "a bad --metric writes nothing"
+expect "--metric without --report" 2 "--metric: for --report" -- sweep one.toml --metric total_steps --store x.sqlite
+expect "--runs with --report" 2 "--runs: for running a sweep" -- sweep --report one.sqlite --runs 2 --out repm3
+"$soc" sweep --help | grep -q -- '--strict' && bad "soc sweep --help offers --strict, which it does not take" \
+  || ok "soc sweep --help offers only what it takes"
+
 # MPI: rank 0 schedules and writes, ranks 1 and 2 compute; the same store as one process. A build
 # without MPI (the sanitizer stage's) says that it skips these; a build with MPI needs mpirun.
 if [ "${SOC_MPI:-OFF}" != ON ]; then

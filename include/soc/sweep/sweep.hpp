@@ -108,7 +108,9 @@ StoreInfo inspect_store(const std::filesystem::path& store);
 
 /// soc sweep --report STORE: CSV exports of every table and the figures, into `out`.
 /// `resamples`: of metric.csv's bootstrap intervals (the fuzz target asks for fewer, to go faster).
+/// `metric`: the runs table's column drawn (--metric; empty: the experiment's, e.g. the maze's
+/// post_mean_steps); soc::ConfigError listing the numeric columns when it is not one.
 void report_sweep(const std::filesystem::path& store, const std::filesystem::path& out, bool quiet,
-                  int resamples = 1000);
+                  int resamples = 1000, const std::string& metric = {});
 
 }  // namespace soc
