@@ -56,20 +56,26 @@ state), and Ctrl-C stops the run within a fraction of a second (KeyboardInterrup
 `examples/python/tour.ipynb` is a tour in a notebook (run by the tests with nbclient).
 
 `MazeEnv` and `ReachingEnv` keep Gymnasium's contract (checked by `python/tests/test_gym_conformance.py`,
-env_checker's list one by one): `reset(seed=None, options=None)`, where a seed restarts the maze's
-schedule and `options={"epoch": k}` or `{"layout": j}` choose where it restarts; `render_mode`
-"ansi" or "rgb_array" with `render()`; spaces with `sample()`, `contains()` and `seed()`; a step after
-the end of an episode raises. `soc.gym.make("soc/Maze-v0")` makes the registered environments
-without gymnasium.
+env_checker's list one by one): `reset(seed=None, options=None)`; `render_mode` "ansi" or
+"rgb_array" with `render()`; spaces with `sample()`, `contains()` and `seed()`; a step after the end
+of an episode raises. A seed seeds the environment's generator and spaces and does not restart the
+maze's schedule, so the usual loop that seeds every episode (`env.reset(seed=episode)`) meets the
+paper's change at epoch 81; `options={"epoch": k}` (1: from the start) or `{"layout": j}` restarts
+it where you choose.
+
+With `gymnasium` installed, `import soc.gym` registers `soc/Maze-v0` and `soc/Reaching-v0` (entry
+points by name, so `gymnasium.make_vec(..., vectorization_mode="async")` makes them in its
+subprocesses too), and `soc.gym.make(id, max_episode_steps=None, **kwargs)` gives `gymnasium.Env`
+subclasses with `gymnasium.spaces.Discrete`: `gymnasium.make("soc/Maze-v0", max_episode_steps=100)`,
+`TimeLimit`, `RecordEpisodeStatistics`, `FlattenObservation`, `make_vec` and `check_env` work on
+them (`python/tests/test_envs.py` runs each with Gymnasium itself: the ctest test puts the
+unmodified Gymnasium 1.4.0 release from `../shared/vendor` on its path when it is there, and says
+so when it skips). Without gymnasium, `soc.gym.make` gives the standalone classes.
 
 Examples: `examples/python/bandit.py` (the frustration module in a hand-written bandit) and
 `examples/python/maze_steps.py` (the maze step by step, plotted with matplotlib). Errors of
 configuration or parameters raise `soc.ConfigError` (a `ValueError`) with the core's message, which
-names the parameter. With `gymnasium` installed, `soc.gym.register()` registers `soc/Maze-v0` and
-`soc/Reaching-v0` with it; `python/tests/test_envs.py` checks what `gymnasium.make` then gives with
-Gymnasium's own `check_env`, its `TimeLimit`, and step for step against `soc.gym.make` (the ctest
-test puts the unmodified Gymnasium 1.4.0 release from `../shared/vendor` on its path when it is
-there, and says so when it skips).
+names the parameter.
 
 ## API
 """

@@ -123,9 +123,10 @@ class MazeEnv(_Env):
     text: '#' wall, '.' free, 'S' start, 'G' goal); `schedule`: the epochs after which the next layout
     takes over; `cap`: steps after which an epoch is truncated; `rewards`: a dict of move, bump, goal.
 
-    reset(seed=s) restarts everything, the schedule included (the next epoch is epoch 1); reset() with no
-    seed starts the next epoch. options={"epoch": k} restarts at epoch k, options={"layout": j} at the
-    first epoch of layout j. The maze is deterministic: the seed seeds np_random and the spaces only.
+    reset() starts the next epoch, with or without a seed: reset(seed=s) seeds np_random and the spaces
+    (the maze itself is deterministic) and the schedule goes on, so the usual loop that seeds every
+    episode still meets the paper's change at epoch 81. options={"epoch": k} restarts the schedule at
+    epoch k (options={"epoch": 1}: from the start), options={"layout": j} at the first epoch of layout j.
     render_mode "ansi" gives the maze as text with the agent as 'A'; "rgb_array" a (rows*16, cols*16, 3)
     uint8 image (walls dark, start blue, goal green, agent red).
     """
@@ -161,7 +162,7 @@ class MazeEnv(_Env):
             if target is not None and self._env.layout_at(target) != layout:
                 raise ValueError(f"MazeEnv.reset: epoch {target} is not in layout {layout}")
             target = target or first
-        if seed is not None or target is not None:
+        if target is not None:
             self._env = _soc.MazeEnv(*self._args)  # from the start of the schedule
             for _ in range((target or 1) - 1):
                 self._env.reset()

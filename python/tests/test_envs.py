@@ -1,4 +1,7 @@
+import importlib
 import os
+import pickle
+import subprocess
 import sys
 import types
 
@@ -68,23 +71,29 @@ GYMNASIUM_MISSING = (
 )
 
 
-@pytest.mark.parametrize("env_id", sorted(soc.gym.ENVIRONMENTS))
-def test_real_gymnasium_checks_and_runs_every_environment(env_id):
-    """With Gymnasium itself: its check_env passes, gymnasium.make's wrappers (order enforcing, the
-    passive checker, TimeLimit) run the environment, and the wrapped environment steps exactly as
-    soc.gym.make's for the same seed and actions."""
+def _real_gymnasium():
     try:
         import gymnasium
         from gymnasium.utils.env_checker import check_env
     except ImportError:
         pytest.skip(GYMNASIUM_MISSING)
-    soc.gym.register()
+    return gymnasium, check_env
+
+
+@pytest.mark.parametrize("env_id", sorted(soc.gym.ENVIRONMENTS))
+def test_real_gymnasium_checks_and_runs_every_environment(env_id):
+    """With Gymnasium itself: importing soc.gym registers the ids; check_env passes on what soc.gym.make and
+    gymnasium.make give, both gymnasium.Env; gymnasium.make's wrappers (order enforcing, the passive checker,
+    TimeLimit) run the environment step for step as soc.gym.make's for the same seed and actions."""
+    gymnasium, check_env = _real_gymnasium()
     assert env_id in gymnasium.registry
+    assert isinstance(soc.gym.make(env_id), gymnasium.Env)
+    check_env(soc.gym.make(env_id), skip_render_check=False)
     check_env(gymnasium.make(env_id).unwrapped, skip_render_check=False)
     wrapped = gymnasium.make(env_id, max_episode_steps=7)
     plain = soc.gym.make(env_id)
-    assert wrapped.observation_space.n == plain.observation_space.n
-    assert wrapped.action_space.n == plain.action_space.n
+    assert wrapped.observation_space == plain.observation_space
+    assert wrapped.action_space == plain.action_space
     rng = __import__("random").Random(3)
     for episode in range(3):
         a, b = wrapped.reset(seed=episode), plain.reset(seed=episode)
@@ -101,6 +110,41 @@ def test_real_gymnasium_checks_and_runs_every_environment(env_id):
             assert truncated == (t == 7)
             if truncated:
                 break
+
+
+def test_real_gymnasium_wrappers_and_vector_envs():
+    """soc.gym.make's max_episode_steps, RecordEpisodeStatistics, FlattenObservation, and make_vec, in this
+    process and in subprocesses (the entry points are found by name there); the paper's change comes at
+    epoch 81 under the usual loop that seeds every episode."""
+    gymnasium, _ = _real_gymnasium()
+    from gymnasium.wrappers import FlattenObservation, RecordEpisodeStatistics
+
+    env = RecordEpisodeStatistics(soc.gym.make("soc/Maze-v0", max_episode_steps=5))
+    env.reset(seed=0)
+    for _ in range(5):
+        *_, terminated, truncated, info = env.step(env.action_space.sample())
+    assert truncated and not terminated and info["episode"]["l"] == 5
+    flat = FlattenObservation(soc.gym.make("soc/Maze-v0"))
+    obs, _ = flat.reset(seed=0)
+    assert obs.shape == (49,) and obs.sum() == 1.0
+    for mode in ("sync", "async"):
+        envs = gymnasium.make_vec("soc/Reaching-v0", num_envs=2, vectorization_mode=mode)
+        obs, info = envs.reset(seed=[0, 1])
+        assert obs.shape == (2,)
+        obs, reward, terminated, truncated, info = envs.step([1, 0])
+        assert reward.shape == (2,)
+        envs.close()
+    maze = gymnasium.make("soc/Maze-v0", cap=30)
+    layouts = [maze.reset(seed=episode)[1]["layout"] for episode in range(82)]
+    assert layouts == [0] * 80 + [1, 1]
+
+
+def test_importing_soc_gym_registers_with_gymnasium():
+    """In a fresh interpreter: gymnasium.make("soc/Maze-v0") after `import soc.gym`, with no other call."""
+    _real_gymnasium()
+    code = "import gymnasium, soc.gym; e = gymnasium.make('soc/Maze-v0'); print(e.reset(seed=0)[1]['epoch'])"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=os.environ.copy())
+    assert out.returncode == 0 and out.stdout.strip() == "1", out.stderr
 
 
 def _fake_gymnasium():
@@ -128,18 +172,28 @@ def _fake_gymnasium():
         registry[id] = entry_point
 
     def make(id, **kwargs):
-        return registry[id](**kwargs)
+        module, name = registry[id].split(":")  # entry points by name, as gymnasium's
+        return getattr(importlib.import_module(module), name)(**kwargs)
 
     spaces.Discrete = Discrete
     gym.Env, gym.spaces, gym.registry, gym.register, gym.make = Env, spaces, registry, register, make
     return gym, spaces
 
 
-def test_gym_registration_with_a_stand_in_gymnasium(monkeypatch):
+@pytest.fixture
+def stand_in_gymnasium(monkeypatch):
+    """soc.gym imported again with the stand-in as gymnasium, then again with what was there before."""
     gym, spaces = _fake_gymnasium()
     monkeypatch.setitem(sys.modules, "gymnasium", gym)
     monkeypatch.setitem(sys.modules, "gymnasium.spaces", spaces)
-    soc.gym.register()
+    importlib.reload(soc.gym)
+    yield gym
+    monkeypatch.undo()
+    importlib.reload(soc.gym)
+
+
+def test_gym_registration_with_a_stand_in_gymnasium(stand_in_gymnasium):
+    gym = stand_in_gymnasium
     assert os.path.samefile(soc.data_file("data/mazes/m1.txt"), M1)
     with pytest.raises(soc.ConfigError, match="cannot find"):
         soc.data_file("data/mazes/none.txt")

@@ -3,7 +3,7 @@
 The checks follow, one by one, what gymnasium.utils.env_checker.check_env and its passive checker verify
 (Gymnasium 0.29/1.0 documentation): the spaces, reset's signature and return, seeding and its determinism,
 options, step's return and its determinism, the render modes and their frames, no deprecated seed(),
-close(). Beyond the checker: a step after the end of an episode raises, and a seed restarts the maze's
+close(). Beyond the checker: a step after the end of an episode raises, and a seed does not restart the maze's
 schedule.
 """
 import inspect
@@ -18,7 +18,9 @@ ENV_IDS = sorted(soc_gym.ENVIRONMENTS)
 
 
 def make(env_id, **kwargs):
-    return soc_gym.make(env_id, **kwargs)
+    """soc's standalone class (what soc.gym.make gives without gymnasium), whether gymnasium is there or not;
+    python/tests/test_envs.py runs Gymnasium's own checker on the gymnasium classes."""
+    return soc_gym.ENVIRONMENTS[env_id](**kwargs)
 
 
 def same(a, b):
@@ -72,7 +74,10 @@ def test_reset_seed_is_deterministic_and_seeds_np_random(env_id):
     state1 = env.np_random.bit_generator.state
     assert env.observation_space.contains(obs1)
     obs2, info2 = env.reset(seed=123)
-    assert same(obs1, obs2) and same(info1, info2)
+    # As Gymnasium's check_reset_seed_determinism: the same observation. The info is the same but for the
+    # maze's epoch, which a seed does not restart (the schedule goes on; options={"epoch": 1} restarts it).
+    without_epoch = lambda info: {k: v for k, v in info.items() if k != "epoch"}  # noqa: E731
+    assert same(obs1, obs2) and same(without_epoch(info1), without_epoch(info2))
     assert env.np_random.bit_generator.state == state1, "reset(seed) must seed np_random"
     generator = env.np_random
     env.reset(seed=None)
@@ -159,15 +164,16 @@ def test_step_after_the_end_of_an_episode_raises(env_id):
         env.step(env.action_space.n)
 
 
-def test_a_seed_restarts_the_maze_schedule_and_options_choose_the_epoch():
+def test_the_maze_schedule_survives_seeds_and_options_choose_the_epoch():
     env = soc.MazeEnv(["S.G\n", "SG.\n"], [2], cap=50)
     epochs = [env.reset(seed=0)[1]["epoch"]] + [env.reset()[1]["epoch"] for _ in range(4)]
     assert epochs == [1, 2, 3, 4, 5]
-    assert env.reset(seed=0)[1]["epoch"] == 1, "a seed restarts the schedule"
+    # The usual loop seeds every episode: the schedule goes on, so the maze changes as in the paper.
+    assert [env.reset(seed=e)[1]["epoch"] for e in range(3)] == [6, 7, 8], "a seed does not restart the schedule"
     paper = make("soc/Maze-v0")
-    for _ in range(82):
-        paper.reset()
-    assert paper.reset(seed=1)[1] == {"epoch": 1, "layout": 0}
+    layouts = [paper.reset(seed=episode)[1]["layout"] for episode in range(82)]
+    assert layouts == [0] * 80 + [1, 1], "per-episode seeds: M2 from epoch 81"
+    assert paper.reset(seed=1, options={"epoch": 1})[1] == {"epoch": 1, "layout": 0}, "restarting is an option"
     assert paper.reset(options={"epoch": 81})[1] == {"epoch": 81, "layout": 1}
     assert paper.reset(options={"layout": 1})[1] == {"epoch": 81, "layout": 1}
     assert paper.reset()[1] == {"epoch": 82, "layout": 1}
