@@ -94,8 +94,8 @@ QSoftmaxSpec parse_q_softmax(ConfigSection a, const std::vector<std::string>& ev
     c.regimes = parse_regimes(a.section("regimes"), RegimeParams{});
     // The signal's variants (docs/model.md 12); absent, the paper's integrator.
     c.signal.prediction_error = a.number("prediction_error", 0.0, Range::at_least(0.0));
-    if (a.has("minimum")) c.signal.minimum = a.number("minimum", 0.0);
-    if (a.has("slow_leak")) c.signal.slow_leak = a.number("slow_leak", 0.0, Range::above(0.0));
+    if (const auto m = a.optional_number("minimum")) c.signal.minimum = *m;
+    c.signal.slow_leak = a.optional_number("slow_leak", Range::above(0.0));
     ConfigSection out = a.section("outcomes");
     for (std::size_t i = 0; i < event_names.size(); ++i) s.outcomes[i] = out.number(event_names[i], default_outcomes[i]);
     s.controller = c;

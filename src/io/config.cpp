@@ -315,9 +315,14 @@ void Config::check_unknown() const {
         std::string valid = req == requested_.end() || req->second.empty()
                                 ? std::string("(none)")
                                 : fmt::format("{}", fmt::join(req->second, ", "));
-        errors.push_back(fmt::format("{}: unknown key {}; valid keys in [{}]: {}",
+        const std::string near =
+            req == requested_.end()
+                ? std::string()
+                : closest_name(std::string(k.str()), std::vector<std::string>(req->second.begin(), req->second.end()));
+        errors.push_back(fmt::format("{}: unknown key {}{}; valid keys in [{}]: {}",
                                      from_set(child) ? std::string("--set") : location(v.source()),
-                                     dotted_key(child), path.empty() ? "top level" : dotted_key(path), valid));
+                                     dotted_key(child), near.empty() ? std::string() : fmt::format(" (did you mean {}?)", near),
+                                     path.empty() ? "top level" : dotted_key(path), valid));
         continue;
       }
       if (v.is_table() && impl_->opened.count(child) > 0) self(self, *v.as_table(), child);
@@ -392,6 +397,14 @@ double ConfigSection::number(std::string_view key, double fallback, Range range)
   }
   record(key) = v;
   return v;
+}
+
+std::optional<double> ConfigSection::optional_number(std::string_view key, Range range) {
+  if (!has(key)) {
+    config_->requested_[path_].insert(std::string(key));
+    return std::nullopt;
+  }
+  return number(key, 0.0, range);
 }
 
 std::int64_t ConfigSection::integer(std::string_view key, std::int64_t fallback, std::int64_t low,

@@ -18,7 +18,7 @@ expect "threads not a number" 2 "threads" -- maze --threads many
 
 # --- configuration errors name the key and the place, exit 2 and leave nothing behind
 cd "$work"
-expect "unknown key lists the valid ones" 2 "--set: unknown key agents.frustration.laek; valid keys in \[agents.frustration\]:.*leak" \
+expect "unknown key lists the valid ones" 2 "--set: unknown key agents.frustration.laek \(did you mean leak\?\); valid keys in \[agents.frustration\]:.*leak" \
   -- maze --runs 2 --out out1 --set agents.frustration.laek=0.5
 expect "wrong type" 2 "--set: agents.frustration.leak: expected a number, got string \"fast\"" \
   -- maze --runs 2 --out out1 --set agents.frustration.leak=fast
@@ -26,6 +26,9 @@ expect "out of range" 2 "agents.frustration.leak = -1 is out of range: must be >
   -- maze --runs 2 --out out1 --set agents.frustration.leak=-1
 expect "non-positive temperature floor" 2 "agents.frustration.floor = 0 is out of range: must be > 0" \
   -- maze --runs 2 --out out1 --set agents.frustration.floor=0
+expect "a misspelt optional key: the nearest valid one, all of them listed" 2 \
+  "unknown key agents.frustration.slowleak \(did you mean slow_leak\?\); valid keys in \[agents.frustration\]: .*minimum, .*slow_leak" \
+  -- maze --runs 2 --quiet --out tslow --set agents.frustration.slowleak=0.1
 expect "a slow integrator not slower than the fast one" 2 "configs/maze.toml:[0-9]*: \[agents.frustration\]: slow_leak must be above 0 and below leak" \
   -- maze --runs 2 --out out1 --set agents.frustration.slow_leak=1.5
 expect "a negative prediction-error weight" 2 "agents.frustration.prediction_error = -1 is out of range: must be >= 0" \
@@ -42,7 +45,7 @@ capp = 3
 temperature = "constant"
 value = 0.01
 TOML
-expect "unknown key in a file names file:line" 2 "typo.toml:3: unknown key maze.capp; valid keys in \[maze\]: cap, cols, epochs, family" -- maze --config typo.toml --out out1
+expect "unknown key in a file names file:line" 2 "typo.toml:3: unknown key maze.capp \(did you mean cap\?\); valid keys in \[maze\]: cap, cols, epochs, family" -- maze --config typo.toml --out out1
 printf '...G...\n......\n' > ragged.txt
 expect "bad maze file names file:line" 2 "ragged.txt:2: ragged row" \
   -- maze --runs 2 --out out1 --set 'maze.layouts=["ragged.txt"]' --set maze.switch_after=[]

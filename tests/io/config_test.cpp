@@ -48,6 +48,24 @@ TEST(Config, UnknownKeysAreListedWithTheValidOnes) {
   EXPECT_NE(m.find("t.toml:3: unknown key maze.epochs; valid keys in [maze]: cap, name"), std::string::npos) << m;
 }
 
+// A key with no default that is absent is still a valid key (listed, and the nearest to a typo), and
+// is not in the resolved configuration.
+TEST(Config, OptionalKeysAreValidKeysWhenAbsent) {
+  Config c = Config::from_string("[a]\nslowleak = 0.1\nleak = 1\n", "t.toml");
+  ConfigSection a = c.root().section("a");
+  EXPECT_EQ(a.optional_number("slow_leak"), std::nullopt);
+  EXPECT_EQ(a.optional_number("leak"), 1.0);
+  EXPECT_FALSE(c.resolved()["a"].contains("slow_leak"));
+  const std::string m = message([&] { c.check_unknown(); });
+  EXPECT_NE(m.find("t.toml:2: unknown key a.slowleak (did you mean slow_leak?); valid keys in [a]: leak, slow_leak"),
+            std::string::npos)
+      << m;
+  Config d = Config::from_string("[a]\nslow_leak = -1\n", "t.toml");
+  EXPECT_NE(message([&] { d.root().section("a").optional_number("slow_leak", Range::above(0.0)); })
+                .find("t.toml:2: a.slow_leak = -1 is out of range"),
+            std::string::npos);
+}
+
 TEST(Config, WrongTypesAndRangesNameKeyAndLine) {
   Config c = Config::from_string(kDoc, "t.toml");
   ConfigSection maze = c.root().section("maze");

@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,9 @@ std::vector<std::string> key_parts(std::string_view key, std::string_view where)
 class ConfigSection {
  public:
   double number(std::string_view key, double fallback, Range range = {});
+  /// A number with no default: nothing when the key is absent (and nothing in resolved()), but the
+  /// key is a valid one of this table either way (the unknown-key error lists it).
+  std::optional<double> optional_number(std::string_view key, Range range = {});
   std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t low, std::int64_t high);
   bool boolean(std::string_view key, bool fallback);
   /// A string; when `choices` is not empty the value must be one of them.
