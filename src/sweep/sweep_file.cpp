@@ -26,11 +26,12 @@ constexpr std::size_t kMaxCells = 100'000;
 // A value as an exact key: an integral double within 2^53 is the integer it equals, any other
 // number its shortest round-trip text; strings, booleans and arrays their JSON.
 std::string value_key(const nlohmann::json& v) {
-  if (v.is_number_integer()) return "i" + std::to_string(v.get<std::int64_t>());
+  // (fmt rather than "i" + std::to_string: GCC 12 warns, wrongly, of an overlapping memcpy in the latter.)
+  if (v.is_number_integer()) return fmt::format("i{}", v.get<std::int64_t>());
   if (v.is_number_float()) {
     const double d = v.get<double>();
     if (std::trunc(d) == d && std::abs(d) <= static_cast<double>(kMaxExactInteger)) {
-      return "i" + std::to_string(static_cast<std::int64_t>(d));
+      return fmt::format("i{}", static_cast<std::int64_t>(d));
     }
     return fmt::format("f{}", d);
   }
