@@ -35,7 +35,7 @@ std::string value_key(const nlohmann::json& v) {
     }
     return fmt::format("f{}", d);
   }
-  return "j" + v.dump();
+  return fmt::format("j{}", v.dump());
 }
 
 std::string where(const std::filesystem::path& file, const toml::node& n) {
