@@ -42,7 +42,7 @@ struct Setup {
       }
     }
     soc::Config v = soc::Config::from_file(soc::find_data_file("configs/maze.toml"));
-    v.layer_file(soc::find_data_file("configs/variants.toml"), {"agents"});
+    v.layer_file(soc::find_data_file("configs/variants.toml"), soc::named_entries());
     for (const soc::NamedAgent& a : soc::parse_maze_config(v).agents) {
       if (a.name == "frustration-nonreward") agents.push_back(a);
     }

@@ -93,7 +93,7 @@ void init_core(py::module_& m) {
       .def("set_value", &FrustrationController::set_frustration, py::arg("f"),
            "Sets the signal directly (e.g. the reset at walking onset) and classifies it; with slow_leak the slow "
            "integrator keeps its value and the fast one is set to f + (slow_leak/leak) * slow.")
-      .def("e_f", &FrustrationController::error_factor, "E_f = 1 - exp(-f/k) (the paper's eq. 5).")
+      .def("e_f", &FrustrationController::error_factor, "E_f = 1 - exp(-f/k) (the paper's eq. 5) as the model uses it, in [0, 1]: 0 for negative f.")
       .def_property_readonly("temperature", &FrustrationController::temperature,
                              "max(floor, scale * signal), the signal being value.")
       .def_property_readonly("learning_rate", &FrustrationController::learning_rate, "E_f clamped to [0, 1].")
@@ -140,7 +140,7 @@ void init_core(py::module_& m) {
         return softmax_entropy(values_of(q), temperature);
       },
       py::arg("q"), py::arg("temperature"), "Entropy (nats) of the softmax distribution.");
-  m.def("error_factor", &error_factor, py::arg("f"), py::arg("k") = 2.0, "E_f = 1 - exp(-f/k) (the paper's eq. 5).");
+  m.def("error_factor", &error_factor, py::arg("f"), py::arg("k") = 2.0, "E_f = 1 - exp(-f/k) (the paper's eq. 5) as the model uses it, in [0, 1]: 0 for negative f.");
 }
 
 }  // namespace soc::python

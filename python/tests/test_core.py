@@ -20,6 +20,8 @@ def test_frustration_matches_the_cpp_exact_values():
     assert g.update(1.0) == pytest.approx(0.43233235838169365, abs=1e-16)
     e = soc.Frustration(leak=1.0, scheme="euler")
     assert e.update(0.1) == 0.1 and e.update(-0.5) == -0.5
+    # E_f as the model uses it, a factor in [0, 1]: 0 for the negative f after a bump.
+    assert e.value == -0.5 and e.e_f() == 0.0
 
 
 def test_frustration_drives_temperature_and_regime():

@@ -1,5 +1,6 @@
 #include "soc/core/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -86,7 +87,7 @@ FrustrationController::FrustrationController(const ControllerParams& params)
 }
 
 double FrustrationController::error_factor() const noexcept {
-  return soc::error_factor(signal_, params_.learning_rate.k);
+  return std::clamp(soc::error_factor(signal_, params_.learning_rate.k), 0.0, 1.0);
 }
 
 }  // namespace soc

@@ -57,16 +57,18 @@ ExperimentResult printed_config_result(const std::string& experiment, const Conf
   return r;
 }
 
-// The experiments' tables of named entries, and what makes an entry another kind of entry.
-const std::vector<NamedEntries> kNamedEntries = {
-    {"agents", {"type", "temperature"}}, {"mazes", {"family"}}, {"groups", {}}, {"responses", {}}};
+const std::vector<NamedEntries>& named_entries() {
+  static const std::vector<NamedEntries> entries = {
+      {"agents", {"type", "temperature"}}, {"mazes", {"family"}}, {"groups", {}}, {"responses", {}}};
+  return entries;
+}
 
 Config load_config(const RunOptions& options, const fs::path& default_config) {
   // --config is layered over the experiment's own configuration: a file with only [maze] runs the
   // paper's agents on its maze; [agents.frustration] with leak = 0.5 changes that key of that agent;
   // a new agent is added beside the paper's ([agents] replace = true: the file's agents only).
   Config config = Config::from_file(find_data_file(default_config));
-  if (options.config) config.layer_file(*options.config, kNamedEntries);
+  if (options.config) config.layer_file(*options.config, named_entries());
   if (options.runs) config.set(fmt::format("run.runs={}", *options.runs));
   if (options.seed) config.set(fmt::format("run.seed={}", *options.seed));
   for (const std::string& s : options.sets) config.set(s);

@@ -106,6 +106,8 @@ class FrustrationController {
   [[nodiscard]] bool wants_td_error() const noexcept { return params_.signal.prediction_error != 0.0; }
   [[nodiscard]] double temperature() const noexcept { return temperature_.current(signal_); }
   [[nodiscard]] double learning_rate() const noexcept { return learning_rate_.current(signal_); }
+  /// E_f of the signal (paper eq. 5) as the model uses it, a factor in [0, 1]: 0 for a negative
+  /// signal (soc::error_factor is the raw 1 - exp(-f/k), negative there).
   [[nodiscard]] double error_factor() const noexcept;
   [[nodiscard]] Regime regime() const noexcept { return regimes_.regime(); }
   [[nodiscard]] const ControllerParams& params() const noexcept { return params_; }

@@ -71,6 +71,10 @@ std::filesystem::path find_data_file(const std::filesystem::path& relative);
 /// --agents (only those [agents] tables).
 Config load_config(const RunOptions& options, const std::filesystem::path& default_config);
 
+/// The experiments' tables of named entries ([agents], [mazes], [groups], [responses]) and the keys
+/// that make an entry another kind, as --config layers them (Config::layer_file).
+const std::vector<NamedEntries>& named_entries();
+
 struct RunSettings {
   std::int64_t runs = 100;
   std::uint64_t seed = 0;
