@@ -39,7 +39,7 @@ import soc
 f = soc.Frustration(leak=1.0)            # df/dt = -leak*f + A_o, exact scheme
 f.update(-0.5); f.value, f.e_f(), f.regime, f.temperature
 
-env = soc.MazeEnv(["data/mazes/m1.txt", "data/mazes/m2.txt"], schedule=[80], cap=5000)
+env = soc.MazeEnv([soc.data_file("data/mazes/m1.txt"), soc.data_file("data/mazes/m2.txt")], schedule=[80], cap=5000)
 agent = soc.make_agent("frustration", env.observation_space.n)
 rng = soc.Rng.stream(0, "maze", "frustration", 0)    # run 0 of `soc maze` with run.engine = "reference"
 s, info = env.reset()
@@ -48,6 +48,7 @@ s2, r, terminated, truncated, info = env.step(a)
 agent.observe(s, a, r, s2, terminated, info["event"])
 
 summary = soc.run("maze", runs=100, set={"agents.frustration.leak": 0.5})   # a pandas DataFrame
+open("mine.toml", "w").write("[agents.frustration]\nleak = 0.5\n")     # changes that key alone
 summary, runs, trace = soc.run("maze", runs=20, config="mine.toml", per_run=True, trace=1)
 ```
 
