@@ -167,6 +167,59 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     return frames[0] if len(frames) == 1 else tuple(frames)
 
 
+def _sets(set=None, keys=None):  # noqa: A002
+    values = dict(set or {})
+    values.update({k.replace("__", "."): v for k, v in (keys or {}).items()})
+    return [f"{key}={_toml(value)}" for key, value in values.items()]
+
+
+def config(name, config=None, set=None, agents=None, **keys):  # noqa: A002
+    """The resolved configuration of experiment `name` as a dict: every key it reads, defaults included, after
+    `config` (a TOML file layered key by key, as --config), `set` and keyword arguments ('__' for the dots) and
+    `agents`, as soc.run takes them; what `soc NAME --print-config` prints. Nothing runs. Errors raise
+    soc.ConfigError naming the key."""
+    import tomllib  # noqa: PLC0415
+
+    if isinstance(agents, str):
+        agents = [agents]
+    text = _soc._resolved_config(name, None if config is None else _os.fspath(config), _sets(set, keys),
+                                 list(agents or []))
+    return tomllib.loads(text)
+
+
+def outcomes(name="maze", agent=None, **kwargs):
+    """The outcome values A_o that experiment `name`'s configuration feeds to the frustration integrator, as a
+    dict: soc.outcomes("maze") is {'move': 0.1, 'bump': -0.5, 'goal': 10.0}, the paper's, for an environment
+    or loop of one's own; soc.outcomes("reaching") gives failure, success and no_reach. `agent` picks the agent
+    where several have outcomes (default: 'frustration' when it is one of them); other keyword arguments go to
+    soc.config (config=, set=, ...)."""
+    resolved = config(name, **kwargs)
+    found = {}
+
+    def walk(table, path):
+        for key, value in table.items():
+            if isinstance(value, dict):
+                if key == "outcomes":
+                    found[".".join(path)] = dict(value)
+                else:
+                    walk(value, path + [key])
+
+    walk(resolved, [])
+    if agent is not None:
+        path = f"agents.{agent}"
+        if path not in found:
+            raise ConfigError(f"soc.outcomes: {name!r} has no agent {agent!r} with outcomes; these have: "
+                              + ", ".join(p for p in found if p.startswith("agents.")))
+        return found[path]
+    if len(found) == 1:
+        return next(iter(found.values()))
+    if "agents.frustration" in found:
+        return found["agents.frustration"]
+    if not found:
+        raise ConfigError(f"soc.outcomes: {name!r} has no outcome values")
+    raise ConfigError(f"soc.outcomes: {name!r} has outcomes in " + ", ".join(found) + "; choose one with agent=")
+
+
 class Sweep:
     """A sweep's store (soc sweep), opened read-only: `cells` (one row per cell: its axes, config,
     hash, done), `runs` (per run: the experiment's per-run metrics), `summary` (per cell and epoch or
@@ -238,7 +291,8 @@ from . import _soc  # noqa: E402
 
 __all__ = [
     "Agent", "ConfigError", "Discrete", "Frustration", "MazeEnv", "ReachingEnv", "Rng", "Temperature",
-    "Sweep", "__version__", "data_file", "error_factor", "experiments", "gym", "make_agent", "open_sweep", "run",
+    "Sweep", "__version__", "config", "data_file", "error_factor", "experiments", "gym", "make_agent", "open_sweep",
+    "outcomes", "run",
     "softmax_entropy",
     "softmax_probabilities", "softmax_sample",
 ]

@@ -140,7 +140,7 @@ void init_core(py::module_& m) {
         return softmax_entropy(values_of(q), temperature);
       },
       py::arg("q"), py::arg("temperature"), "Entropy (nats) of the softmax distribution.");
-  m.def("error_factor", &error_factor, py::arg("f"), py::arg("k") = 2.0, "E_f = 1 - exp(-f/k) (the paper's eq. 5) as the model uses it, in [0, 1]: 0 for negative f.");
+  m.def("error_factor", &error_factor, py::arg("f"), py::arg("k") = 2.0, "E_f = 1 - exp(-f/k) (the paper's eq. 5), raw: negative for negative f (Frustration.e_f() is the factor the model uses, in [0, 1]).");
 }
 
 }  // namespace soc::python

@@ -112,6 +112,26 @@ void init_experiments(py::module_& m) {
       "'cells', 'done' (cells finished), 'uri' (the SQLite URI soc read it by: read-only, and immutable where "
       "nothing can change it)}. Anything else raises soc.ConfigError naming the file and what is wrong.");
   m.def(
+      "_resolved_config",
+      [](const std::string& name, std::optional<std::string> config, const std::vector<std::string>& overrides,
+         const std::vector<std::string>& agents) {
+        const ExperimentDef& e = find_experiment(name);
+        RunOptions o;
+        if (config) {
+          if (!std::filesystem::is_regular_file(*config)) {
+            throw ConfigError(fmt::format("soc.config: config={}: no such file", *config));
+          }
+          o.config = *config;
+        }
+        o.sets = overrides;
+        o.agents = agents;
+        o.quiet = true;
+        o.print_config = true;
+        return e.run(o).printed_config;
+      },
+      py::arg("name"), py::arg("config"), py::arg("sets"), py::arg("agents"),
+      "The resolved configuration of experiment `name` as TOML text (what --print-config prints), nothing run.");
+  m.def(
       "_run",
       [](const std::string& name, const std::optional<Int>& runs, const std::optional<Int>& seed, const Int& threads,
          std::optional<std::string> config, const std::vector<std::string>& overrides, bool sweep,

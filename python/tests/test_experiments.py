@@ -260,3 +260,36 @@ def test_run_gives_the_numbers_soc_writes(name, tmp_path):
                 assert row[key] is None or np.isnan(row[key]), (c["id"], key)
             else:
                 assert float(c[key]) == row[key], (c["id"], key)
+
+
+def test_config_is_what_print_config_prints():
+    """soc.config is the resolved configuration `soc NAME --print-config` prints, layering and all."""
+    import tomllib
+
+    for name in ("maze", "reaching"):
+        printed = subprocess.run([SOC_BIN, name, "--print-config", "--set", "run.runs=7"], check=True,
+                                 capture_output=True, text=True).stdout
+        assert soc.config(name, set={"run.runs": 7}) == tomllib.loads(printed)
+    c = soc.config("maze", agents__frustration__leak=0.5, agents=["frustration"])
+    assert c["agents"]["frustration"]["leak"] == 0.5 and list(c["agents"]) == ["frustration"]
+    with pytest.raises(soc.ConfigError, match="laek"):
+        soc.config("maze", set={"agents.frustration.laek": 1})
+
+
+def test_outcomes_are_the_papers_by_name(tmp_path):
+    """The outcome values A_o by name, from the configuration (configs/maze.toml's, not copied by hand)."""
+    assert soc.outcomes("maze") == {"move": 0.1, "bump": -0.5, "goal": 10.0}
+    assert soc.outcomes("reaching") == {"failure": 0.3, "success": 0.0, "no_reach": 0.0}
+    assert soc.outcomes("helplessness")["success"] == -0.5
+    mine = tmp_path / "mine.toml"
+    mine.write_text('[agents.frustration]\noutcomes = { move = 0.2, bump = -1.0, goal = 5.0 }\n')
+    assert soc.outcomes("maze", config=mine) == {"move": 0.2, "bump": -1.0, "goal": 5.0}
+    variants = soc.data_file("configs/variants.toml")
+    assert soc.outcomes("maze", agent="frustration-nonreward", config=variants)["goal"] == -1e6
+    with pytest.raises(soc.ConfigError, match="no agent 'constant-0.1' with outcomes"):
+        soc.outcomes("maze", agent="constant-0.1")
+    # The frustration module fed the paper's outcomes, in one's own loop.
+    f = soc.Frustration(leak=1.0)
+    a = soc.outcomes("maze")
+    f.update(a["bump"])
+    assert f.value < 0
