@@ -1,9 +1,11 @@
 """Builds soc's Python package for pip: CMake builds the module _soc (the C++ core and its bindings) and
 the package gets it, the Python files of python/soc, and the configurations and mazes under soc/share.
 
-The CMake build folder is $SOC_BUILD_DIR, else build/pip. A folder CMake has already configured (such
-as build/, which ./test.sh makes) is only brought up to date, so installing from a built tree takes
-seconds; otherwise it is configured for this Python, Release, without tests.
+The CMake build folder is $SOC_BUILD_DIR; else build/, when ./test.sh or ./run.sh configured it for this
+Python; else build/pip. A folder CMake has already configured is only brought up to date, so installing
+from a built tree takes seconds; otherwise it is configured for this Python, Release, without tests, and
+built (a first build of the module takes several minutes on 2 cores; `pip install -v` shows CMake's
+progress).
 """
 import os
 import re
@@ -24,9 +26,26 @@ def version():
         return re.search(r"project\(soc VERSION (\S+)", f.read()).group(1)
 
 
+def configured_for_this_python(build_dir):
+    """Whether CMake configured `build_dir` for the interpreter running this (the same file, followed
+    through links: a virtual environment's python is Debian's)."""
+    try:
+        with open(os.path.join(build_dir, "CMakeCache.txt"), encoding="utf-8") as f:
+            found = re.search(r"^Python_EXECUTABLE:[A-Z]+=(.*)$", f.read(), re.M)
+    except OSError:
+        return False
+    return bool(found) and os.path.realpath(found.group(1)) == os.path.realpath(sys.executable)
+
+
+def default_build_dir():
+    main = os.path.join(ROOT, "build")
+    return main if configured_for_this_python(main) else os.path.join(ROOT, "build", "pip")
+
+
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
-        build_dir = os.path.abspath(os.environ.get("SOC_BUILD_DIR", os.path.join(ROOT, "build", "pip")))
+        build_dir = os.path.abspath(os.environ.get("SOC_BUILD_DIR") or default_build_dir())
+        print(f"setup.py: the module _soc from CMake's build in {build_dir}", file=sys.stderr)
         if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
             subprocess.run(["cmake", "-S", ROOT, "-B", build_dir, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                             "-DSOC_BUILD_TESTS=OFF", f"-DPython_EXECUTABLE={os.path.realpath(sys.executable)}"],
