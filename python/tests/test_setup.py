@@ -8,7 +8,8 @@ ROOT = os.environ.get("SOC_SOURCE", os.path.join(os.path.dirname(__file__), ".."
 
 
 def _functions(root):
-    tree = ast.parse(open(os.path.join(root, "setup.py"), encoding="utf-8").read())
+    """setup.py's two functions, with its ROOT set to `root` (a folder of the test's own)."""
+    tree = ast.parse(open(os.path.join(ROOT, "setup.py"), encoding="utf-8").read())
     ns = {"os": os, "re": re, "sys": sys, "ROOT": root}
     for node in tree.body:
         if isinstance(node, ast.FunctionDef) and node.name in ("configured_for_this_python", "default_build_dir"):
