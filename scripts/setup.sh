@@ -23,10 +23,13 @@ install_missing setup "${packages[@]}"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython_EXECUTABLE=/usr/bin/python3 ${SOC_CMAKE_ARGS:-} >/dev/null
 # Ninja says which step of how many it is at; a first build of the soc program takes about 4
 # minutes on 2 cores, of everything (tests, benchmarks, fuzz replays, the Python module) about 9.
+# (grep -c reads all of ninja's dry run: grep -q would stop early, and under pipefail ninja's broken
+# pipe would make the test false.)
+steps=$(ninja -C build -n "$@" | grep -c '^\[' || true)
 if [ $# -gt 0 ]; then
-  ninja -C build -n "$@" | grep -q '^\[' && echo "setup: building $* in build/" >&2
+  [ "$steps" -eq 0 ] || echo "setup: building $* in build/ ($steps steps)" >&2
   cmake --build build --parallel --target "$@"
 else
-  ninja -C build -n | grep -q '^\[' && echo "setup: building soc, its tests and the Python module in build/" >&2
+  [ "$steps" -eq 0 ] || echo "setup: building soc, its tests and the Python module in build/ ($steps steps)" >&2
   cmake --build build --parallel
 fi
