@@ -74,6 +74,21 @@ py::dict columns_of(const CsvTable& t) {
   return out;
 }
 
+// What soc.run and soc.config share: the layered file (which must exist), the --set values and
+// --agents, no progress line.
+void configure(RunOptions& o, std::string_view caller, const std::optional<std::string>& config,
+               const std::vector<std::string>& overrides, const std::vector<std::string>& agents) {
+  if (config) {
+    if (!std::filesystem::is_regular_file(*config)) {
+      throw ConfigError(fmt::format("{}: config={}: no such file", caller, *config));
+    }
+    o.config = *config;
+  }
+  o.sets = overrides;
+  o.agents = agents;
+  o.quiet = true;
+}
+
 }  // namespace
 
 void init_experiments(py::module_& m) {
@@ -117,15 +132,7 @@ void init_experiments(py::module_& m) {
          const std::vector<std::string>& agents) {
         const ExperimentDef& e = find_experiment(name);
         RunOptions o;
-        if (config) {
-          if (!std::filesystem::is_regular_file(*config)) {
-            throw ConfigError(fmt::format("soc.config: config={}: no such file", *config));
-          }
-          o.config = *config;
-        }
-        o.sets = overrides;
-        o.agents = agents;
-        o.quiet = true;
+        configure(o, "soc.config", config, overrides, agents);
         o.print_config = true;
         return e.run(o).printed_config;
       },
@@ -150,15 +157,7 @@ void init_experiments(py::module_& m) {
         if (o.seed) run["seed"] = *o.seed;
         read_table("run", run, "soc.run", [](ConfigSection r) { return read_run_settings(r, 1); });
         o.threads = threads.in_int("soc.run: threads", 0, kMaxThreads);
-        if (config) {
-          if (!std::filesystem::is_regular_file(*config)) {
-            throw ConfigError(fmt::format("soc.run: config={}: no such file", *config));
-          }
-          o.config = *config;
-        }
-        o.sets = overrides;
-        o.agents = agents;
-        o.quiet = true;
+        configure(o, "soc.run", config, overrides, agents);
         o.figures = false;
         o.sweep = sweep;
         o.command_line = fmt::format("soc.run(\"{}\")", name);
