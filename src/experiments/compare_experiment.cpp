@@ -144,6 +144,8 @@ CompareConfig parse_compare_config(Config& config) {
     }
     c.sweeps.push_back({a.name, main_parameter(a.spec), vals});
   }
+  // The values of agents that --agents left out are not typos.
+  for (const std::string& gone : config.dropped_tables("agents")) values.ignore(gone);
   config.check_unknown();
   return c;
 }

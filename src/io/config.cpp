@@ -401,11 +401,13 @@ double ConfigSection::number(std::string_view key, double fallback, Range range)
 
 std::optional<double> ConfigSection::optional_number(std::string_view key, Range range) {
   if (!has(key)) {
-    config_->requested_[path_].insert(std::string(key));
+    ignore(key);
     return std::nullopt;
   }
   return number(key, 0.0, range);
 }
+
+void ConfigSection::ignore(std::string_view key) { config_->requested_[path_].insert(std::string(key)); }
 
 std::int64_t ConfigSection::integer(std::string_view key, std::int64_t fallback, std::int64_t low,
                                     std::int64_t high) {
@@ -647,7 +649,13 @@ void Config::keep_only_tables(std::string_view section, const std::vector<std::s
     if (std::find(names.begin(), names.end(), k) != names.end()) continue;
     t->erase(k);
     if (in_file != nullptr) in_file->erase(k);
+    dropped_[std::string(section)].push_back(k);
   }
+}
+
+std::vector<std::string> Config::dropped_tables(std::string_view section) const {
+  const auto it = dropped_.find(section);
+  return it == dropped_.end() ? std::vector<std::string>{} : it->second;
 }
 
 namespace {

@@ -142,6 +142,10 @@ expect "--agents runs only those agents" 0 "wrote" -- maze --runs 2 --quiet --ou
   || bad "--agents: the tables hold those agents alone" "$(cut -d, -f1 tagents/summary.csv | sort -u)"
 expect "--agents with a misspelt name" 2 'did you mean "frustration"' -- maze --runs 2 --quiet --out tagents2 --agents frustraton
 [ ! -e tagents2 ] && ok "--agents with a misspelt name writes nothing" || bad "--agents with a misspelt name writes nothing"
+# compare's [sweep.values] name every agent; those --agents leaves out are not typos, a misspelt one is.
+expect "compare --agents two of them" 0 "wrote" -- compare --agents frustration,epsilon-greedy --runs 2 --quiet --out tcmpa
+expect "compare --agents: a misspelt [sweep.values] key is still one" 2 "unknown key sweep.values.frustraton \(did you mean frustration\?\)" \
+  -- compare --agents frustration --runs 2 --quiet --out tcmpb --set 'sweep.values.frustraton=[1.0]'
 expect "--agents where there are none" 2 "has no \[agents\]" -- reaching --runs 2 --quiet --out tagents3 --agents x
 # --print-config: the resolved TOML, every default included, nothing run or written; and it is a
 # configuration that runs the same runs.

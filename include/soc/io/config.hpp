@@ -66,6 +66,9 @@ class ConfigSection {
   /// A number with no default: nothing when the key is absent (and nothing in resolved()), but the
   /// key is a valid one of this table either way (the unknown-key error lists it).
   std::optional<double> optional_number(std::string_view key, Range range = {});
+  /// Marks `key` a valid key of this table that is not read (check_unknown passes it; nothing in
+  /// resolved()).
+  void ignore(std::string_view key);
   std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t low, std::int64_t high);
   bool boolean(std::string_view key, bool fallback);
   /// A string; when `choices` is not empty the value must be one of them.
@@ -149,6 +152,9 @@ class Config {
   /// dropped, before any getter reads them. ConfigError naming `flag` when the configuration has
   /// no [section] or a name is not one of its tables (with the nearest name).
   void keep_only_tables(std::string_view section, const std::vector<std::string>& names, std::string_view flag);
+  /// The tables of [section] that keep_only_tables dropped (--agents): a key elsewhere that names
+  /// one of them, such as compare's [sweep.values], is then no typo (ConfigSection::ignore).
+  [[nodiscard]] std::vector<std::string> dropped_tables(std::string_view section) const;
   /// Throws ConfigError listing every key that no getter asked for.
   void check_unknown() const;
   [[nodiscard]] const nlohmann::json& resolved() const noexcept { return resolved_; }
@@ -169,6 +175,7 @@ class Config {
   nlohmann::json resolved_ = nlohmann::json::object();
   std::map<std::vector<std::string>, std::set<std::string>> requested_;
   std::set<std::vector<std::string>> overridden_;  // keys given with --set (and everything under them)
+  std::map<std::string, std::vector<std::string>, std::less<>> dropped_;  // keep_only_tables: section -> names
   std::vector<std::filesystem::path> inputs_;       // paths handed out by path() and paths()
   std::vector<std::filesystem::path> layers_;       // the files under file_ (layer_file)
   /// "--set" when the key (or a table above it) came from --set.
