@@ -31,10 +31,15 @@ add_library(soc_core STATIC
   src/core/random.cpp
   src/core/stats.cpp
   src/agents/q_table.cpp
-  src/agents/agent.cpp
+  src/agents/q_softmax.cpp
+  src/agents/epsilon_greedy.cpp
+  src/agents/meta.cpp
+  src/agents/vdbe.cpp
+  src/agents/dyna.cpp
+  src/agents/catalogue.cpp
+  src/engine/maze_run.cpp
   src/agents/reacher.cpp
   src/agents/goal_selector.cpp
-  src/agents/comparison.cpp
   src/envs/maze.cpp
   src/envs/maze_family.cpp
   src/envs/body.cpp
@@ -42,10 +47,9 @@ add_library(soc_core STATIC
   src/envs/reaching_env.cpp
   src/experiments/registry.cpp
   src/experiments/replicate.cpp
-  src/experiments/runner.cpp
+  src/core/parallel.cpp
   src/experiments/claims.cpp
   src/experiments/common.cpp
-  src/experiments/agent_config.cpp
   src/experiments/maze_experiment.cpp
   src/experiments/reaching_experiment.cpp
   src/experiments/infants_experiment.cpp

@@ -15,7 +15,7 @@
 #include "soc/core/softmax.hpp"
 #include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/config.hpp"
 
 namespace {

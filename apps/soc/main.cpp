@@ -178,10 +178,7 @@ int main(int argc, char** argv) {
     add_run_options(cmd, cli, true);
     cmd->footer(fmt::format("Default configuration: {}. Outputs: CSV tables, claims.csv, manifest.json, figures.",
                             e.default_config));
-    if (e.name == "compare") {
-      cmd->add_flag("--sweep", cli.options.sweep,
-                    "instead: each agent's main parameter over the [sweep.values] grid on the [sweep] maze");
-    }
+    if (!e.sweep_flag.empty()) cmd->add_flag("--sweep", cli.options.sweep, e.sweep_flag);
     experiment_cmds.emplace_back(cmd, &e);
   }
   CLI::App* replicate = app.add_subcommand("replicate", "every experiment of the paper, its figures and report.md");

@@ -55,10 +55,6 @@ def _toml(value):
 
 
 # What soc.run returns for each experiment: its summary table and its table of runs (CSV names).
-_SUMMARY = {"maze": "summary", "reaching": "summary", "infants": "summary", "helplessness": "summary",
-            "compare": "curves"}
-_PER_RUN = {"maze": "steps", "reaching": "sessions", "infants": "trials", "helplessness": "epochs",
-            "compare": "runs"}
 
 
 def _in_notebook():
@@ -137,12 +133,17 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
             raise ConfigError(f"soc.run: trace= is for 'maze' only, not {name!r}")
         values["output.trace_runs"] = int(trace)
     sets = [f"{key}={_toml(value)}" for key, value in values.items()]
-    summary_table = "sweep" if sweep else _SUMMARY.get(name, "summary")
+    # Each experiment's tables, from its definition.
+    known = _soc._python_tables()
+    if name not in known:
+        raise ConfigError(f'unknown experiment "{name}"; known: {", ".join(known)}')
+    summary_name, per_run_name = known[name]
+    summary_table = "sweep" if sweep else summary_name
     tables = [summary_table]
     if per_run:
         if sweep:
             raise ConfigError("soc.run: per_run=True is not for the sweep (its table is one row per variant)")
-        tables.append(_PER_RUN.get(name, "runs"))
+        tables.append(per_run_name)
     if trace:
         tables.append("trace")
     callback = progress

@@ -3,15 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "bindings.hpp"
 #include "soc/agents/agent.hpp"
 #include "soc/core/error.hpp"
 #include "soc/envs/maze.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 #include "soc/io/config.hpp"
 #include "soc/io/names.hpp"
 
@@ -21,29 +23,7 @@ namespace soc::python {
 
 namespace {
 
-// The agent names make_agent knows, as (type, temperature) in the configuration.
-std::pair<std::string, std::string> base_of(const std::string& name) {
-  if (name == "frustration") return {"q-softmax", "frustration"};
-  if (name == "annealed") return {"q-softmax", "annealed"};
-  if (name == "constant") return {"q-softmax", "constant"};
-  if (name == "meta-simple") return {"meta", ""};
-  for (const std::string& t : agent_types()) {
-    if (t == name && t != "q-softmax") return {t, ""};
-  }
-  throw ConfigError(fmt::format("make_agent: unknown agent \"{}\"; known: frustration, annealed, constant, "
-                                "epsilon-greedy, meta, meta-simple, vdbe, dyna-q+",
-                                name));
-}
-
-// The paper's outcome defaults for the maze (move, bump, goal), as in configs/maze.toml.
-const std::vector<std::string>& maze_events() {
-  static const std::vector<std::string> e = {"move", "bump", "goal"};
-  return e;
-}
-const std::vector<double>& maze_outcomes() {
-  static const std::vector<double> v = {0.1, -0.5, 10.0};
-  return v;
-}
+const std::vector<std::string>& maze_events() { return maze_outcome_events().names; }
 
 int event_index(const py::handle& e) {
   if (!py::isinstance<py::str>(e)) {
@@ -60,19 +40,24 @@ int event_index(const py::handle& e) {
 }  // namespace
 
 std::unique_ptr<Agent> build_agent(const std::string& name, int states, int actions, const py::kwargs& params) {
-  const auto [type, temperature] = base_of(name);
+  const std::optional<AgentName> known = find_agent_name(name);
+  if (!known) {
+    throw ConfigError(fmt::format("make_agent: unknown agent \"{}\"; known: {}", name, fmt::join(agent_names(), ", ")));
+  }
   const std::string source = fmt::format("make_agent(\"{}\")", name);
   std::ostringstream toml;
-  toml << "[agent]\ntype = \"" << type << "\"\n";
-  if (!temperature.empty() && !params.contains("temperature")) toml << "temperature = \"" << temperature << "\"\n";
-  if (name == "meta-simple" && !params.contains("perturb")) toml << "perturb = false\n";
+  toml << "[agent]\ntype = \"" << known->type << "\"\n";
+  // The alias's preset (e.g. temperature = "frustration"), unless the call sets that key.
+  if (!known->alias.key.empty() && !params.contains(std::string(known->alias.key).c_str())) {
+    toml << known->alias.key << " = " << known->alias.value << "\n";
+  }
   for (auto item : params) {
     const std::string key = toml_key(item.first, "make_agent");
     toml << key << " = " << toml_value(item.second, "make_agent: parameter " + key) << "\n";
   }
   try {
     Config config = Config::from_string(toml.str(), source);
-    const AgentSpec spec = parse_agent(config.root().section("agent"), maze_events(), maze_outcomes());
+    const AgentSpec spec = parse_agent(config.root().section("agent"), maze_outcome_events());
     config.check_unknown();
     return make_agent(spec, states, actions);
   } catch (const ConfigError& e) {

@@ -9,7 +9,7 @@
 #include "soc/core/random.hpp"
 #include "soc/core/softmax.hpp"
 #include "soc/core/temperature.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 
 namespace py = pybind11;
 

@@ -11,7 +11,7 @@
 #include "soc/core/random.hpp"
 #include "soc/envs/maze.hpp"
 #include "soc/envs/reaching_env.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 
 namespace py = pybind11;
 

@@ -102,6 +102,11 @@ void init_experiments(py::module_& m) {
     for (const ExperimentDef& e : experiments()) names.push_back(e.name);
     return names;
   }, "The names of the registered experiments.");
+  m.def("_python_tables", [] {
+    py::dict out;
+    for (const ExperimentDef& e : experiments()) out[py::str(e.name)] = py::make_tuple(e.python.summary, e.python.per_run);
+    return out;
+  }, "{experiment: (summary table, per-run table)}: the tables soc.run returns, by file stem.");
 
   m.def(
       "inspect_store",
@@ -144,7 +149,13 @@ void init_experiments(py::module_& m) {
          std::optional<std::string> config, const std::vector<std::string>& overrides, bool sweep,
          const std::vector<std::string>& tables, const py::object& progress, const std::vector<std::string>& agents) {
         const ExperimentDef& e = find_experiment(name);
-        if (sweep && name != "compare") throw ConfigError("soc.run: sweep=True is for \"compare\" only");
+        if (sweep && e.sweep_flag.empty()) {
+          std::string with;
+          for (const ExperimentDef& d : experiments()) {
+            if (!d.sweep_flag.empty()) with += (with.empty() ? "\"" : ", \"") + d.name + "\"";
+          }
+          throw ConfigError(fmt::format("soc.run: sweep=True is for {} only", with));
+        }
         RunOptions o;
         // runs and seed through the reader of [run], which the experiment applies again: its limits, and
         // errors that name soc.run's arguments rather than a --set.

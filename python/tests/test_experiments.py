@@ -234,7 +234,7 @@ def _same_table(frame, path):
                 assert text == str(value), (path, column, i, text, value)
 
 
-@pytest.mark.parametrize("name", ["maze", "compare", "reaching", "infants", "helplessness"])
+@pytest.mark.parametrize("name", soc.experiments())
 def test_run_gives_the_numbers_soc_writes(name, tmp_path):
     """README: soc.run gives the same numbers as the command. The summary and per-run tables of soc.run,
     value for value, are the files `soc NAME` writes for the same runs and seed; its claims are claims.csv's
@@ -245,9 +245,9 @@ def test_run_gives_the_numbers_soc_writes(name, tmp_path):
     out = tmp_path / name
     subprocess.run([SOC_BIN, name, "--runs", str(runs), "--seed", str(seed), "--threads", "1", "--quiet", "--out",
                     str(out)], check=True, stdout=subprocess.DEVNULL)
-    from soc import _PER_RUN, _SUMMARY  # the file behind each table
-    _same_table(summary, out / f"{_SUMMARY[name]}.csv")
-    _same_table(per_run, out / f"{_PER_RUN[name]}.csv")
+    summary_table, per_run_table = soc._soc._python_tables()[name]  # the file behind each table
+    _same_table(summary, out / f"{summary_table}.csv")
+    _same_table(per_run, out / f"{per_run_table}.csv")
     with open(out / "claims.csv", newline="") as f:
         written = list(csv.DictReader(f))
     assert [c["id"] for c in written] == list(claims["id"])

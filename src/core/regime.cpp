@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "soc/core/validate.hpp"
+#include "soc/io/config.hpp"
 
 namespace soc {
 
@@ -58,6 +59,18 @@ Regime RegimeClassifier::update(double f) noexcept {
     regime_ = Regime::kControl;
   }
   return regime_;
+}
+
+RegimeParams parse_regimes(ConfigSection r, const RegimeParams& d) {
+  RegimeParams p;
+  p.optimal_low = r.number("optimal_low", d.optimal_low);
+  p.frustrated_above = r.number("frustrated_above", d.frustrated_above, Range::at_least(p.optimal_low));
+  p.helpless_above = r.number("helpless_above", d.helpless_above, Range::at_least(p.frustrated_above));
+  p.helpless_after = r.integer("helpless_after", d.helpless_after, 1, 1'000'000'000);
+  p.elation_drop = r.number("elation_drop", d.elation_drop, Range::above(0.0));
+  p.elation_after = r.integer("elation_after", d.elation_after, 1, 1'000'000'000);
+  p.elation_max = r.integer("elation_max", d.elation_max, 1, 1'000'000'000);
+  return p;
 }
 
 }  // namespace soc

@@ -54,4 +54,27 @@ double softmax_entropy(std::span<const double> values, double tau) {
   return h;
 }
 
+int greedy_action(std::span<const double> q, Rng& rng) {
+  double best = q[0];
+  int ties = 1;
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    if (q[i] > best) {
+      best = q[i];
+      ties = 1;
+    } else if (q[i] == best) {
+      ++ties;
+    }
+  }
+  if (ties == 1) {
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (q[i] == best) return static_cast<int>(i);
+    }
+  }
+  auto pick = static_cast<int>(rng.below(static_cast<std::uint64_t>(ties)));
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q[i] == best && pick-- == 0) return static_cast<int>(i);
+  }
+  return 0;
+}
+
 }  // namespace soc

@@ -379,7 +379,7 @@ HWY_AFTER_NAMESPACE();
 #include "soc/engine/dispatch.hpp"
 #include "soc/engine/exp.hpp"
 #include "soc/engine/log.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/progress.hpp"
 
 namespace soc::engine {

@@ -9,10 +9,12 @@
 #include <fmt/format.h>
 
 #include "soc/core/validate.hpp"
+#include "soc/io/config.hpp"
 
 namespace soc {
 
 namespace {
+constexpr double kMaxBodyCm = 1000.0;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kTol = 1e-9;  // slack on the joint limits for rounding, degrees
 double clamp1(double c) { return std::clamp(c, -1.0, 1.0); }
@@ -185,6 +187,32 @@ double Body::max_reach() const {
     (solve_distance(mid).reached() ? near : far) = mid;
   }
   return near;
+}
+
+BodyParams parse_body(ConfigSection b, const BodyParams& d) {
+  BodyParams p;
+  // Lengths in cm, at most 10 m: a reach search steps through the body's span.
+  p.torso = b.number("torso", d.torso, Range::half_open(0.0, kMaxBodyCm));
+  p.upper_arm = b.number("upper_arm", d.upper_arm, Range::half_open(0.0, kMaxBodyCm));
+  p.forearm = b.number("forearm", d.forearm, Range::half_open(0.0, kMaxBodyCm));
+  // Each limit pair: both in range, then the lower one not above the upper one (the error names both).
+  auto limits = [&](const char* lo_key, double lo_default, const char* hi_key, double hi_default, Range range,
+                    double& lo, double& hi) {
+    lo = b.number(lo_key, lo_default, range);
+    hi = b.number(hi_key, hi_default, range);
+    if (lo > hi) {
+      b.fail(b.has(lo_key) ? lo_key : hi_key,
+             fmt::format("the lower limit {} = {} is above the upper limit {} = {}", b.name(lo_key), lo,
+                         b.name(hi_key), hi));
+    }
+  };
+  limits("lean_min", d.lean_min, "lean_max", d.lean_max, Range::closed(-90.0, 90.0), p.lean_min, p.lean_max);
+  limits("shoulder_min", d.shoulder_min, "shoulder_max", d.shoulder_max, Range::closed(-180.0, 180.0),
+         p.shoulder_min, p.shoulder_max);
+  limits("elbow_min", d.elbow_min, "elbow_max", d.elbow_max, Range::closed(0.0, 180.0), p.elbow_min, p.elbow_max);
+  p.object_height = b.number("object_height", d.object_height, Range::closed(-kMaxBodyCm, kMaxBodyCm));
+  p.step = b.number("step", d.step, Range::closed(0.0, kMaxBodyCm));
+  return p;
 }
 
 }  // namespace soc

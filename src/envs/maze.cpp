@@ -217,4 +217,9 @@ void MazeEnv::bad_action(int action) {
   throw std::invalid_argument(fmt::format("maze action must be in [0, {}), got {}", kMazeActions, action));
 }
 
+const OutcomeEvents& maze_outcome_events() {
+  static const OutcomeEvents events{{"move", "bump", "goal"}, {0.1, -0.5, 10.0}};
+  return events;
+}
+
 }  // namespace soc

@@ -11,7 +11,7 @@
 #include "soc/engine/maze_engine.hpp"
 #include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/io/plot.hpp"
@@ -23,76 +23,20 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr std::string_view kExperiment = "compare";
+constexpr const char* kDefaultConfig = "configs/compare.toml";
 constexpr int kPreWindow = 20;
-const std::vector<std::string>& maze_events() {
-  static const std::vector<std::string> names = {"move", "bump", "goal"};
-  return names;
-}
-const std::vector<double>& paper_outcomes() {
-  static const std::vector<double> values = {0.1, -0.5, 10.0};
-  return values;
-}
 }  // namespace
 
-std::optional<int> recovery_epochs(std::span<const int> steps, int switch_after, double shortest, int window,
-                                   double factor) {
-  const int epochs = static_cast<int>(steps.size());
-  const double limit = factor * shortest;
-  // Scan back from the last full window: `ok_from` is the first start from which every window passes.
-  int ok_from = -1;
-  for (int start = epochs - window; start >= switch_after; --start) {  // 0-based start of a window
-    double sum = 0.0;
-    for (int i = start; i < start + window; ++i) sum += steps[static_cast<std::size_t>(i)];
-    if (sum / window > limit) break;
-    ok_from = start;
-  }
-  if (ok_from < 0) return std::nullopt;
-  return ok_from + 1 - switch_after;  // epoch number (1-based) minus the switch epoch
-}
-
-std::string main_parameter(const AgentSpec& spec) {
-  return std::visit(
-      [](const auto& s) -> std::string {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
-          if (s.controller) return "leak";
-          return s.temperature.kind == TemperatureKind::kConstant ? "value" : "floor";
-        }
-        if constexpr (std::is_same_v<S, EpsilonGreedySpec>) return "epsilon";
-        if constexpr (std::is_same_v<S, MetaSpec>) return s.perturb ? "mu" : "beta_scale";
-        if constexpr (std::is_same_v<S, VdbeSpec>) return "sigma";
-        if constexpr (std::is_same_v<S, DynaSpec>) return "kappa";
-      },
-      spec);
-}
-
+namespace {
+// The spec with its main parameter set to v (soc::with_main_value), or a ConfigError naming the value.
 AgentSpec with_main_parameter(const AgentSpec& spec, double v) {
-  AgentSpec out = spec;
-  std::visit(
-      [&](auto& s) {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
-          if (s.controller) {
-            s.controller->frustration.leak = v;
-          } else if (s.temperature.kind == TemperatureKind::kConstant) {
-            s.temperature.value = v;
-          } else {
-            s.temperature.floor = v;
-          }
-        }
-        if constexpr (std::is_same_v<S, EpsilonGreedySpec>) s.epsilon = v;
-        if constexpr (std::is_same_v<S, MetaSpec>) (s.perturb ? s.mu : s.beta_scale) = v;
-        if constexpr (std::is_same_v<S, VdbeSpec>) s.sigma = v;
-        if constexpr (std::is_same_v<S, DynaSpec>) s.kappa = v;
-      },
-      out);
   try {
-    make_agent(out, 1, 1);
+    return with_main_value(spec, v);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(fmt::format("sweep value {} for {}: {}", v, main_parameter(spec), e.what()));
   }
-  return out;
 }
+}  // namespace
 
 CompareConfig parse_compare_config(Config& config) {
   CompareConfig c;
@@ -123,7 +67,7 @@ CompareConfig parse_compare_config(Config& config) {
     c.mazes.push_back(std::move(cm));
   }
   if (c.mazes.empty()) throw ConfigError(mazes.where("") + ": no mazes: add at least one [mazes.NAME] table");
-  c.agents = parse_agents(root.section("agents"), maze_events(), paper_outcomes());
+  c.agents = parse_agents(root.section("agents"), maze_outcome_events());
   ConfigSection sw = root.section("sweep");
   c.sweep_maze = sw.string("maze", c.mazes.front().name);
   if (std::none_of(c.mazes.begin(), c.mazes.end(), [&](const CompareMaze& m) { return m.name == c.sweep_maze; })) {
@@ -142,7 +86,7 @@ CompareConfig parse_compare_config(Config& config) {
         values.fail(a.name, e.what());
       }
     }
-    c.sweeps.push_back({a.name, main_parameter(a.spec), vals});
+    c.sweeps.push_back({a.name, std::string(main_parameter(a.spec)), vals});
   }
   // The values of agents that --agents left out are not typos.
   for (const std::string& gone : config.dropped_tables("agents")) values.ignore(gone);
@@ -400,7 +344,7 @@ bool plot_compare(const fs::path& dir) {
 
 ExperimentResult compare_experiment(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  Config config = load_config(options, "configs/compare.toml");
+  Config config = load_config(options, kDefaultConfig);
   // With --sweep, --runs is the sweep's runs per value ([sweep] runs), so the manifest says so;
   // an explicit --set sweep.runs=N wins, as --set run.runs=N does over --runs.
   if (options.sweep && options.runs && config.root().section("sweep").where("runs") != "--set") {
@@ -408,12 +352,11 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   }
   CompareConfig c = parse_compare_config(config);
   {
-    // Every epoch capped is the most a run can take; Dyna-Q+ adds its planning backups.
+    // Every epoch capped is the most a run can take, times the backups of a step (Dyna-Q+'s planning).
     // One CSV row (~64 bytes) per epoch.
     WorkEstimate work;
     auto add = [&](const CompareMaze& m, const NamedAgent& a, double runs) {
-      const double planning = std::holds_alternative<DynaSpec>(a.spec) ? std::get<DynaSpec>(a.spec).planning : 0.0;
-      work.steps += runs * m.epochs * (m.cap + 1.0) * (1.0 + planning);
+      work.steps += runs * m.epochs * (m.cap + 1.0) * work_per_step(a.spec);
       work.bytes += runs * m.epochs * 64.0;
       // One interval per (maze, agent, epoch) and per variant's post-switch mean, over the runs.
       work.resampled += bootstrap_work(m.epochs + 1.0, runs, c.run.bootstrap);
@@ -491,21 +434,7 @@ ExperimentResult compare_experiment(const RunOptions& options) {
     const auto base = std::find_if(c.agents.begin(), c.agents.end(),
                                    [&](const NamedAgent& a) { return a.name == what[i].first->agent; });
     // The default value, to put every agent's sweep on one relative axis.
-    double def = std::nan("");
-    std::visit(
-        [&](const auto& s) {
-          using S = std::decay_t<decltype(s)>;
-          if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
-            def = s.controller ? s.controller->frustration.leak
-                               : s.temperature.kind == TemperatureKind::kConstant ? s.temperature.value
-                                                                                  : s.temperature.floor;
-          }
-          if constexpr (std::is_same_v<S, EpsilonGreedySpec>) def = s.epsilon;
-          if constexpr (std::is_same_v<S, MetaSpec>) def = s.perturb ? s.mu : s.beta_scale;
-          if constexpr (std::is_same_v<S, VdbeSpec>) def = s.sigma;
-          if constexpr (std::is_same_v<S, DynaSpec>) def = s.kappa;
-        },
-        base->spec);
+    const double def = main_value(base->spec);
     t.row(mz.name, what[i].first->agent, what[i].first->parameter, what[i].second, what[i].second / def, post_means[i],
           ci.low, ci.high, mean(ms.pre), static_cast<double>(ms.never) / static_cast<double>(ms.pre.size()));
   }
@@ -515,6 +444,24 @@ ExperimentResult compare_experiment(const RunOptions& options) {
   s.engine = engine::engine_record(variants, engine::experiment_engine_options(c.reference, threads));
   return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options,
                            plot_compare, {"compare_sweep.svg"});
+}
+
+const ExperimentDef& compare_definition() {
+  static const ExperimentDef def{
+      .name = std::string(kExperiment),
+      .summary = "every exploration method on every changing maze, with statistics and rankings (--sweep: "
+                 "parameter sensitivity)",
+      .default_config = kDefaultConfig,
+      .run = compare_experiment,
+      .plot = plot_compare,
+      .read_config = [](Config& config) { (void)parse_compare_config(config); },
+      .tables = {"runs.csv", "curves.csv", ""},
+      .metric = {"post_mean_steps", "agent", "maze"},
+      .python = {"curves", "runs"},
+      .from_paper = false,
+      .in_replicate = false,
+      .sweep_flag = "instead: each agent's main parameter over the [sweep.values] grid on the [sweep] maze"};
+  return def;
 }
 
 }  // namespace soc

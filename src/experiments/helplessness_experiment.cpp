@@ -12,10 +12,10 @@
 #include "soc/core/prediction.hpp"
 #include "soc/core/softmax.hpp"
 #include "soc/core/stats.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 #include "soc/experiments/helplessness.hpp"
 #include "soc/experiments/experiment.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/io/plot.hpp"
@@ -550,7 +550,8 @@ std::size_t helplessness_tasks(const HelplessnessConfig& c) {
 }
 }  // namespace
 
-ExperimentResult helplessness_experiment(const RunOptions& options) {
+namespace {
+const ExperimentSpec<HelplessnessConfig, std::vector<std::vector<HelplessRun>>>& helplessness_spec() {
   static const ExperimentSpec<HelplessnessConfig, std::vector<std::vector<HelplessRun>>> spec{
       .name = kExperiment.data(),
       .default_config = "configs/helplessness.toml",
@@ -563,7 +564,22 @@ ExperimentResult helplessness_experiment(const RunOptions& options) {
       .claims = helplessness_claims,
       .plot = plot_helplessness,
       .figures = {"helplessness_successes.svg", "helplessness_regimes.svg", "helplessness_entropy.svg"}};
-  return run_experiment(spec, options);
+  return spec;
+}
+}  // namespace
+
+ExperimentResult helplessness_experiment(const RunOptions& options) { return run_experiment(helplessness_spec(), options); }
+
+const ExperimentDef& helplessness_definition() {
+  static const ExperimentDef def = define_experiment(
+      helplessness_spec(),
+      {.summary = "beyond the paper: learned helplessness, goal lowering and response variation",
+       .tables = {"epochs.csv", "summary.csv", ""},
+       .metric = {"successes", "agent", ""},
+       .python = {"summary", "epochs"},
+      .from_paper = false,
+      });
+  return def;
 }
 
 }  // namespace soc

@@ -7,10 +7,10 @@
 
 #include "soc/core/error.hpp"
 #include "soc/core/stats.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 #include "soc/experiments/infants.hpp"
 #include "soc/experiments/experiment.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/io/plot.hpp"
@@ -426,7 +426,8 @@ WorkEstimate infants_work(const InfantsConfig& c) {
 std::size_t infants_tasks(const InfantsConfig& c) { return static_cast<std::size_t>(c.run.runs); }
 }  // namespace
 
-ExperimentResult infants_experiment(const RunOptions& options) {
+namespace {
+const ExperimentSpec<InfantsConfig, Cohorts>& infants_spec() {
   static const ExperimentSpec<InfantsConfig, Cohorts> spec{
       .name = kExperiment.data(),
       .default_config = "configs/infants.toml",
@@ -441,7 +442,21 @@ ExperimentResult infants_experiment(const RunOptions& options) {
       .claims = infants_claims,
       .plot = plot_infants,
       .figures = {"fig2.svg"}};
-  return run_experiment(spec, options);
+  return spec;
+}
+}  // namespace
+
+ExperimentResult infants_experiment(const RunOptions& options) { return run_experiment(infants_spec(), options); }
+
+const ExperimentDef& infants_definition() {
+  static const ExperimentDef def = define_experiment(
+      infants_spec(),
+      {.summary = "the infant reaching study of the paper's Fig. 2, simulated: 9-month-olds, non-walkers, walkers",
+       .tables = {"trials.csv", "summary.csv", ""},
+       .metric = {"reached", "group", ""},
+       .python = {"summary", "trials"},
+      });
+  return def;
 }
 
 }  // namespace soc

@@ -15,7 +15,7 @@
 #include "soc/experiments/compare.hpp"
 #include "soc/experiments/maze.hpp"
 #include "soc/experiments/experiment.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/io/plot.hpp"
@@ -26,16 +26,6 @@ namespace soc {
 namespace fs = std::filesystem;
 
 namespace {
-// Outcome keys by MazeEvent index, and the paper's outcome values (function-local statics:
-// safe to use from other static initialisers).
-const std::vector<std::string>& event_names() {
-  static const std::vector<std::string> names = {"move", "bump", "goal"};
-  return names;
-}
-const std::vector<double>& paper_outcomes() {
-  static const std::vector<double> values = {0.1, -0.5, 10.0};
-  return values;
-}
 constexpr std::string_view kExperiment = "maze";
 constexpr int kWindow = 20;  // epochs in the before-switch and final windows of the claims
 }  // namespace
@@ -84,7 +74,7 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   c.rewards.move = rewards.number("move", 0.0);
   c.rewards.bump = rewards.number("bump", -0.5);
   c.rewards.goal = rewards.number("goal", 10.0);
-  c.agents = parse_agents(root.section("agents"), event_names(), paper_outcomes());
+  c.agents = parse_agents(root.section("agents"), maze_outcome_events());
   c.reference = read_reference_engine(root.section("run"));
   c.trace_runs = static_cast<int>(root.section("output").integer("trace_runs", 0, 0, 100));
   if (c.trace_runs > c.run.runs) {
@@ -97,70 +87,6 @@ MazeExperimentConfig parse_maze_config(Config& config) {
 
 bool read_reference_engine(ConfigSection run) {
   return run.string("engine", "lanes", {"lanes", "reference"}) == "reference";
-}
-
-namespace {
-
-template <class AgentT>
-void run_epochs(MazeEnv& env, AgentT& agent, const FrustrationController* ctl, int epochs, Rng& rng, MazeRun& out,
-                std::vector<MazeTraceStep>* trace) {
-  out.steps.resize(static_cast<std::size_t>(epochs));
-  if (ctl != nullptr) {
-    out.frustration_mean.resize(static_cast<std::size_t>(epochs));
-    out.regime.resize(static_cast<std::size_t>(epochs));
-  }
-  for (int e = 0; e < epochs; ++e) {
-    agent.start_epoch();
-    int s = env.reset().observation;
-    double f_sum = 0.0;
-    std::array<int, 4> in_regime{};
-    bool reached = false;
-    while (true) {
-      const double temperature = trace != nullptr ? agent.temperature() : 0.0;
-      const int a = agent.act(s, rng);
-      const MazeStep st = env.step(a);
-      agent.observe({s, a, st.reward, st.observation, st.terminated, static_cast<int>(st.event)});
-      if (trace != nullptr) {
-        const std::optional<Regime> regime = agent.regime();
-        trace->push_back({.epoch = e + 1, .step = env.steps(), .state = s, .action = a, .event = st.event,
-                          .frustration = agent.frustration(), .temperature = temperature,
-                          .regime = regime ? static_cast<int>(*regime) : -1});
-      }
-      if (ctl != nullptr) {
-        f_sum += ctl->frustration();
-        ++in_regime[static_cast<std::size_t>(ctl->regime())];
-      }
-      s = st.observation;
-      if (st.terminated) {
-        reached = true;
-        break;
-      }
-      if (st.truncated) break;
-    }
-    const auto ei = static_cast<std::size_t>(e);
-    out.steps[ei] = reached ? env.steps() : env.cap() + 1;
-    if (ctl != nullptr) {
-      out.frustration_mean[ei] = f_sum / env.steps();
-      out.regime[ei] = static_cast<Regime>(std::max_element(in_regime.begin(), in_regime.end()) - in_regime.begin());
-    }
-  }
-}
-
-}  // namespace
-
-MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
-                      const NamedAgent& agent, Rng rng, std::vector<MazeTraceStep>* trace) {
-  MazeEnv env(schedule, cap, rewards);
-  MazeRun out;
-  if (const auto* q = std::get_if<QSoftmaxSpec>(&agent.spec)) {
-    // The paper's agents: the concrete type, so the step loop inlines.
-    QSoftmaxAgent a(*q, env.states(), env.actions());
-    run_epochs(env, a, a.controller(), epochs, rng, out, trace);
-  } else {
-    const std::unique_ptr<Agent> a = make_agent(agent.spec, env.states(), env.actions());
-    run_epochs(env, *a, static_cast<const FrustrationController*>(nullptr), epochs, rng, out, trace);
-  }
-  return out;
 }
 
 MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* progress) {
@@ -638,7 +564,8 @@ nlohmann::json maze_engine_record(const MazeExperimentConfig& c, int threads) {
 }
 }  // namespace
 
-ExperimentResult maze_experiment(const RunOptions& options) {
+namespace {
+const ExperimentSpec<MazeExperimentConfig, MazeResults>& maze_spec() {
   static const ExperimentSpec<MazeExperimentConfig, MazeResults> spec{
       .name = kExperiment.data(),
       .default_config = "configs/maze.toml",
@@ -652,7 +579,21 @@ ExperimentResult maze_experiment(const RunOptions& options) {
       .plot = plot_maze,
       .figures = {"fig5.svg"},
       .engine = maze_engine_record};
-  return run_experiment(spec, options);
+  return spec;
+}
+}  // namespace
+
+ExperimentResult maze_experiment(const RunOptions& options) { return run_experiment(maze_spec(), options); }
+
+const ExperimentDef& maze_definition() {
+  static const ExperimentDef def = define_experiment(
+      maze_spec(),
+      {.summary = "the changing maze of the paper's Fig. 5: annealed Q agents against the frustration agent",
+       .tables = {"runs.csv", "summary.csv", "steps.csv"},
+       .metric = {"post_mean_steps", "agent", ""},
+       .python = {"summary", "steps"},
+      });
+  return def;
 }
 
 }  // namespace soc

@@ -10,9 +10,9 @@
 #include "soc/envs/infant_protocol.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/experiments/reaching.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 #include "soc/experiments/experiment.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/io/plot.hpp"
@@ -451,7 +451,8 @@ WorkEstimate reaching_work(const ReachingConfig& c) {
 std::size_t reaching_tasks(const ReachingConfig& c) { return static_cast<std::size_t>(c.run.runs); }
 }  // namespace
 
-ExperimentResult reaching_experiment(const RunOptions& options) {
+namespace {
+const ExperimentSpec<ReachingConfig, std::vector<ReachingRun>>& reaching_spec() {
   static const ExperimentSpec<ReachingConfig, std::vector<ReachingRun>> spec{
       .name = kExperiment.data(),
       .default_config = "configs/reaching.toml",
@@ -464,7 +465,21 @@ ExperimentResult reaching_experiment(const RunOptions& options) {
       .claims = reaching_claims,
       .plot = plot_reaching,
       .figures = {"fig6.svg", "fig7.svg"}};
-  return run_experiment(spec, options);
+  return spec;
+}
+}  // namespace
+
+ExperimentResult reaching_experiment(const RunOptions& options) { return run_experiment(reaching_spec(), options); }
+
+const ExperimentDef& reaching_definition() {
+  static const ExperimentDef def = define_experiment(
+      reaching_spec(),
+      {.summary = "the reaching robot of the paper's Figs. 6-7: global frustration, elation at walking onset",
+       .tables = {"sessions.csv", "summary.csv", "trials.csv"},
+       .metric = {"failures_to_give_up", "stage", ""},
+       .python = {"summary", "sessions"},
+      });
+  return def;
 }
 
 }  // namespace soc

@@ -14,12 +14,6 @@ class Progress;
 
 namespace soc::sweep {
 
-/// The CSV files of an experiment's output that go into the store's runs, summary and epochs tables.
-struct TableNames {
-  std::string runs, summary, epochs;  ///< epochs empty: the experiment has no per-epoch rows
-};
-TableNames tables_of(const std::string& experiment);
-
 RunOptions cell_options(const Sweep& s, const SweepCell& c, const SweepOptions& o);
 /// "key=value, key=value" of a cell's axes.
 std::string describe(const Sweep& s, const SweepCell& c);

@@ -13,6 +13,7 @@
 #include "soc/core/random.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/experiments/common.hpp"
+#include "soc/experiments/registry.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/names.hpp"
 #include "soc/io/output_dir.hpp"
@@ -60,17 +61,6 @@ void export_table(Store& db, const std::string& table, const std::filesystem::pa
   if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", file.string()));
 }
 
-struct MetricSpec {
-  std::string metric, group, facet;  // facet empty: none
-};
-MetricSpec metric_of(const std::string& experiment) {
-  if (experiment == "maze") return {"post_mean_steps", "agent", ""};
-  if (experiment == "compare") return {"post_mean_steps", "agent", "maze"};
-  if (experiment == "reaching") return {"failures_to_give_up", "stage", ""};
-  if (experiment == "infants") return {"reached", "group", ""};
-  return {"successes", "agent", ""};  // helplessness
-}
-
 bool log_scale(const std::vector<double>& xs) {
   const auto [lo, hi] = std::minmax_element(xs.begin(), xs.end());
   return *lo > 0.0 && *hi / *lo >= 20.0;
@@ -110,7 +100,7 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
   for (const char* table : {"meta", "cells", "runs", "summary", "claims", "epochs"}) {
     if (db.has_table(table)) export_table(db, table, dir / fmt::format("{}.csv", table));
   }
-  MetricSpec chosen = metric_of(experiment);
+  SweepMetric chosen = find_experiment(experiment).metric;
   if (!metric.empty()) {
     // --metric: a numeric column of the runs table that is not the cell, row or run index.
     std::vector<std::string> numeric;
@@ -125,9 +115,9 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
       throw ConfigError(fmt::format("--metric {}: not a numeric column of {}'s runs table; it has: {}", printable(metric),
                                     store.string(), numeric.empty() ? std::string("none") : fmt::format("{}", fmt::join(numeric, ", "))));
     }
-    chosen.metric = metric;
+    chosen.column = metric;
   }
-  const MetricSpec& m = chosen;
+  const SweepMetric& m = chosen;
   // The metric per (cell, facet, group): its runs' values.
   struct Key {
     std::int64_t cell;
@@ -144,20 +134,20 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
   if (db.has_table("runs")) {
     const std::vector<std::string> cols = db.columns("runs");
     auto has = [&](const std::string& c) { return std::find(cols.begin(), cols.end(), c) != cols.end(); };
-    if (!has(m.metric)) throw ConfigError(fmt::format("{}: the runs table has no column {}", store.string(), m.metric));
+    if (!has(m.column)) throw ConfigError(fmt::format("{}: the runs table has no column {}", store.string(), m.column));
     const std::string group = has(m.group) ? quoted(m.group) : "''";
-    const std::string facet = !m.facet.empty() && has(m.facet) ? quoted(m.facet) : "''";
+    const std::string facet = !m.panel.empty() && has(m.panel) ? quoted(m.panel) : "''";
     // The runs of finished cells only: rows of a cell not done (a hand-edited or foreign store)
     // have no axis values to be drawn at.
     for (const auto& row : db.query(fmt::format("SELECT cell, {}, {}, {}, row FROM runs WHERE cell IN (SELECT cell FROM "
                                                 "cells WHERE done = 1) ORDER BY cell, row",
-                                                facet, group, quoted(m.metric)))) {
+                                                facet, group, quoted(m.column)))) {
       if (!row[3].is_number()) continue;  // no value (a run that never recovered)
       const double x = row[3].get<double>();
       // What soc's runs write is a count or a mean of counts; a value past this is not from a run.
       if (!(std::abs(x) <= kMaxStoredMetric)) {
         throw ConfigError(fmt::format("{}: runs row {} of cell {}: {} = {} is not a value a soc run writes (at most {:g} "
-                                      "in magnitude)", store.string(), cell_text(row[4]), cell_text(row[0]), m.metric,
+                                      "in magnitude)", store.string(), cell_text(row[4]), cell_text(row[0]), m.column,
                                       x, kMaxStoredMetric));
       }
       const std::int64_t cell = row[0].get<std::int64_t>();
@@ -216,7 +206,7 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
     }
     return xs;
   };
-  const std::string ylabel = fmt::format("{} (mean over runs, 95% CI)", m.metric);
+  const std::string ylabel = fmt::format("{} (mean over runs, 95% CI)", m.column);
   int figure = 0;
   for (const std::string& facet : facets) {
     const std::string suffix = facet.empty() ? "" : "_" + facet;
@@ -240,7 +230,7 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
         const char* col = series_colour(i);
         plots += fmt::format("'sweep{0}.dat' index {1} using 1:3:4 with filledcurves lc rgb '{2}' notitle, "
                              "'sweep{0}.dat' index {1} using 1:2 with linespoints pt 7 lw 2 lc rgb '{2}' title {3}, ",
-                             suffix, i, col, gnuplot_quote(g.empty() ? m.metric : g));
+                             suffix, i, col, gnuplot_quote(g.empty() ? m.column : g));
         ++i;
       }
       dat.close();
@@ -289,13 +279,13 @@ void write_report(Store& db, const std::filesystem::path& store, const std::file
           "set termoption noenhanced\nset xlabel {}\nset ylabel {}\nset cblabel {}\nset title {}\nset xtics ({}) rotate by -30\nset ytics ({})\n"
           "set xrange [-0.5:{}]\nset yrange [-0.5:{}]\nset palette defined (0 '#fff5eb', 0.5 '#fd8d3c', 1 '#7f2704')\n"
           "plot '{}.dat' using 1:2:3 with image notitle, '{}.dat' using 1:2:(sprintf('%.4g', $3)) with labels notitle\n",
-          gnuplot_quote(axes[0]), gnuplot_quote(axes[1]), gnuplot_quote(m.metric), gnuplot_quote(title), xt, yt,
+          gnuplot_quote(axes[0]), gnuplot_quote(axes[1]), gnuplot_quote(m.column), gnuplot_quote(title), xt, yt,
           xv.size() - 0.5, yv.size() - 0.5, name, name);
       if (run_gnuplot(dir, name, svg_and_png(name, body))) drawn.push_back(name + ".svg");
     }
   }
   nlohmann::json manifest = {{"experiment", "sweep-report"}, {"store", std::filesystem::absolute(store).string()},
-                              {"swept", experiment}, {"axes", axes}, {"metric", m.metric}, {"figures", drawn}};
+                              {"swept", experiment}, {"axes", axes}, {"metric", m.column}, {"figures", drawn}};
   record_output(manifest, dir);
   {
     std::ofstream mf(dir / "manifest.json", std::ios::binary | std::ios::trunc);

@@ -14,7 +14,7 @@
 #include "soc/core/error.hpp"
 #include "soc/experiments/common.hpp"
 #include "soc/experiments/registry.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/files.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/io/progress.hpp"
@@ -25,14 +25,6 @@
 namespace soc {
 
 namespace sweep {
-
-TableNames tables_of(const std::string& experiment) {
-  if (experiment == "maze") return {"runs.csv", "summary.csv", "steps.csv"};
-  if (experiment == "compare") return {"runs.csv", "curves.csv", ""};
-  if (experiment == "reaching") return {"sessions.csv", "summary.csv", "trials.csv"};
-  if (experiment == "infants") return {"trials.csv", "summary.csv", ""};
-  return {"epochs.csv", "summary.csv", ""};  // helplessness
-}
 
 RunOptions cell_options(const Sweep& s, const SweepCell& c, const SweepOptions& o) {
   RunOptions r;
@@ -94,9 +86,13 @@ CellResult run_cell(const Sweep& s, const SweepCell& c, const SweepOptions& o) {
   CellResult out;
   out.cell = c.index;
   out.steps = monitor.latest().steps_done;
-  const TableNames names = tables_of(s.experiment);
+  const ExperimentTables& names = find_experiment(s.experiment).tables;
+  // Every table the experiment names is written by its run: one missing is a defect of soc, not of the input.
   auto add = [&](const char* store_name, const std::string& file) {
-    if (file.empty() || !std::filesystem::exists(result.out / file)) return;
+    if (file.empty()) return;
+    if (!std::filesystem::exists(result.out / file)) {
+      throw std::logic_error(fmt::format("cell {}: the {} run wrote no {}", c.index, s.experiment, file));
+    }
     std::ifstream in(result.out / file, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();

@@ -1,4 +1,4 @@
-#include "soc/agents/agent.hpp"
+#include "soc/agents/q_softmax.hpp"
 
 #include <cmath>
 

@@ -1,11 +1,11 @@
-#include "soc/agents/comparison.hpp"
+#include "soc/agents/catalogue.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "soc/envs/maze.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 #include "soc/experiments/maze.hpp"
 
 namespace soc {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "soc/agents/agent.hpp"
+#include "soc/agents/q_softmax.hpp"
 #include "soc/core/controller.hpp"
 
 namespace soc {

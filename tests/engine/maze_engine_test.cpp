@@ -30,7 +30,7 @@
 #include "soc/engine/log.hpp"
 #include "soc/engine/random.hpp"
 #include "soc/experiments/maze.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/config.hpp"
 #include "soc/io/progress.hpp"
 #include "tests/engine/hwy_targets.hpp"

@@ -78,11 +78,11 @@ TEST(Compare, MainParametersAreSetAndChecked) {
     ASSERT_TRUE(expected_name.contains(a.name)) << a.name;
     EXPECT_EQ(main_parameter(a.spec), expected_name.at(a.name)) << a.name;
     EXPECT_NE(read_back(a.spec), 0.5) << a.name << ": pick a test value the configuration does not use";
-    EXPECT_EQ(read_back(with_main_parameter(a.spec, 0.5)), 0.5) << a.name;
+    EXPECT_EQ(read_back(with_main_value(a.spec, 0.5)), 0.5) << a.name;
   }
   const auto eg = std::find_if(c.agents.begin(), c.agents.end(), [](const NamedAgent& a) { return a.name == "epsilon-greedy"; });
-  EXPECT_EQ(std::get<EpsilonGreedySpec>(with_main_parameter(eg->spec, 0.3)).epsilon, 0.3);
-  EXPECT_THROW(with_main_parameter(eg->spec, 1.5), ConfigError);  // epsilon above 1
+  EXPECT_EQ(std::get<EpsilonGreedySpec>(with_main_value(eg->spec, 0.3)).epsilon, 0.3);
+  EXPECT_THROW(with_main_value(eg->spec, 1.5), std::invalid_argument);  // epsilon above 1
 }
 
 TEST(Compare, SameSeedSameBytesWhateverTheThreadCount) {

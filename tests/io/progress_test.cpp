@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 
 namespace soc {
 namespace {
@@ -71,7 +71,7 @@ TEST(Progress, NothingDoneNothingKnown) {
 TEST(Progress, AMonitorSeesEveryAdvanceAndTheEnd) {
   ProgressMonitor m;
   std::size_t version = 7;
-  m.latest(&version);
+  (void)m.latest(&version);
   EXPECT_EQ(version, 0U);
   Progress p("watched", 3, false, &m);
   p.advance(1, 5.0);

@@ -29,6 +29,8 @@
 
 namespace soc {
 
+class ConfigSection;
+
 enum class Regime : std::uint8_t { kControl, kFrustrated, kHelpless, kElation };
 std::string_view to_string(Regime regime);
 
@@ -62,5 +64,9 @@ class RegimeClassifier {
   std::int64_t above_helpless_ = 0;    // consecutive updates with f > helpless_above
   std::int64_t in_elation_ = 0;        // updates since elation began
 };
+
+/// A [regimes] table (optimal_low, frustrated_above, helpless_above, helpless_after, elation_drop,
+/// elation_after, elation_max) with the given defaults; soc::ConfigError naming the key.
+RegimeParams parse_regimes(ConfigSection regimes, const RegimeParams& defaults);
 
 }  // namespace soc

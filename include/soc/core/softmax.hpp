@@ -103,4 +103,8 @@ inline std::size_t softmax_sample(std::span<const double> values, double tau, Rn
   }
 }
 
+/// A greedy action: the highest value, ties broken uniformly with one draw (rng.below(ties)),
+/// none when the maximum is unique.
+int greedy_action(std::span<const double> q, Rng& rng);
+
 }  // namespace soc

@@ -10,7 +10,7 @@
 //       maze, agent, {.seed = 0, .experiment = "maze", .agent = named.name}, runs,
 //       {.width = 16, .threads = 2});
 //
-// What a run computes is what soc::run_maze_once computes (src/experiments/maze_experiment.cpp),
+// What a run computes is what soc::run_maze_once computes (maze_run.hpp),
 // with the engine's random streams (Philox4x32-10, random.hpp) and exponential (exp_scalar,
 // exp.hpp) in place of PCG64 and glibc's exp: a new sequence of runs with the same distribution,
 // not the same numbers. A run's output depends only on its stream key, soc::stream_key(seed,
@@ -108,11 +108,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "soc/agents/agent.hpp"
-#include "soc/agents/comparison.hpp"
+#include "soc/agents/catalogue.hpp"
+#include "soc/engine/maze_run.hpp"
 #include "soc/envs/maze.hpp"
-#include "soc/experiments/agent_config.hpp"
-#include "soc/experiments/maze.hpp"
 
 namespace soc {
 class Progress;

@@ -41,6 +41,8 @@
 
 namespace soc {
 
+class ConfigSection;
+
 struct BodyParams {
   double torso = 25.0;
   double upper_arm = 16.0;
@@ -92,5 +94,8 @@ class Body {
   ReachSolution arm_at(double lean_rad, Point target) const;
   BodyParams params_;
 };
+
+/// A [body] table (cm, degrees) with the given defaults; soc::ConfigError naming the key.
+BodyParams parse_body(ConfigSection body, const BodyParams& defaults);
 
 }  // namespace soc

@@ -36,6 +36,8 @@
 #include <string_view>
 #include <vector>
 
+#include "soc/core/outcomes.hpp"
+
 namespace soc {
 
 inline constexpr int kMazeActions = 4;
@@ -104,6 +106,11 @@ struct MazeRewards {
   double bump = -0.5;
   double goal = 10.0;
 };
+
+/// The maze's outcome events by soc::MazeEvent index (move, bump, goal) and the paper's outcome
+/// A_o of each (0.1, -0.5, 10; Table 1): what an agent with frustration is fed unless its
+/// `outcomes` table says otherwise.
+const OutcomeEvents& maze_outcome_events();
 
 struct MazeStep {
   int observation = 0;

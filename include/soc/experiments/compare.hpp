@@ -22,8 +22,9 @@
 #include <vector>
 
 #include "soc/envs/maze.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
 #include "soc/experiments/common.hpp"
+#include "soc/experiments/experiment.hpp"
 
 namespace soc {
 
@@ -53,16 +54,9 @@ struct CompareConfig {
 
 CompareConfig parse_compare_config(Config& config);
 
-/// Epochs after `switch_after` until recovery as defined above, or nullopt for never.
-std::optional<int> recovery_epochs(std::span<const int> steps, int switch_after, double shortest, int window = 5,
-                                   double factor = 1.5);
-
-/// The main parameter of an agent type (epsilon, floor, leak, mu, ...) and a copy of
-/// the spec with it set; throws soc::ConfigError for an invalid value.
-std::string main_parameter(const AgentSpec& spec);
-AgentSpec with_main_parameter(const AgentSpec& spec, double value);
-
 ExperimentResult compare_experiment(const RunOptions& options);
+/// Everything soc knows of the experiment (experiment.hpp), for the registry.
+const ExperimentDef& compare_definition();
 bool plot_compare(const std::filesystem::path& dir);
 
 }  // namespace soc

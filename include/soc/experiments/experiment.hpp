@@ -31,16 +31,57 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "soc/experiments/common.hpp"
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 #include "soc/io/progress.hpp"
 
 namespace soc {
+
+/// The CSV tables of an experiment that a sweep stores (soc sweep), by file name.
+struct ExperimentTables {
+  std::string runs;     ///< one row per run (the store's `runs`; the report's metric is one of its columns)
+  std::string summary;  ///< the store's `summary`
+  std::string epochs;   ///< one row per run and epoch or trial, stored with --store-epochs; empty: none
+};
+
+/// What `soc sweep --report` draws by default: a numeric column of the runs table, a line per
+/// value of `group`, a panel per value of `panel` (empty: one panel).
+struct SweepMetric {
+  std::string column;
+  std::string group;
+  std::string panel;
+};
+
+/// The tables Python's soc.run returns, by file stem: the summary, and with per_run=True the per-run one.
+struct PythonTables {
+  std::string summary;
+  std::string per_run;
+};
+
+/// An experiment as the command line, the sweep, the fuzz target and Python know it: every fact
+/// about it in one place (each experiment's source defines its own, the registry lists them).
+struct ExperimentDef {
+  std::string name{};            ///< `soc <name>`, the manifest's experiment, the store's
+  std::string summary{};         ///< one line for --help
+  std::string default_config{};  ///< relative to the data folder, e.g. configs/maze.toml
+  std::function<ExperimentResult(const RunOptions&)> run{};
+  std::function<bool(const std::filesystem::path&)> plot{};
+  /// Reads a whole configuration as the run does (soc::ConfigError for a bad one), nothing run:
+  /// the fuzz target and the conformance tests call it.
+  std::function<void(Config&)> read_config{};
+  ExperimentTables tables{};
+  SweepMetric metric{};
+  PythonTables python{};
+  bool from_paper = true;    ///< false: an experiment beyond the paper (its own section of the report)
+  bool in_replicate = true;  ///< run by soc replicate
+  std::string sweep_flag{};    ///< not empty: the command offers --sweep (RunOptions::sweep), with this help
+};
 
 template <class Setup, class Results>
 struct ExperimentSpec {
@@ -83,6 +124,19 @@ ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, cons
   if (spec.engine != nullptr) settings.engine = spec.engine(setup, threads);
   return finish_experiment(out, spec.name, config, settings, threads, start, spec.claims(setup, results), options,
                            spec.plot, spec.figures);
+}
+
+/// The ExperimentDef of an experiment run by run_experiment: the name, default configuration,
+/// runner, figures and configuration reader from `spec` (which must outlive it: a static), the
+/// other facts from `facts`.
+template <class Setup, class Results>
+ExperimentDef define_experiment(const ExperimentSpec<Setup, Results>& spec, ExperimentDef facts) {
+  facts.name = spec.name;
+  facts.default_config = spec.default_config;
+  facts.run = [&spec](const RunOptions& options) { return run_experiment(spec, options); };
+  facts.plot = spec.plot;
+  facts.read_config = [&spec](Config& config) { (void)spec.parse(config); };
+  return facts;
 }
 
 }  // namespace soc

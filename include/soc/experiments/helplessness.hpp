@@ -39,6 +39,7 @@
 #include "soc/core/regime.hpp"
 #include "soc/envs/body.hpp"
 #include "soc/experiments/common.hpp"
+#include "soc/experiments/experiment.hpp"
 
 namespace soc {
 
@@ -111,5 +112,7 @@ void write_helplessness_tables(const std::filesystem::path& dir, const Helplessn
                                const std::vector<std::vector<HelplessRun>>& runs, int threads = 1);
 bool plot_helplessness(const std::filesystem::path& dir);
 ExperimentResult helplessness_experiment(const RunOptions& options);
+/// Everything soc knows of the experiment (experiment.hpp), for the registry.
+const ExperimentDef& helplessness_definition();
 
 }  // namespace soc

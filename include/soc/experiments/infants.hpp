@@ -34,6 +34,7 @@
 #include "soc/envs/body.hpp"
 #include "soc/envs/infant_protocol.hpp"
 #include "soc/experiments/common.hpp"
+#include "soc/experiments/experiment.hpp"
 
 namespace soc {
 
@@ -92,5 +93,7 @@ std::vector<Claim> infants_claims(const InfantsConfig& config, const Cohorts& co
 void write_infants_tables(const std::filesystem::path& dir, const InfantsConfig& config, const Cohorts& cohorts);
 bool plot_infants(const std::filesystem::path& dir);
 ExperimentResult infants_experiment(const RunOptions& options);
+/// Everything soc knows of the experiment (experiment.hpp), for the registry.
+const ExperimentDef& infants_definition();
 
 }  // namespace soc

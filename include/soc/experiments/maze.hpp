@@ -19,8 +19,10 @@
 
 #include "soc/core/regime.hpp"
 #include "soc/envs/maze.hpp"
-#include "soc/experiments/agent_config.hpp"
+#include "soc/agents/catalogue.hpp"
+#include "soc/engine/maze_run.hpp"
 #include "soc/experiments/common.hpp"
+#include "soc/experiments/experiment.hpp"
 
 namespace soc {
 
@@ -44,37 +46,6 @@ bool read_reference_engine(ConfigSection run);
 
 /// Reads the whole configuration and rejects unknown keys (soc::ConfigError).
 MazeExperimentConfig parse_maze_config(Config& config);
-
-/// One run of one agent: per epoch, the steps recorded (cap + 1 when capped),
-/// and for frustration agents the mean frustration over the epoch's steps and
-/// the regime it spent most steps in.
-struct MazeRun {
-  std::vector<int> steps;
-  std::vector<double> frustration_mean;  ///< empty for agents without frustration
-  std::vector<Regime> regime;            ///< empty for agents without frustration
-};
-
-/// One step of a traced run (trace.csv): the agent in `state` took `action` at `temperature`
-/// (NaN for epsilon-greedy), the move's outcome was `event`, after which the agent's frustration
-/// was `frustration` and its regime `regime` (NaN and -1 for agents without frustration).
-/// `epoch` counts from 1, `step` from 1 within the epoch; a state is row * cols + col.
-struct MazeTraceStep {
-  int epoch = 0;
-  int step = 0;
-  int state = 0;
-  int action = 0;
-  MazeEvent event = MazeEvent::kMove;
-  double frustration = 0.0;
-  double temperature = 0.0;
-  int regime = -1;
-};
-
-/// One run of any agent on a schedule with the given stream, stepped by the one-step API
-/// (soc::MazeEnv and the agent's act/observe): the engine's reference, and what it runs for the
-/// agents it has no lanes for (soc::engine::run_maze_jobs).
-/// With `trace`, every step is appended to it.
-MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
-                      const NamedAgent& agent, Rng rng, std::vector<MazeTraceStep>* trace = nullptr);
 
 struct MazeResults {
   std::vector<std::vector<MazeRun>> runs;  ///< [agent][run]
@@ -101,5 +72,7 @@ bool plot_maze(const std::filesystem::path& dir);
 
 /// The `soc maze` command.
 ExperimentResult maze_experiment(const RunOptions& options);
+/// Everything soc knows of the experiment (experiment.hpp), for the registry.
+const ExperimentDef& maze_definition();
 
 }  // namespace soc

@@ -31,6 +31,7 @@
 #include "soc/core/regime.hpp"
 #include "soc/envs/body.hpp"
 #include "soc/experiments/common.hpp"
+#include "soc/experiments/experiment.hpp"
 
 namespace soc {
 
@@ -90,5 +91,7 @@ void write_reaching_tables(const std::filesystem::path& dir, const ReachingConfi
                            const std::vector<ReachingRun>& runs, int threads = 1);
 bool plot_reaching(const std::filesystem::path& dir);
 ExperimentResult reaching_experiment(const RunOptions& options);
+/// Everything soc knows of the experiment (experiment.hpp), for the registry.
+const ExperimentDef& reaching_definition();
 
 }  // namespace soc

@@ -1,4 +1,4 @@
-#include "soc/experiments/runner.hpp"
+#include "soc/core/parallel.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,0 +1,70 @@
+#pragma once
+// Dyna-Q+ (Sutton & Barto 2018, 8.3): epsilon-greedy on Q learned from real steps and `planning`
+// simulated ones per real step from a learned model, each with reward + kappa sqrt(steps since the
+// pair was tried); kappa = 0 is Dyna-Q (Python's "dyna-q"). The model of a tried pair is its last
+// (reward, next state, terminal); an untried action of a visited state is modelled as "stay,
+// reward 0" (the footnote of the book's exercise 8.4), so the bonus can draw the agent to it.
+// Config: type = "dyna-q+", epsilon, planning, kappa.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "soc/agents/agent.hpp"
+#include "soc/agents/agent_type.hpp"
+#include "soc/agents/q_table.hpp"
+
+namespace soc {
+
+struct DynaSpec {
+  QParams q{.gamma = 0.99, .alpha = 0.5, .initial = 0.0};
+  double epsilon = 0.1;  ///< in [0, 1]
+  int planning = 10;     ///< simulated steps per real step, >= 0
+  double kappa = 1e-3;   ///< exploration bonus kappa * sqrt(tau), >= 0
+};
+
+class DynaQPlusAgent final : public Agent {
+ public:
+  DynaQPlusAgent(const DynaSpec& spec, int states, int actions);
+  void reset() override;
+  int act(int state, Rng& rng) override;
+  void observe(const Transition& t) override;
+  [[nodiscard]] double temperature() const override { return std::numeric_limits<double>::quiet_NaN(); }
+  [[nodiscard]] const QTable& q() const noexcept override { return q_; }
+  /// Runs the planning steps. observe() calls it with the stream passed to the last act()
+  /// (the run's stream: act() and observe() alternate); without an act() since reset() it
+  /// does not plan. The stream must outlive that act()-observe() pair.
+  void plan(Rng& rng);
+
+ private:
+  struct Model {
+    double reward = 0.0;
+    std::int32_t next = -1;  // -1: never tried
+    bool terminal = false;
+    std::int64_t last = 0;   // step at which it was last tried (0: never)
+  };
+  DynaSpec spec_;
+  QTable q_;
+  int actions_;
+  std::vector<Model> model_;           // [state * actions + action]
+  std::vector<std::uint8_t> visited_;  // per state
+  std::vector<std::int32_t> visited_list_;
+  std::int64_t time_ = 0;
+  Rng* rng_ = nullptr;  // the stream of the current run (set by act())
+};
+
+template <>
+struct AgentType<DynaSpec> {
+  static constexpr std::string_view name = "dyna-q+";
+  static constexpr std::array<AgentAlias, 1> aliases{{"dyna-q", "kappa", "0.0"}};
+  static DynaSpec parse(ConfigSection table, const OutcomeEvents& events);
+  static std::unique_ptr<Agent> make(const DynaSpec& spec, int states, int actions);
+  static std::string_view main_key(const DynaSpec& spec);
+  static double& main_value(DynaSpec& spec);
+  static double work(const DynaSpec& spec);
+};
+
+}  // namespace soc
