@@ -6,11 +6,7 @@
 # replay_main.cpp into fuzz_replay_<target>, and ctest runs it over the target's seed corpus and
 # every input that ever failed (corpus/<target>, regressions/<target>): no clang, no libFuzzer.
 set(SOC_FUZZ_TARGETS
-  config_maze
-  config_compare
-  config_reaching
-  config_infants
-  config_helplessness
+  config
   maze_layout
   csv
   sweep_file

@@ -18,7 +18,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$PWD
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 nice=(nice -n "${FUZZ_NICE:-10}")
-targets=(config_maze config_compare config_reaching config_infants config_helplessness maze_layout csv sweep_file store)
+targets=(config maze_layout csv sweep_file store)
 
 usage() { sed -n '5,8s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 [ $# -ge 1 ] || usage
