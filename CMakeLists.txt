@@ -36,6 +36,7 @@ add_library(soc_core STATIC
   src/agents/meta.cpp
   src/agents/vdbe.cpp
   src/agents/dyna.cpp
+  src/agents/ucb.cpp
   src/agents/catalogue.cpp
   src/engine/maze_run.cpp
   src/agents/reacher.cpp

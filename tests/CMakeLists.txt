@@ -13,6 +13,8 @@ set(SOC_TEST_SOURCES
   agents/q_table_test.cpp
   agents/agent_test.cpp
   agents/goal_selector_test.cpp
+  agents/catalogue_test.cpp
+  agents/ucb_test.cpp
   agents/comparison_test.cpp
   envs/maze_test.cpp
   envs/maze_family_test.cpp
@@ -26,11 +28,12 @@ set(SOC_TEST_SOURCES
   experiments/reaching_experiment_test.cpp
   experiments/infants_experiment_test.cpp
   experiments/helplessness_experiment_test.cpp
+  experiments/registry_test.cpp
   experiments/compare_experiment_test.cpp
 )
 add_executable(soc_tests ${SOC_TEST_SOURCES})
 target_link_libraries(soc_tests PRIVATE soc::core GTest::gtest_main)
-target_compile_definitions(soc_tests PRIVATE SOC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(soc_tests PRIVATE SOC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" SOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(soc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support.hpp
 gtest_discover_tests(soc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

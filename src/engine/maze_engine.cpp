@@ -374,6 +374,7 @@ HWY_AFTER_NAMESPACE();
 #include <stdexcept>
 
 #include "soc/core/frustration.hpp"
+#include "soc/core/overloaded.hpp"
 #include "soc/core/random.hpp"
 #include "soc/core/regime.hpp"
 #include "soc/engine/dispatch.hpp"
@@ -410,12 +411,21 @@ MazeTables::MazeTables(const MazeSchedule& schedule, int cap, const MazeRewards&
   for (int e = 1; e <= epochs; ++e) layout_of_epoch_.push_back(schedule.layout_at(e));
 }
 
+namespace {
+template <class S, class Variant>
+struct IsAlternative;
+template <class S, class... T>
+struct IsAlternative<S, std::variant<T...>> : std::bool_constant<(std::is_same_v<S, T> || ...)> {};
+}  // namespace
+
 std::optional<MazeAgent> maze_agent(const AgentSpec& spec) {
-  if (const auto* q = std::get_if<QSoftmaxSpec>(&spec)) return MazeAgent{*q};
-  if (const auto* g = std::get_if<EpsilonGreedySpec>(&spec)) return MazeAgent{*g};
-  if (const auto* v = std::get_if<VdbeSpec>(&spec)) return MazeAgent{*v};
-  if (const auto* m = std::get_if<MetaSpec>(&spec)) return MazeAgent{*m};
-  return std::nullopt;
+  // The agents with a lane kernel are MazeAgent's alternatives; every other one has none.
+  return std::visit(
+      [](const auto& s) -> std::optional<MazeAgent> {
+        if constexpr (IsAlternative<std::decay_t<decltype(s)>, MazeAgent>::value) return MazeAgent{s};
+        return std::nullopt;
+      },
+      spec);
 }
 
 namespace {
@@ -476,38 +486,40 @@ class LaneBatch {
     detail::SoftmaxConstants& c = c_;
     c.reward = {maze.reward(0), maze.reward(1), maze.reward(2)};
     c.cap = maze.cap();
-    if (const auto* q = std::get_if<QSoftmaxSpec>(&agent)) {
-      set_softmax(*q);
-    } else if (const auto* g = std::get_if<EpsilonGreedySpec>(&agent)) {
-      c.kind = detail::kEpsilonGreedy;
-      c.gamma = g->q.gamma;
-      fixed_alpha_ = g->q.alpha;
-      c.epsilon = g->epsilon;
-    } else if (const auto* v = std::get_if<VdbeSpec>(&agent)) {
-      c.kind = detail::kVdbe;
-      c.gamma = v->q.gamma;
-      fixed_alpha_ = v->q.alpha;
-      c.value = v->tau;
-      c.sigma = v->sigma;
-      epsilon0_ = v->epsilon0;
-    } else {
-      const auto& m = std::get<MetaSpec>(agent);
-      c.kind = detail::kMeta;
-      c.gamma = m.q.gamma;
-      fixed_alpha_ = m.q.alpha;
-      c.perturb = m.perturb;
-      c.tau_mid = m.tau_mid;
-      c.tau_long = m.tau_long;
-      c.mu = m.mu;
-      c.beta_scale = m.beta_scale;
-      c.beta_min = m.beta_min;
-      c.beta_max = m.beta_max;
-      c.log_min = log_scalar(m.beta_min);
-      c.log_max = log_scalar(m.beta_max);
-      c.hold = m.hold;
-      noise_ = m.noise;
-      log_beta0_ = log_scalar(m.beta0);
-    }
+    // One case per agent of MazeAgent: a missing one does not compile.
+    std::visit(Overloaded{[&](const QSoftmaxSpec& q) { set_softmax(q); },
+                          [&](const EpsilonGreedySpec& g) {
+                            c.kind = detail::kEpsilonGreedy;
+                            c.gamma = g.q.gamma;
+                            fixed_alpha_ = g.q.alpha;
+                            c.epsilon = g.epsilon;
+                          },
+                          [&](const VdbeSpec& v) {
+                            c.kind = detail::kVdbe;
+                            c.gamma = v.q.gamma;
+                            fixed_alpha_ = v.q.alpha;
+                            c.value = v.tau;
+                            c.sigma = v.sigma;
+                            epsilon0_ = v.epsilon0;
+                          },
+                          [&](const MetaSpec& m) {
+                            c.kind = detail::kMeta;
+                            c.gamma = m.q.gamma;
+                            fixed_alpha_ = m.q.alpha;
+                            c.perturb = m.perturb;
+                            c.tau_mid = m.tau_mid;
+                            c.tau_long = m.tau_long;
+                            c.mu = m.mu;
+                            c.beta_scale = m.beta_scale;
+                            c.beta_min = m.beta_min;
+                            c.beta_max = m.beta_max;
+                            c.log_min = log_scalar(m.beta_min);
+                            c.log_max = log_scalar(m.beta_max);
+                            c.hold = m.hold;
+                            noise_ = m.noise;
+                            log_beta0_ = log_scalar(m.beta0);
+                          }},
+               agent);
     aligned_ = c.kind == detail::kConstant || c.kind == detail::kAnnealed || c.kind == detail::kFrustration ||
                c.kind == detail::kMeta;
     q_.assign(lanes * row_stride_, 0.0);

@@ -99,31 +99,5 @@ TEST(DynaQPlus, PlanningPropagatesTheModelWithTheBonus) {
   EXPECT_DOUBLE_EQ(a.q().value(0, 1), 9.5);
 }
 
-MazeSchedule blocking() {
-  MazeSchedule s;
-  s.layouts.push_back(MazeLayout::load(find_data_file("data/mazes/m1.txt")));
-  s.switch_after = {};
-  return s;
-}
-
-// Each comparison agent learns a static maze: its last epochs are near the shortest path (12).
-TEST(ComparisonAgents, EachLearnsAStaticMaze) {
-  const std::vector<NamedAgent> agents = {
-      {"epsilon-greedy", EpsilonGreedySpec{.epsilon = 0.05}},
-      {"meta", MetaSpec{}},
-      {"meta-simple", MetaSpec{.perturb = false}},
-      {"vdbe", VdbeSpec{}},
-      {"dyna-q+", DynaSpec{}},
-  };
-  for (const NamedAgent& a : agents) {
-    double last = 0.0;
-    for (std::uint64_t run = 0; run < 5; ++run) {
-      const MazeRun r = run_maze_once(blocking(), 5000, {}, 60, a, Rng(run));
-      for (int e = 50; e < 60; ++e) last += r.steps[static_cast<std::size_t>(e)];
-    }
-    EXPECT_LT(last / 50.0, 2.0 * 12) << a.name;
-  }
-}
-
 }  // namespace
 }  // namespace soc

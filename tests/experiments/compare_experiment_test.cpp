@@ -54,25 +54,9 @@ TEST(Compare, MainParametersAreSetAndChecked) {
   const std::map<std::string, std::string> expected_name = {
       {"annealed-0.05", "floor"}, {"frustration", "leak"}, {"epsilon-greedy", "epsilon"}, {"meta", "mu"},
       {"meta-simple", "beta_scale"}, {"vdbe", "sigma"}, {"dyna-q+", "kappa"}};
-  const auto read_back = [](const AgentSpec& spec) {
-    return std::visit(
-        [](const auto& s) -> double {
-          using S = std::decay_t<decltype(s)>;
-          if constexpr (std::is_same_v<S, QSoftmaxSpec>) {
-            if (s.controller) return s.controller->frustration.leak;
-            return s.temperature.kind == TemperatureKind::kConstant ? s.temperature.value : s.temperature.floor;
-          } else if constexpr (std::is_same_v<S, EpsilonGreedySpec>) {
-            return s.epsilon;
-          } else if constexpr (std::is_same_v<S, MetaSpec>) {
-            return s.perturb ? s.mu : s.beta_scale;
-          } else if constexpr (std::is_same_v<S, VdbeSpec>) {
-            return s.sigma;
-          } else {
-            return s.kappa;
-          }
-        },
-        spec);
-  };
+  // The field behind each name is checked against the configuration reader for every agent type
+  // (tests/agents/catalogue_test.cpp, MainParameterIsAKeyOfItsTable).
+  const auto read_back = [](const AgentSpec& spec) { return main_value(spec); };
   ASSERT_EQ(c.agents.size(), expected_name.size());
   for (const NamedAgent& a : c.agents) {
     ASSERT_TRUE(expected_name.contains(a.name)) << a.name;

@@ -19,6 +19,8 @@
 //                   | `planning` simulated ones per real step from a     |
 //                   | learned model, reward + kappa sqrt(steps since the |
 //                   | pair was tried) (dyna.hpp)                         |
+//   ucb             | greedy on Q(s, a) + c sqrt(ln N(s) / N(s, a)), an  | UCB1 (Auer et al. 2002), per
+//                   | untried action first (ucb.hpp)                     | state
 //
 // All are tabular, learn with the one-step Q backup of q_table.hpp, and break ties between equal
 // greedy values uniformly at random (soc::greedy_action).
@@ -35,6 +37,7 @@
 #include "soc/agents/epsilon_greedy.hpp"
 #include "soc/agents/meta.hpp"
 #include "soc/agents/q_softmax.hpp"
+#include "soc/agents/ucb.hpp"
 #include "soc/agents/vdbe.hpp"
 #include "soc/core/outcomes.hpp"
 #include "soc/io/config.hpp"
@@ -43,7 +46,7 @@ namespace soc {
 
 /// Any agent soc can build: the catalogue's list, one alternative per type, in the order
 /// agent_types() gives them.
-using AgentSpec = std::variant<QSoftmaxSpec, EpsilonGreedySpec, MetaSpec, VdbeSpec, DynaSpec>;
+using AgentSpec = std::variant<QSoftmaxSpec, EpsilonGreedySpec, MetaSpec, VdbeSpec, DynaSpec, UcbSpec>;
 
 /// Calls f(AgentType<S>{}) for every type S of the catalogue, in order.
 template <class F>

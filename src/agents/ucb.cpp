@@ -1,0 +1,56 @@
+#include "soc/agents/ucb.hpp"
+
+#include <cmath>
+
+#include "soc/core/softmax.hpp"
+#include "soc/core/validate.hpp"
+
+namespace soc {
+
+UcbAgent::UcbAgent(const UcbSpec& spec, int states, int actions) : spec_(spec), q_(states, actions, spec.q) {
+  require_finite_at_least("c", spec.c, 0.0);
+  reset();
+}
+
+void UcbAgent::reset() {
+  q_.reset();
+  visits_.assign(static_cast<std::size_t>(q_.states()), 0);
+  tries_.assign(static_cast<std::size_t>(q_.states()) * static_cast<std::size_t>(q_.actions()), 0);
+  scores_.assign(static_cast<std::size_t>(q_.actions()), 0.0);
+}
+
+double UcbAgent::score(int state, int action) const {
+  const std::int64_t n = tries(state, action);
+  if (n == 0) return std::numeric_limits<double>::infinity();
+  const double visits = static_cast<double>(visits_[static_cast<std::size_t>(state)]);
+  return q_.value(state, action) + spec_.c * std::sqrt(std::log(visits) / static_cast<double>(n));
+}
+
+int UcbAgent::act(int state, Rng& rng) {
+  for (int a = 0; a < q_.actions(); ++a) scores_[static_cast<std::size_t>(a)] = score(state, a);
+  return greedy_action(scores_, rng);
+}
+
+void UcbAgent::observe(const Transition& t) {
+  ++visits_[static_cast<std::size_t>(t.state)];
+  ++tries_[static_cast<std::size_t>(t.state) * static_cast<std::size_t>(q_.actions()) + static_cast<std::size_t>(t.action)];
+  q_.backup(t.state, t.action, t.reward, t.next_state, t.terminated);
+}
+
+UcbSpec AgentType<UcbSpec>::parse(ConfigSection a, const OutcomeEvents& /*events*/) {
+  UcbSpec s;
+  s.q = read_q_params(a, s.q);
+  s.c = a.number("c", s.c, Range::at_least(0.0));
+  check_spec(a, s);
+  return s;
+}
+
+std::unique_ptr<Agent> AgentType<UcbSpec>::make(const UcbSpec& spec, int states, int actions) {
+  return std::make_unique<UcbAgent>(spec, states, actions);
+}
+
+std::string_view AgentType<UcbSpec>::main_key(const UcbSpec& /*spec*/) { return "c"; }
+double& AgentType<UcbSpec>::main_value(UcbSpec& s) { return s.c; }
+double AgentType<UcbSpec>::work(const UcbSpec& /*spec*/) { return 1.0; }
+
+}  // namespace soc
