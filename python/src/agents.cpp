@@ -79,6 +79,20 @@ struct Checked {
 };
 }  // namespace
 
+namespace {
+// make_agent's docstring, with the names the catalogue knows.
+const std::string& make_agent_doc() {
+  static const std::string doc = [] {
+    std::string names;
+    for (const std::string& n : agent_names()) names += (names.empty() ? "'" : ", '") + n + "'";
+    return "An agent by name (" + names +
+           ") with the parameters of its configuration table as keywords, validated as in a config file: an "
+           "unknown or out-of-range parameter raises soc.ConfigError naming it.";
+  }();
+  return doc;
+}
+}  // namespace
+
 void init_agents(py::module_& m) {
   py::class_<Checked>(m, "Agent",
                     "A tabular agent: act(state, rng) -> action; observe(state, action, reward, next_state, "
@@ -151,9 +165,7 @@ void init_agents(py::module_& m) {
         return Checked{build_agent(name, states, actions, params), py::none()};
       },
       py::arg("name"), py::arg("states"), py::arg("actions") = Int{py::int_(kMazeActions)},
-      "An agent by name ('frustration', 'annealed', 'constant', 'epsilon-greedy', 'meta', 'meta-simple', 'vdbe', "
-      "'dyna-q+') with the parameters of its configuration table as keywords, validated as in a config file: an "
-      "unknown or out-of-range parameter raises soc.ConfigError naming it.");
+      make_agent_doc().c_str());
 }
 
 }  // namespace soc::python

@@ -81,9 +81,31 @@ def test_bad_arguments_raise_config_error_naming_the_parameter():
         soc.make_agent("frustration", 49, laek=0.5)
     with pytest.raises(soc.ConfigError, match="epsilon"):
         soc.make_agent("epsilon-greedy", 49, epsilon=2.0)
-    with pytest.raises(soc.ConfigError, match="unknown agent"):
+    with pytest.raises(soc.ConfigError, match="unknown agent.*known: frustration, annealed, constant, q-softmax"):
         soc.make_agent("sarsa", 49)
     assert issubclass(soc.ConfigError, ValueError)
+
+
+@pytest.mark.parametrize("name", ["frustration", "annealed", "constant", "q-softmax", "epsilon-greedy", "meta",
+                                  "meta-simple", "vdbe", "dyna-q+", "dyna-q", "ucb"])
+def test_every_catalogue_name_makes_an_agent_that_learns_a_one_state_task(name):
+    """Each name the catalogue gives Python builds its agent; on one state with a rewarded action 1,
+    the learned values rank that action first."""
+    a = soc.make_agent(name, 1, 2)
+    rng = soc.Rng(2)
+    for _ in range(300):
+        action = a.act(0, rng)
+        a.observe(0, action, 1.0 if action == 1 else 0.0, 0, True, "goal" if action == 1 else "move")
+    q = a.q[0]
+    assert q[1] > q[0], (name, q)
+
+
+def test_make_agent_presets_of_aliases():
+    """An alias presets one key unless given: dyna-q is Dyna-Q+ with kappa = 0."""
+    with pytest.raises(soc.ConfigError, match="kappa"):
+        soc.make_agent("dyna-q", 4, kappa=-1.0)
+    with pytest.raises(soc.ConfigError, match="beta_scale"):
+        soc.make_agent("meta-simple", 4, beta_scale=0.0)
 
 
 def test_agent_calls_are_range_checked():
