@@ -79,7 +79,7 @@ void BM_Engine(benchmark::State& state) {
   for (auto _ : state) {
     std::iota(runs.begin(), runs.end(), first);
     first += kRuns;
-    const auto out = soc::engine::run_maze_engine(maze, spec, {.agent = agent.name}, runs,
+    const auto out = soc::engine::run_maze_engine(maze, spec, {.experiment = "maze", .agent = agent.name}, runs,
                                                   {.width = width, .threads = 1});
     for (const auto& r : out) steps += steps_taken(r, s.config.cap);
     benchmark::DoNotOptimize(out.data());

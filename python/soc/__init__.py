@@ -128,16 +128,17 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     values = dict(overrides or {})
     values.update(set or {})
     values.update({k.replace("__", "."): v for k, v in keys.items()})
-    if trace:
-        if name != "maze":
-            raise ConfigError(f"soc.run: trace= is for 'maze' only, not {name!r}")
-        values["output.trace_runs"] = int(trace)
-    sets = [f"{key}={_toml(value)}" for key, value in values.items()]
     # Each experiment's tables, from its definition.
     known = _soc._python_tables()
     if name not in known:
         raise ConfigError(f'unknown experiment "{name}"; known: {", ".join(known)}')
-    summary_name, per_run_name = known[name]
+    summary_name, per_run_name, trace_name = known[name]
+    if trace:
+        if not trace_name:
+            traced = [n for n, t in known.items() if t[2]]
+            raise ConfigError(f"soc.run: trace= is for {', '.join(map(repr, traced))} only, not {name!r}")
+        values["output.trace_runs"] = int(trace)
+    sets = [f"{key}={_toml(value)}" for key, value in values.items()]
     summary_table = "sweep" if sweep else summary_name
     tables = [summary_table]
     if per_run:
@@ -145,7 +146,7 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
             raise ConfigError("soc.run: per_run=True is not for the sweep (its table is one row per variant)")
         tables.append(per_run_name)
     if trace:
-        tables.append("trace")
+        tables.append(trace_name)
     callback = progress
     if progress is None:
         callback = _tqdm_progress(name) if (_sys.stderr.isatty() or _in_notebook()) else None

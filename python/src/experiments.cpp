@@ -104,9 +104,11 @@ void init_experiments(py::module_& m) {
   }, "The names of the registered experiments.");
   m.def("_python_tables", [] {
     py::dict out;
-    for (const ExperimentDef& e : experiments()) out[py::str(e.name)] = py::make_tuple(e.python.summary, e.python.per_run);
+    for (const ExperimentDef& e : experiments()) {
+      out[py::str(e.name)] = py::make_tuple(e.python.summary, e.python.per_run, e.python.trace);
+    }
     return out;
-  }, "{experiment: (summary table, per-run table)}: the tables soc.run returns, by file stem.");
+  }, "{experiment: (summary table, per-run table, trace table or '')}: the tables soc.run returns, by file stem.");
 
   m.def(
       "inspect_store",

@@ -293,3 +293,10 @@ def test_outcomes_are_the_papers_by_name(tmp_path):
     a = soc.outcomes("maze")
     f.update(a["bump"])
     assert f.value < 0
+
+
+def test_trace_is_refused_by_an_experiment_without_one():
+    traced = [n for n, t in soc._soc._python_tables().items() if t[2]]
+    assert traced == ["maze"]
+    with pytest.raises(soc.ConfigError, match=r"trace= is for 'maze' only, not 'reaching'"):
+        soc.run("reaching", runs=1, trace=1, progress=False)

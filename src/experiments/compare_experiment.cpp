@@ -342,125 +342,188 @@ bool plot_compare(const fs::path& dir) {
   return ok;
 }
 
-ExperimentResult compare_experiment(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  Config config = load_config(options, kDefaultConfig);
-  // With --sweep, --runs is the sweep's runs per value ([sweep] runs), so the manifest says so;
-  // an explicit --set sweep.runs=N wins, as --set run.runs=N does over --runs.
-  if (options.sweep && options.runs && config.root().section("sweep").where("runs") != "--set") {
+namespace {
+
+// Every epoch capped is the most a run can take, times the backups of a step (Dyna-Q+'s planning);
+// one CSV row (~64 bytes) per epoch; one interval per (maze, agent, epoch) and per variant's
+// post-switch mean, over the runs.
+void add_work(WorkEstimate& work, const CompareConfig& c, const CompareMaze& m, const NamedAgent& a, double runs) {
+  work.steps += runs * m.epochs * (m.cap + 1.0) * work_per_step(a.spec);
+  work.bytes += runs * m.epochs * 64.0;
+  work.resampled += bootstrap_work(m.epochs + 1.0, runs, c.run.bootstrap);
+}
+
+// soc compare: every agent on every maze.
+WorkEstimate compare_work(const CompareConfig& c) {
+  WorkEstimate work;
+  for (const CompareMaze& m : c.mazes) {
+    for (const NamedAgent& a : c.agents) add_work(work, c, m, a, static_cast<double>(c.run.runs));
+  }
+  return work;
+}
+std::size_t compare_tasks(const CompareConfig& c) {
+  return c.mazes.size() * c.agents.size() * static_cast<std::size_t>(c.run.runs);
+}
+Grid run_compare(const CompareConfig& c, int threads, Progress* progress) {
+  std::vector<std::size_t> all(c.mazes.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return run_grid(c, c.agents, all, c.run.runs, threads, progress, "compare/");
+}
+std::vector<Claim> no_claims(const CompareConfig& /*c*/, const Grid& /*g*/) { return {}; }
+std::vector<std::string> compare_figures(const CompareConfig& c) {
+  std::vector<std::string> figures;
+  for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
+  figures.push_back("compare_recovery.svg");
+  return figures;
+}
+nlohmann::json compare_engine_record(const CompareConfig& c, int threads) {
+  return engine::engine_record(c.agents, engine::experiment_engine_options(c.reference, threads));
+}
+
+const ExperimentSpec<CompareConfig, Grid>& compare_spec() {
+  static const ExperimentSpec<CompareConfig, Grid> spec{.name = kExperiment.data(),
+                                                        .default_config = kDefaultConfig,
+                                                        .parse = parse_compare_config,
+                                                        .work = compare_work,
+                                                        .progress_label = "compare runs",
+                                                        .tasks = compare_tasks,
+                                                        .run = run_compare,
+                                                        .write = write_compare_tables,
+                                                        .claims = no_claims,
+                                                        .plot = plot_compare,
+                                                        .figures = {},
+                                                        .engine = compare_engine_record,
+                                                        .figures_of = compare_figures};
+  return spec;
+}
+
+// soc compare --sweep: each listed agent's main parameter over its values, on one maze. `run` is
+// the configuration's [run] with the sweep's runs per value, as the manifest records it.
+struct CompareSweep {
+  CompareConfig c;
+  std::size_t maze = 0;                                   // index into c.mazes
+  std::vector<NamedAgent> variants;                       // "agent@parameter=value"
+  std::vector<std::pair<std::size_t, double>> what;       // per variant: index into c.sweeps, value
+  RunSettings run;
+};
+
+// With --sweep, --runs is the sweep's runs per value ([sweep] runs), so the manifest says so; an
+// explicit --set sweep.runs=N wins, as --set run.runs=N does over --runs.
+void prepare_sweep(Config& config, const RunOptions& options) {
+  if (options.runs && config.root().section("sweep").where("runs") != "--set") {
     config.set(fmt::format("sweep.runs={}", *options.runs));
   }
-  CompareConfig c = parse_compare_config(config);
-  {
-    // Every epoch capped is the most a run can take, times the backups of a step (Dyna-Q+'s planning).
-    // One CSV row (~64 bytes) per epoch.
-    WorkEstimate work;
-    auto add = [&](const CompareMaze& m, const NamedAgent& a, double runs) {
-      work.steps += runs * m.epochs * (m.cap + 1.0) * work_per_step(a.spec);
-      work.bytes += runs * m.epochs * 64.0;
-      // One interval per (maze, agent, epoch) and per variant's post-switch mean, over the runs.
-      work.resampled += bootstrap_work(m.epochs + 1.0, runs, c.run.bootstrap);
-    };
-    if (options.sweep) {
-      const auto maze = std::find_if(c.mazes.begin(), c.mazes.end(), [&](const CompareMaze& m) { return m.name == c.sweep_maze; });
-      for (const SweepSpec& sw : c.sweeps) {
-        const auto agent = std::find_if(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == sw.agent; });
-        if (agent != c.agents.end()) add(*maze, *agent, static_cast<double>(c.sweep_runs) * static_cast<double>(sw.values.size()));
-      }
-    } else {
-      for (const CompareMaze& m : c.mazes) {
-        for (const NamedAgent& a : c.agents) add(m, a, static_cast<double>(c.run.runs));
-      }
-    }
-    if (options.print_config) {
-      ExperimentResult printed = printed_config_result(std::string(kExperiment), config);
-      printed.work = work;
-      return printed;
-    }
-    check_work(options, work);
-  }
-  const int threads = resolve_threads(options.threads);
-  OutputDir out = open_output(options, options.sweep ? "compare-sweep" : "compare");
-  if (!options.sweep) {
-    std::vector<std::size_t> all(c.mazes.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    Progress progress("compare runs", c.mazes.size() * c.agents.size() * static_cast<std::size_t>(c.run.runs),
-                      !options.quiet, options.monitor);
-    const Grid g = run_grid(c, c.agents, all, c.run.runs, threads, &progress, "compare/");
-    progress.finish();
-    write_compare_tables(out.staging(), c, g, threads);
-    c.run.engine = engine::engine_record(c.agents, engine::experiment_engine_options(c.reference, threads));
-    std::vector<std::string> figures;
-    for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
-    figures.push_back("compare_recovery.svg");
-    return finish_experiment(out, std::string(kExperiment), config, c.run, threads, start, {}, options,
-                             plot_compare, figures);
-  }
-  // The sweep: each listed agent's main parameter over its values, on one maze.
-  std::size_t maze = 0;
-  while (c.mazes[maze].name != c.sweep_maze) ++maze;
-  std::vector<NamedAgent> variants;
-  std::vector<std::pair<const SweepSpec*, double>> what;
-  for (const SweepSpec& s : c.sweeps) {
-    const auto base = std::find_if(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == s.agent; });
-    for (double v : s.values) {
-      variants.push_back({fmt::format("{}@{}={}", s.agent, s.parameter, v), with_main_parameter(base->spec, v)});
-      what.emplace_back(&s, v);
+}
+
+CompareSweep parse_sweep(Config& config) {
+  CompareSweep s;
+  s.c = parse_compare_config(config);
+  const CompareConfig& c = s.c;
+  while (c.mazes[s.maze].name != c.sweep_maze) ++s.maze;
+  for (std::size_t k = 0; k < c.sweeps.size(); ++k) {
+    const SweepSpec& sw = c.sweeps[k];
+    const auto base = std::find_if(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == sw.agent; });
+    for (double v : sw.values) {
+      s.variants.push_back({fmt::format("{}@{}={}", sw.agent, sw.parameter, v), with_main_parameter(base->spec, v)});
+      s.what.emplace_back(k, v);
     }
   }
-  if (variants.empty()) throw ConfigError(config.file().string() + ": --sweep: no [sweep.values] for any agent");
-  Progress progress("sweep runs", variants.size() * static_cast<std::size_t>(c.sweep_runs), !options.quiet,
-                    options.monitor);
-  const Grid g = run_grid(c, variants, {maze}, c.sweep_runs, threads, &progress, "compare-sweep/");
-  progress.finish();
-  CsvWriter t(out / "sweep.csv", {"maze", "agent", "parameter", "value", "relative_value", "post_mean_steps", "ci_low",
+  if (s.variants.empty()) throw ConfigError(config.file().string() + ": --sweep: no [sweep.values] for any agent");
+  s.run = c.run;
+  s.run.runs = c.sweep_runs;
+  return s;
+}
+
+WorkEstimate sweep_work(const CompareSweep& s) {
+  WorkEstimate work;
+  const CompareConfig& c = s.c;
+  for (const SweepSpec& sw : c.sweeps) {
+    const auto agent = std::find_if(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == sw.agent; });
+    if (agent != c.agents.end()) {
+      add_work(work, c, c.mazes[s.maze], *agent, static_cast<double>(c.sweep_runs) * static_cast<double>(sw.values.size()));
+    }
+  }
+  return work;
+}
+std::size_t sweep_tasks(const CompareSweep& s) { return s.variants.size() * static_cast<std::size_t>(s.c.sweep_runs); }
+Grid run_sweep(const CompareSweep& s, int threads, Progress* progress) {
+  return run_grid(s.c, s.variants, {s.maze}, s.c.sweep_runs, threads, progress, "compare-sweep/");
+}
+
+void write_sweep_table(const fs::path& dir, const CompareSweep& s, const Grid& g, int threads) {
+  const CompareConfig& c = s.c;
+  CsvWriter t(dir / "sweep.csv", {"maze", "agent", "parameter", "value", "relative_value", "post_mean_steps", "ci_low",
                                   "ci_high", "pre_mean_steps", "never_recovered"});
-  const CompareMaze& mz = c.mazes[maze];
+  const CompareMaze& mz = c.mazes[s.maze];
   const double after = mz.epochs - mz.schedule.switch_after.front();
   std::vector<MetricSet> sets;
   std::vector<double> post_means;
   BootstrapIntervals intervals;  // one stream per variant, as the tables'
-  for (std::size_t i = 0; i < variants.size(); ++i) {
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
     const MetricSet& ms = sets.emplace_back(metrics_of(mz, g[0][i]));
     std::vector<double> post;
     for (double a : ms.auc) post.push_back(a / after);
     post_means.push_back(mean(post));
-    intervals.add(std::move(post), make_stream(c.run.seed, "compare/bootstrap", variants[i].name, 0));
+    intervals.add(std::move(post), make_stream(c.run.seed, "compare/bootstrap", s.variants[i].name, 0));
   }
   const std::vector<Interval> cis = intervals.compute(c.run.bootstrap, c.run.confidence, threads);
-  for (std::size_t i = 0; i < variants.size(); ++i) {
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
     const MetricSet& ms = sets[i];
     const Interval& ci = cis[i];
-    const auto base = std::find_if(c.agents.begin(), c.agents.end(),
-                                   [&](const NamedAgent& a) { return a.name == what[i].first->agent; });
+    const SweepSpec& sw = c.sweeps[s.what[i].first];
+    const double value = s.what[i].second;
+    const auto base = std::find_if(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == sw.agent; });
     // The default value, to put every agent's sweep on one relative axis.
     const double def = main_value(base->spec);
-    t.row(mz.name, what[i].first->agent, what[i].first->parameter, what[i].second, what[i].second / def, post_means[i],
-          ci.low, ci.high, mean(ms.pre), static_cast<double>(ms.never) / static_cast<double>(ms.pre.size()));
+    t.row(mz.name, sw.agent, sw.parameter, value, value / def, post_means[i], ci.low, ci.high, mean(ms.pre),
+          static_cast<double>(ms.never) / static_cast<double>(ms.pre.size()));
   }
   t.close();
-  RunSettings s = c.run;
-  s.runs = c.sweep_runs;
-  s.engine = engine::engine_record(variants, engine::experiment_engine_options(c.reference, threads));
-  return finish_experiment(out, std::string(kExperiment), config, s, threads, start, {}, options,
-                           plot_compare, {"compare_sweep.svg"});
+}
+std::vector<Claim> no_sweep_claims(const CompareSweep& /*s*/, const Grid& /*g*/) { return {}; }
+nlohmann::json sweep_engine_record(const CompareSweep& s, int threads) {
+  return engine::engine_record(s.variants, engine::experiment_engine_options(s.c.reference, threads));
+}
+
+const ExperimentSpec<CompareSweep, Grid>& sweep_spec() {
+  static const ExperimentSpec<CompareSweep, Grid> spec{.name = kExperiment.data(),
+                                                       .default_config = kDefaultConfig,
+                                                       .parse = parse_sweep,
+                                                       .work = sweep_work,
+                                                       .progress_label = "sweep runs",
+                                                       .tasks = sweep_tasks,
+                                                       .run = run_sweep,
+                                                       .write = write_sweep_table,
+                                                       .claims = no_sweep_claims,
+                                                       .plot = plot_compare,
+                                                       .figures = {"compare_sweep.svg"},
+                                                       .engine = sweep_engine_record,
+                                                       .folder = "compare-sweep",
+                                                       .prepare = prepare_sweep};
+  return spec;
+}
+
+}  // namespace
+
+ExperimentResult compare_experiment(const RunOptions& options) {
+  return options.sweep ? run_experiment(sweep_spec(), options) : run_experiment(compare_spec(), options);
 }
 
 const ExperimentDef& compare_definition() {
-  static const ExperimentDef def{
-      .name = std::string(kExperiment),
-      .summary = "every exploration method on every changing maze, with statistics and rankings (--sweep: "
-                 "parameter sensitivity)",
-      .default_config = kDefaultConfig,
-      .run = compare_experiment,
-      .plot = plot_compare,
-      .read_config = [](Config& config) { (void)parse_compare_config(config); },
-      .tables = {"runs.csv", "curves.csv", ""},
-      .metric = {"post_mean_steps", "agent", "maze"},
-      .python = {"curves", "runs"},
-      .from_paper = false,
-      .in_replicate = false,
-      .sweep_flag = "instead: each agent's main parameter over the [sweep.values] grid on the [sweep] maze"};
+  static const ExperimentDef def = [] {
+    ExperimentDef d = define_experiment(
+        compare_spec(),
+        {.summary = "every exploration method on every changing maze, with statistics and rankings (--sweep: "
+                    "parameter sensitivity)",
+         .tables = {"runs.csv", "curves.csv", ""},
+         .metric = {"post_mean_steps", "agent", "maze"},
+         .python = {"curves", "runs", ""},
+         .from_paper = false,
+         .in_replicate = false,
+         .sweep_flag = "instead: each agent's main parameter over the [sweep.values] grid on the [sweep] maze"});
+    d.run = compare_experiment;  // --sweep runs the sweep's spec
+    return d;
+  }();
   return def;
 }
 

@@ -576,7 +576,7 @@ const ExperimentDef& helplessness_definition() {
       {.summary = "beyond the paper: learned helplessness, goal lowering and response variation",
        .tables = {"epochs.csv", "summary.csv", ""},
        .metric = {"successes", "agent", ""},
-       .python = {"summary", "epochs"},
+       .python = {"summary", "epochs", ""},
       .from_paper = false,
       });
   return def;

@@ -454,7 +454,7 @@ const ExperimentDef& infants_definition() {
       {.summary = "the infant reaching study of the paper's Fig. 2, simulated: 9-month-olds, non-walkers, walkers",
        .tables = {"trials.csv", "summary.csv", ""},
        .metric = {"reached", "group", ""},
-       .python = {"summary", "trials"},
+       .python = {"summary", "trials", ""},
       });
   return def;
 }

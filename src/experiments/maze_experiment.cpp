@@ -591,7 +591,7 @@ const ExperimentDef& maze_definition() {
       {.summary = "the changing maze of the paper's Fig. 5: annealed Q agents against the frustration agent",
        .tables = {"runs.csv", "summary.csv", "steps.csv"},
        .metric = {"post_mean_steps", "agent", ""},
-       .python = {"summary", "steps"},
+       .python = {"summary", "steps", "trace"},
       });
   return def;
 }

@@ -477,7 +477,7 @@ const ExperimentDef& reaching_definition() {
       {.summary = "the reaching robot of the paper's Figs. 6-7: global frustration, elation at walking onset",
        .tables = {"sessions.csv", "summary.csv", "trials.csv"},
        .metric = {"failures_to_give_up", "stage", ""},
-       .python = {"summary", "sessions"},
+       .python = {"summary", "sessions", ""},
       });
   return def;
 }

@@ -165,7 +165,7 @@ std::optional<MazeAgent> maze_agent(const AgentSpec& spec);
 /// agent, run).
 struct RunStreams {
   std::uint64_t seed = 0;
-  std::string_view experiment = "maze";
+  std::string_view experiment;  ///< the experiment whose runs these are, e.g. soc maze's "maze"
   std::string_view agent;
 };
 

@@ -58,10 +58,12 @@ struct SweepMetric {
   std::string panel;
 };
 
-/// The tables Python's soc.run returns, by file stem: the summary, and with per_run=True the per-run one.
+/// The tables Python's soc.run returns, by file stem: the summary, with per_run=True the per-run
+/// one, and with trace=N the step-by-step trace of N runs (empty: the experiment has none).
 struct PythonTables {
   std::string summary;
   std::string per_run;
+  std::string trace;
 };
 
 /// An experiment as the command line, the sweep, the fuzz target and Python know it: every fact
@@ -100,6 +102,12 @@ struct ExperimentSpec {
   std::vector<std::string> figures;  ///< the SVG files `plot` draws
   /// The manifest's "engine" record (what stepped the runs), or nullptr for none.
   nlohmann::json (*engine)(const Setup&, int threads) = nullptr;
+  /// When the figures depend on the configuration (one per maze): they, instead of `figures`.
+  std::vector<std::string> (*figures_of)(const Setup&) = nullptr;
+  /// The default output folder, results/<folder>, when it is not results/<name>.
+  const char* folder = nullptr;
+  /// Changes the loaded configuration before it is parsed (soc compare --sweep: --runs is the sweep's).
+  void (*prepare)(Config&, const RunOptions&) = nullptr;
 };
 
 /// Runs the experiment `spec` describes with the command line's options (the steps above).
@@ -107,6 +115,7 @@ template <class Setup, class Results>
 ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Config config = load_config(options, spec.default_config);
+  if (spec.prepare != nullptr) spec.prepare(config, options);
   const Setup setup = spec.parse(config);
   if (options.print_config) {
     ExperimentResult printed = printed_config_result(spec.name, config);
@@ -115,7 +124,7 @@ ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, cons
   }
   check_work(options, spec.work(setup));
   const int threads = resolve_threads(options.threads);
-  OutputDir out = open_output(options, spec.name);
+  OutputDir out = open_output(options, spec.folder != nullptr ? spec.folder : spec.name);
   Progress progress(spec.progress_label, spec.tasks(setup), !options.quiet, options.monitor);
   const Results results = spec.run(setup, threads, &progress);
   progress.finish();
@@ -123,7 +132,7 @@ ExperimentResult run_experiment(const ExperimentSpec<Setup, Results>& spec, cons
   RunSettings settings = setup.run;
   if (spec.engine != nullptr) settings.engine = spec.engine(setup, threads);
   return finish_experiment(out, spec.name, config, settings, threads, start, spec.claims(setup, results), options,
-                           spec.plot, spec.figures);
+                           spec.plot, spec.figures_of != nullptr ? spec.figures_of(setup) : spec.figures);
 }
 
 /// The ExperimentDef of an experiment run by run_experiment: the name, default configuration,
