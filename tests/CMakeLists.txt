@@ -20,6 +20,7 @@ set(SOC_TEST_SOURCES
   envs/maze_family_test.cpp
   envs/body_test.cpp
   envs/infant_protocol_test.cpp
+  envs/env_test.cpp
   io/config_test.cpp
   io/output_dir_test.cpp
   io/hardening_test.cpp

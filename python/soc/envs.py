@@ -98,6 +98,13 @@ class _Env:
     def unwrapped(self):
         return self
 
+    @property
+    def outcomes(self):
+        """{event: A_o}: the outcome an agent with frustration is fed for each event of this task, as
+        soc's configuration sets it by default (the maze's move, bump, goal; the reaching task's failure,
+        success, no_reach)."""
+        return dict(self._env.outcomes)
+
     def _check_step(self, action):
         if self._ended is None:
             raise RuntimeError(f"{type(self).__name__}.step before reset(): call reset() first")

@@ -33,6 +33,13 @@ MazeLayout layout_of(const std::string& s) {
   return MazeLayout::load(s);
 }
 
+// An environment's outcome events as {name: A_o}, in event order.
+py::dict outcome_dict(const OutcomeEvents& events) {
+  py::dict out;
+  for (std::size_t i = 0; i < events.names.size(); ++i) out[py::str(events.names[i])] = events.defaults[i];
+  return out;
+}
+
 class PyMazeEnv {
  public:
   PyMazeEnv(const std::vector<std::string>& layouts, const std::vector<Int>& schedule, const Int& cap,
@@ -150,6 +157,10 @@ void init_envs(py::module_& m) {
       .def_property_readonly("action_space", &PyMazeEnv::action_space,
                              "Discrete(4): 0 up, 1 right, 2 down, 3 left.")
       .def_property_readonly(
+          "outcomes", [](const PyMazeEnv& e) { return outcome_dict(e.env().events()); },
+          "The maze's outcome events and the paper's A_o of each, {'move': 0.1, 'bump': -0.5, 'goal': 10.0}: "
+          "what an agent with frustration is fed for info['event'].")
+      .def_property_readonly(
           "shortest_path", [](const PyMazeEnv& e) { return e.env().layout().shortest_path(); },
           "Moves on a shortest path of the current layout.")
       .def_property_readonly(
@@ -186,6 +197,10 @@ void init_envs(py::module_& m) {
       .def_property_readonly("observation_space", &PyReachingEnv::observation_space,
                              "Discrete(distances): the observation is the index of the object's distance.")
       .def_property_readonly("action_space", &PyReachingEnv::action_space, "Discrete(2): 0 do not reach, 1 reach.")
+      .def_property_readonly(
+          "outcomes", [](const PyReachingEnv& e) { return outcome_dict(e.env().events()); },
+          "The task's outcome events and the A_o of each in soc reaching, {'failure': 0.3, 'success': 0.0, "
+          "'no_reach': 0.0}.")
       .def(
           "reachable", &PyReachingEnv::reachable, py::arg("observation"),
           "Whether the body reaches the distance of an observation.")

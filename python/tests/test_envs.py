@@ -209,3 +209,13 @@ def test_gym_registration_with_a_stand_in_gymnasium(stand_in_gymnasium):
     assert reaching.action_space.n == 2
     obs, reward, terminated, truncated, info = reaching.step(1)
     assert reward == (1.0 if info["distance"] == 30 else 0.0)
+
+
+def test_environments_name_their_outcome_events():
+    """The outcomes an agent with frustration is fed per event: the maze's are the paper's, as
+    soc.outcomes("maze") reads them from the configuration."""
+    maze = soc.MazeEnv([soc.data_file("data/mazes/m1.txt")])
+    assert maze.outcomes == {"move": 0.1, "bump": -0.5, "goal": 10.0} == soc.outcomes("maze")
+    reaching = soc.ReachingEnv()
+    assert list(reaching.outcomes) == ["failure", "success", "no_reach"]
+    assert reaching.outcomes == soc.outcomes("reaching")

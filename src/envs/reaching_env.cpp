@@ -24,21 +24,30 @@ ReachingEnv::ReachingEnv(const ReachingEnvParams& params) : params_(params) {
   }
 }
 
-int ReachingEnv::reset(Rng& rng) {
-  order_.clear();
+const OutcomeEvents& reaching_outcome_events() {
+  static const OutcomeEvents events{{"failure", "success", "no_reach"}, {0.3, 0.0, 0.0}};
+  return events;
+}
+
+void ReachingEnv::draw_block() {
   std::vector<int> block(params_.distances.size());
-  for (int r = 0; r < params_.repeats; ++r) {
-    std::iota(block.begin(), block.end(), 0);
-    if (params_.shuffled) shuffle(block, rng);
-    order_.insert(order_.end(), block.begin(), block.end());
-  }
+  std::iota(block.begin(), block.end(), 0);
+  if (params_.shuffled) shuffle(block, *rng_);
+  order_.insert(order_.end(), block.begin(), block.end());
+}
+
+int ReachingEnv::reset(Rng& rng) {
+  rng_ = &rng;
+  order_.clear();
+  order_.reserve(static_cast<std::size_t>(trials()));
+  draw_block();
   next_ = 0;
   started_ = true;
   return order_.front();
 }
 
 ReachingStep ReachingEnv::step(int action) {
-  if (!started_ || next_ >= static_cast<int>(order_.size())) {
+  if (!started_ || next_ >= trials()) {
     throw std::logic_error("ReachingEnv::step called before reset() or after the episode ended");
   }
   if (action != 0 && action != 1) throw std::invalid_argument(fmt::format("action must be 0 or 1, got {}", action));
@@ -48,8 +57,12 @@ ReachingStep ReachingEnv::step(int action) {
   s.reached_for = action == 1;
   s.success = s.reached_for && reachable_[static_cast<std::size_t>(obs)] != 0;
   s.reward = s.success ? 1.0 : 0.0;
+  s.event = !s.reached_for ? ReachingEvent::kNoReach : s.success ? ReachingEvent::kSuccess : ReachingEvent::kFailure;
   ++next_;
-  s.terminated = next_ >= static_cast<int>(order_.size());
+  s.terminated = next_ >= trials();
+  // The next block's order is drawn when its first trial is due, after whatever the agent drew
+  // for the trial just played.
+  if (!s.terminated && next_ == static_cast<int>(order_.size())) draw_block();
   s.observation = s.terminated ? obs : order_[static_cast<std::size_t>(next_)];
   return s;
 }

@@ -7,12 +7,14 @@
 #include <fmt/format.h>
 
 #include "soc/core/error.hpp"
-#include "soc/envs/infant_protocol.hpp"
-#include "soc/core/stats.hpp"
-#include "soc/experiments/reaching.hpp"
-#include "soc/agents/catalogue.hpp"
-#include "soc/experiments/experiment.hpp"
 #include "soc/core/parallel.hpp"
+#include "soc/core/regime.hpp"
+#include "soc/core/stats.hpp"
+#include "soc/envs/body.hpp"
+#include "soc/envs/infant_protocol.hpp"
+#include "soc/envs/reaching_env.hpp"
+#include "soc/experiments/experiment.hpp"
+#include "soc/experiments/reaching.hpp"
 #include "soc/io/csv.hpp"
 #include "soc/io/output_dir.hpp"
 #include "soc/io/plot.hpp"
@@ -74,9 +76,15 @@ ReachingConfig parse_reaching_config(Config& config) {
   c.frustration.initial = f.number("initial", 1.0);
   c.onset_level = f.number("onset_level", 0.1, Range::at_least(0.0));
   ConfigSection o = f.section("outcomes");
-  c.learner.outcome_failure = o.number("failure", 0.3);
-  c.learner.outcome_success = o.number("success", 0.0);
-  c.learner.outcome_no_reach = o.number("no_reach", 0.0);
+  // The task's events and their default outcomes (reaching_env.hpp).
+  const OutcomeEvents& events = reaching_outcome_events();
+  auto outcome = [&](ReachingEvent e) {
+    const auto i = static_cast<std::size_t>(e);
+    return o.number(events.names[i], events.defaults[i]);
+  };
+  c.learner.outcome_failure = outcome(ReachingEvent::kFailure);
+  c.learner.outcome_success = outcome(ReachingEvent::kSuccess);
+  c.learner.outcome_no_reach = outcome(ReachingEvent::kNoReach);
   c.regimes = parse_regimes(f.section("regimes"), {.optimal_low = 0.5,
                                                    .frustrated_above = 3.0,
                                                    .helpless_above = 50.0,
@@ -100,19 +108,24 @@ ReachingConfig parse_reaching_config(Config& config) {
   return c;
 }
 
+namespace {
+// The task of one session, seated or (from the onset session on) walking: the environment's
+// know-how verdict per distance and its trial order.
+ReachingEnv session_env(const ReachingConfig& c, bool walking) {
+  ReachingEnvParams p;
+  p.body = c.body;
+  if (walking) p.body.step += c.onset_step;
+  p.distances = c.distances;
+  p.repeats = c.repeats;
+  p.shuffled = c.order == TrialOrder::kShuffled;
+  return ReachingEnv(p);
+}
+}  // namespace
+
 ReachingRun run_reaching_once(const ReachingConfig& c, std::uint64_t run_index) {
   Rng rng = make_stream(c.run.seed, kExperiment, "robot", run_index);
-  const std::size_t n_d = c.distances.size();
-  // The know-how module's verdict per distance, before and after walking onset.
-  BodyParams walking = c.body;
-  walking.step += c.onset_step;
-  std::vector<std::uint8_t> reachable(n_d), reachable_walking(n_d);
-  const Body seated_body(c.body);
-  const Body walking_body(walking);
-  for (std::size_t i = 0; i < n_d; ++i) {
-    reachable[i] = seated_body.solve_distance(c.distances[i]).reached() ? 1 : 0;
-    reachable_walking[i] = walking_body.solve_distance(c.distances[i]).reached() ? 1 : 0;
-  }
+  ReachingEnv seated = session_env(c, false);
+  ReachingEnv walking = session_env(c, true);
   const auto probe = static_cast<std::size_t>(std::find(c.distances.begin(), c.distances.end(), c.probe) -
                                               c.distances.begin());
 
@@ -120,40 +133,40 @@ ReachingRun run_reaching_once(const ReachingConfig& c, std::uint64_t run_index) 
   RegimeClassifier regimes(c.regimes);
   regimes.update(f.value());
   ReachingRun out;
-  const int per_session = c.trials_per_session();
-  out.trials.reserve(static_cast<std::size_t>(c.sessions * per_session));
-  std::vector<double> p(n_d);
-  std::vector<std::size_t> block(n_d);
+  out.trials.reserve(static_cast<std::size_t>(c.sessions * c.trials_per_session()));
+  std::vector<double> p(c.distances.size());
   for (int session = 1; session <= c.sessions; ++session) {
     if (session == c.onset) {
       f.set_value(c.onset_level);
       regimes.update(f.value());
     }
-    const auto& can_reach = session >= c.onset ? reachable_walking : reachable;
+    ReachingEnv& env = session >= c.onset ? walking : seated;
     std::fill(p.begin(), p.end(), c.start_prediction);
     int probe_failures = 0;
     bool gave_up = false;
-    for (int rep = 0; rep < c.repeats; ++rep) {
-      std::iota(block.begin(), block.end(), std::size_t{0});
-      if (c.order == TrialOrder::kShuffled) {
-        shuffle(block, rng);
+    // One episode of the environment: the learner draws its reach from the run's stream, the
+    // environment plays it (and draws the next block's order from the same stream).
+    int obs = env.reset(rng);
+    while (true) {
+      const auto i = static_cast<std::size_t>(obs);
+      ReachTrial t;
+      t.distance = c.distances[i];
+      if (i == probe) out.probe_before.push_back(p[i]);
+      const ReachAttempt a = reach_trial(p[i], f, env.reachable(obs), c.learner, rng);
+      const ReachingStep played = env.step(a.reached_for ? 1 : 0);
+      if (played.success != a.success) throw std::logic_error("reaching: the learner's outcome is not the task's");
+      t.reached_for = a.reached_for;
+      t.success = a.success;
+      if (i == probe && a.reached_for && !a.success && !gave_up) {
+        ++probe_failures;
+        gave_up = p[i] < 0.5;
       }
-      for (std::size_t i : block) {
-        ReachTrial t;
-        t.distance = c.distances[i];
-        if (i == probe) out.probe_before.push_back(p[i]);
-        const ReachAttempt a = reach_trial(p[i], f, can_reach[i] != 0, c.learner, rng);
-        t.reached_for = a.reached_for;
-        t.success = a.success;
-        if (i == probe && a.reached_for && !a.success && !gave_up) {
-          ++probe_failures;
-          gave_up = p[i] < 0.5;
-        }
-        t.prediction = p[i];
-        t.frustration = f.value();
-        t.regime = regimes.update(f.value());
-        out.trials.push_back(t);
-      }
+      t.prediction = p[i];
+      t.frustration = f.value();
+      t.regime = regimes.update(f.value());
+      out.trials.push_back(t);
+      if (played.terminated) break;
+      obs = played.observation;
     }
     out.failures_to_give_up.push_back(probe_failures);
     out.censored.push_back(gave_up ? 0 : 1);

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "soc/core/outcomes.hpp"
+#include "soc/core/random.hpp"
 
 namespace soc {
 
@@ -133,6 +134,8 @@ class MazeEnv {
 
   /// Starts the next epoch (the first call starts epoch 1) in the layout the schedule gives.
   MazeReset reset();
+  /// The same, as soc::Environment has it: the maze draws nothing, so `rng` is unused.
+  int reset(Rng& /*rng*/) { return reset().observation; }
   /// Takes one action, counts the step and applies the cap.
   MazeStep step(int action) {
     if (static_cast<unsigned>(action) >= static_cast<unsigned>(kMazeActions)) bad_action(action);
@@ -143,7 +146,10 @@ class MazeEnv {
   }
 
   [[nodiscard]] int states() const noexcept { return states_; }
+  [[nodiscard]] int observations() const noexcept { return states_; }  ///< states(), as soc::Environment names it
   [[nodiscard]] int actions() const noexcept { return kMazeActions; }
+  /// move, bump, goal and the paper's A_o (maze_outcome_events()).
+  [[nodiscard]] const OutcomeEvents& events() const noexcept { return maze_outcome_events(); }
   [[nodiscard]] int steps() const noexcept { return steps_; }
   [[nodiscard]] int epoch() const noexcept { return epoch_; }
   [[nodiscard]] int cap() const noexcept { return cap_; }
