@@ -40,8 +40,9 @@ ENVIRONMENTS = {"soc/Maze-v0": _maze, "soc/Reaching-v0": _reaching}
 
 if _gymnasium is not None:
 
-    def _as_gymnasium(base):
-        """`base` as a gymnasium.Env whose spaces are gymnasium's Discrete (seeded with the environment)."""
+    def _as_gymnasium(base, name):
+        """`base` as a gymnasium.Env class `name` whose spaces are gymnasium's Discrete (seeded with the
+        environment)."""
 
         class Env(base, _gymnasium.Env):
             def __init__(self, *args, **kwargs):
@@ -49,14 +50,12 @@ if _gymnasium is not None:
                 self.observation_space = _spaces.Discrete(self.observation_space.n)
                 self.action_space = _spaces.Discrete(self.action_space.n)
 
-        Env.__name__ = Env.__qualname__ = base.__name__
+        Env.__name__ = Env.__qualname__ = name
         Env.__module__ = __name__
         return Env
 
-    GymMazeEnv = _as_gymnasium(MazeEnv)
-    GymMazeEnv.__name__ = GymMazeEnv.__qualname__ = "GymMazeEnv"
-    GymReachingEnv = _as_gymnasium(ReachingEnv)
-    GymReachingEnv.__name__ = GymReachingEnv.__qualname__ = "GymReachingEnv"
+    GymMazeEnv = _as_gymnasium(MazeEnv, "GymMazeEnv")
+    GymReachingEnv = _as_gymnasium(ReachingEnv, "GymReachingEnv")
 
     def make_maze(**kwargs):
         """The entry point of soc/Maze-v0."""

@@ -1,6 +1,7 @@
 import importlib
 import os
 import pickle
+import random
 import subprocess
 import sys
 import types
@@ -94,7 +95,7 @@ def test_real_gymnasium_checks_and_runs_every_environment(env_id):
     plain = soc.gym.make(env_id)
     assert wrapped.observation_space == plain.observation_space
     assert wrapped.action_space == plain.action_space
-    rng = __import__("random").Random(3)
+    rng = random.Random(3)
     for episode in range(3):
         a, b = wrapped.reset(seed=episode), plain.reset(seed=episode)
         assert a == b
