@@ -211,8 +211,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 the sweep (or the report) completed, 2 bad command line, sweep file or store (nothing written\n"
       "to the store), 3 other failure. A cell's claims are in the store's claims table.\n"
       "Docs: docs/sweep.md.");
-  CLI::App* list = app.add_subcommand("list", "the experiments, one a line: name, default configuration, summary "
-                                              "(tab-separated)");
+  CLI::App* list = app.add_subcommand("list", "the experiments, one a line, tab-separated: name, default "
+                                              "configuration, its per-run and summary tables, what it is");
   CLI::App* plot = app.add_subcommand("plot", "redraw the figures of an output folder from its CSV files");
   plot->add_option("dir", cli.plot_dir, "an output folder of soc")->required()->check(CLI::ExistingDirectory);
 
@@ -279,7 +279,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (list->parsed()) {
-      for (const soc::ExperimentDef& e : soc::experiments()) fmt::print("{}\t{}\t{}\n", e.name, e.default_config, e.summary);
+      for (const soc::ExperimentDef& e : soc::experiments()) {
+        fmt::print("{}\t{}\t{}\t{}\t{}\n", e.name, e.default_config, e.tables.runs, e.tables.summary, e.summary);
+      }
       return 0;
     }
     if (plot->parsed()) {

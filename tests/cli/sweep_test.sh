@@ -139,6 +139,45 @@ expect "--runs with --report" 2 "--runs: for running a sweep" -- sweep --report 
 "$soc" sweep --help | grep -q -- '--strict' && bad "soc sweep --help offers --strict, which it does not take" \
   || ok "soc sweep --help offers only what it takes"
 
+# Every registered experiment (soc list): a one-cell sweep stores the runs and summary tables of
+# the command with the cell's keys, value for value (the report's export of the store against the
+# command's CSV files; the store adds the cell and row columns).
+same_tables() {  # EXPORTED_DIR COMMAND_DIR RUNS_FILE SUMMARY_FILE
+  /usr/bin/python3 - "$@" <<'PY'
+import csv, sys
+exported, command, runs_file, summary_file = sys.argv[1:5]
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+def same(a, b):
+    if a == b:
+        return True
+    try:
+        return float(a) == float(b)
+    except ValueError:
+        return False
+for store_table, file in (("runs", runs_file), ("summary", summary_file)):
+    written = rows(f"{command}/{file}")
+    stored = rows(f"{exported}/{store_table}.csv")
+    if len(written) != len(stored) or not written:
+        sys.exit(f"{store_table}: {len(stored)} rows stored, {len(written)} written")
+    for i, (w, s) in enumerate(zip(written, stored)):
+        for key, value in w.items():
+            if not same(value, s.get(key)):
+                sys.exit(f"{store_table} row {i} column {key}: stored {s.get(key)!r}, written {value!r}")
+PY
+}
+while IFS=$'\t' read -r name _ runs_table summary_table _; do
+  printf 'experiment = "%s"\nruns = 2\n[[axis]]\nkey = "run.bootstrap"\nvalues = [20]\n' "$name" >"one-$name.toml"
+  "$soc" sweep "one-$name.toml" --store "one-$name.sqlite" --quiet --threads 2 >/dev/null 2>"one-$name.err" \
+    && "$soc" sweep --report "one-$name.sqlite" --out "one-$name-report" --quiet >/dev/null 2>>"one-$name.err" \
+    && "$soc" "$name" --runs 2 --set run.bootstrap=20 --threads 1 --quiet --out "one-$name-command" >/dev/null \
+      2>>"one-$name.err" || { bad "$name: a one-cell sweep and the command" "$(head -5 "one-$name.err")"; continue; }
+  msg=$(same_tables "one-$name-report" "one-$name-command" "${runs_table:-}" "${summary_table:-}" 2>&1) \
+    && ok "$name: a one-cell sweep stores the command's runs and summary tables" \
+    || bad "$name: a one-cell sweep stores the command's runs and summary tables" "$msg"
+done < <("$soc" list)
+
 # MPI: rank 0 schedules and writes, ranks 1 and 2 compute; the same store as one process. A build
 # without MPI (the sanitizer stage's) says that it skips these; a build with MPI needs mpirun.
 if [ "${SOC_MPI:-OFF}" != ON ]; then
