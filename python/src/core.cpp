@@ -23,6 +23,73 @@ RegimeParams regimes_from(const py::dict& d) {
                     [](ConfigSection r) { return parse_regimes(r, RegimeParams{}); });
 }
 
+FrustrationController make_frustration(double leak, double dt, const std::string& scheme, double initial, double floor,
+                                       double scale, double k, const py::dict& regimes, double prediction_error,
+                                       std::optional<double> minimum, std::optional<double> slow_leak) {
+  ControllerParams p;
+  p.frustration = {.leak = leak, .dt = dt, .initial = initial, .scheme = parse_scheme(scheme)};
+  p.temperature = {.kind = TemperatureKind::kFrustration, .floor = floor, .scale = scale};
+  p.learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 1.0, .k = k};
+  p.regimes = regimes_from(regimes);
+  p.signal.prediction_error = prediction_error;
+  if (minimum) p.signal.minimum = *minimum;
+  p.signal.slow_leak = slow_leak;
+  return FrustrationController(p);
+}
+
+// Frustration's pickle: the constructor's arguments, then what it has integrated.
+py::tuple frustration_state(const FrustrationController& c) {
+  const ControllerParams& p = c.params();
+  py::dict args;
+  args["leak"] = p.frustration.leak;
+  args["dt"] = p.frustration.dt;
+  args["scheme"] = p.frustration.scheme == IntegrationScheme::kExact ? "exact" : "euler";
+  args["initial"] = p.frustration.initial;
+  args["floor"] = p.temperature.floor;
+  args["scale"] = p.temperature.scale;
+  args["k"] = p.learning_rate.k;
+  py::dict regimes;
+  regimes["optimal_low"] = p.regimes.optimal_low;
+  regimes["frustrated_above"] = p.regimes.frustrated_above;
+  regimes["helpless_above"] = p.regimes.helpless_above;
+  regimes["helpless_after"] = p.regimes.helpless_after;
+  regimes["elation_drop"] = p.regimes.elation_drop;
+  regimes["elation_after"] = p.regimes.elation_after;
+  regimes["elation_max"] = p.regimes.elation_max;
+  args["regimes"] = regimes;
+  args["prediction_error"] = p.signal.prediction_error;
+  args["minimum"] = std::isinf(p.signal.minimum) ? py::object(py::none()) : py::object(py::float_(p.signal.minimum));
+  args["slow_leak"] = p.signal.slow_leak ? py::object(py::float_(*p.signal.slow_leak)) : py::object(py::none());
+  const FrustrationController::State st = c.state();
+  const RegimeClassifier::State& r = st.regimes;
+  return py::make_tuple(args, py::make_tuple(st.fast, st.slow, st.signal, static_cast<int>(r.regime), r.previous,
+                                             r.has_previous, r.above_frustrated, r.above_helpless, r.in_elation));
+}
+
+FrustrationController frustration_from(const py::tuple& t) {
+  if (t.size() != 2 || !py::isinstance<py::dict>(t[0]) || !py::isinstance<py::tuple>(t[1]) ||
+      py::len(t[1]) != 9) {
+    throw std::invalid_argument("Frustration: a pickled state is (arguments, nine state values)");
+  }
+  const auto a = t[0].cast<py::dict>();
+  auto opt = [&](const char* key) {
+    return a[key].is_none() ? std::optional<double>{} : std::optional<double>{a[key].cast<double>()};
+  };
+  FrustrationController c = make_frustration(
+      a["leak"].cast<double>(), a["dt"].cast<double>(), a["scheme"].cast<std::string>(), a["initial"].cast<double>(),
+      a["floor"].cast<double>(), a["scale"].cast<double>(), a["k"].cast<double>(), a["regimes"].cast<py::dict>(),
+      a["prediction_error"].cast<double>(), opt("minimum"), opt("slow_leak"));
+  const auto v = t[1].cast<py::tuple>();
+  FrustrationController::State st;
+  st.fast = v[0].cast<double>();
+  st.slow = v[1].cast<double>();
+  st.signal = v[2].cast<double>();
+  st.regimes = {static_cast<Regime>(v[3].cast<int>()), v[4].cast<double>(), v[5].cast<bool>(),
+                v[6].cast<std::int64_t>(), v[7].cast<std::int64_t>(), v[8].cast<std::int64_t>()};
+  c.restore(st);
+  return c;
+}
+
 std::vector<double> values_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& q) {
   if (q.ndim() != 1) throw std::invalid_argument("q must be one-dimensional");
   return std::vector<double>(q.data(), q.data() + q.size());
@@ -30,7 +97,8 @@ std::vector<double> values_of(const py::array_t<double, py::array::c_style | py:
 }  // namespace
 
 void init_core(py::module_& m) {
-  py::class_<Rng>(m, "Rng", "An explicit random stream (PCG64). Every stochastic call takes one.")
+  py::class_<Rng>(m, "Rng", "An explicit random stream (PCG64). Every stochastic call takes one. It pickles and "
+                            "copies: the copy goes on from the same place.")
       .def(py::init([](const Int& key) { return Rng(key.seed("Rng: key")); }), py::arg("key") = Int{py::int_(0)},
            "A stream from a 64-bit key.")
       .def_static(
@@ -49,27 +117,25 @@ void init_core(py::module_& m) {
             return r.below(n_arg.seed("below: n", 1));
           },
           py::arg("n"), "A uniform integer in [0, n); n >= 1.")
-      .def("normal", &Rng::normal, "A standard normal deviate (Box-Muller).");
+      .def("normal", &Rng::normal, "A standard normal deviate (Box-Muller).")
+      // pickle, copy and deepcopy: the key and the words drawn since (Rng::state).
+      .def(py::pickle([](const Rng& r) { return py::make_tuple(r.state()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 1 || !py::isinstance<py::str>(t[0])) {
+                          throw std::invalid_argument("Rng: a pickled state is one string");
+                        }
+                        return Rng::from_state(t[0].cast<std::string>());
+                      }));
 
   py::class_<FrustrationController>(
       m, "Frustration",
       "Frustration, a leaky integrator of outcomes (df/dt = -leak*f + A_o), with the softmax temperature "
       "max(floor, scale*f), the learning factor E_f = 1 - exp(-f/k) and the regime classifier of the paper's Fig. 3. "
       "Beyond the paper (docs/model.md 12): prediction_error=w feeds A_o - w * td_error, minimum bounds the "
-      "integrator below, slow_leak adds a slow integrator g and the signal f - (slow_leak/leak) g.")
-      .def(py::init([](double leak, double dt, const std::string& scheme, double initial, double floor, double scale,
-                       double k, const py::dict& regimes, double prediction_error, std::optional<double> minimum,
-                       std::optional<double> slow_leak) {
-             ControllerParams p;
-             p.frustration = {.leak = leak, .dt = dt, .initial = initial, .scheme = parse_scheme(scheme)};
-             p.temperature = {.kind = TemperatureKind::kFrustration, .floor = floor, .scale = scale};
-             p.learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 1.0, .k = k};
-             p.regimes = regimes_from(regimes);
-             p.signal.prediction_error = prediction_error;
-             if (minimum) p.signal.minimum = *minimum;
-             p.signal.slow_leak = slow_leak;
-             return FrustrationController(p);
-           }),
+      "integrator below, slow_leak adds a slow integrator g and the signal f - (slow_leak/leak) g. It pickles and "
+      "copies with what it has integrated (a checkpoint).")
+      .def(py::pickle(&frustration_state, &frustration_from))
+      .def(py::init(&make_frustration),
            py::arg("leak") = 1.0, py::arg("dt") = 1.0, py::arg("scheme") = "exact", py::arg("initial") = 0.0,
            py::arg("floor") = 0.001, py::arg("scale") = 1.0, py::arg("k") = 2.0, py::arg("regimes") = py::dict(),
            py::arg("prediction_error") = 0.0, py::arg("minimum") = py::none(), py::arg("slow_leak") = py::none(),

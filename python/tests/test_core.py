@@ -150,3 +150,32 @@ def test_dyna_plans_with_a_stream_it_keeps_alive():
     assert (a.q == 0).all()
     a.observe(0, 1, 1.0, 1, True)  # no act() since reset(): no planning, and no stale stream
     assert a.q.tolist() == [[0.0, 0.5], [0.0, 0.0]]
+
+
+@pytest.mark.parametrize("clone", ["pickle", "deepcopy", "copy"])
+def test_rng_and_frustration_pickle_and_copy_mid_stream(clone):
+    """A checkpoint: a pickled (or copied) stream or integrator continues exactly as the original."""
+    import copy
+    import pickle
+
+    make = {"pickle": lambda o: pickle.loads(pickle.dumps(o)), "deepcopy": copy.deepcopy, "copy": copy.copy}[clone]
+    rng = soc.Rng(11)
+    for _ in range(5):
+        rng.uniform()
+    f = soc.Frustration(leak=0.5, floor=0.01, slow_leak=0.1, minimum=-3.0, regimes={"elation_drop": 0.5})
+    for x in (1.0, 2.0, -0.5, 3.0, 4.0, -6.0):
+        f.update(x)
+    r2, f2 = make(rng), make(f)
+    assert r2 is not rng and f2 is not f
+    assert [r2.uniform() for _ in range(1000)] == [rng.uniform() for _ in range(1000)]
+    assert (f2.value, f2.fast, f2.slow, f2.regime) == (f.value, f.fast, f.slow, f.regime)
+    for x in (0.2, -4.0, 5.0, 0.0, -9.0, 2.0):
+        assert f2.update(x) == f.update(x)
+        assert f2.regime == f.regime and f2.temperature == f.temperature
+
+
+def test_a_bad_pickled_state_is_refused():
+    import pickle
+
+    with pytest.raises(soc.ConfigError, match="Rng state"):
+        pickle.loads(pickle.dumps(soc.Rng(1)).replace(b"1 0 0", b"1 x 0"))

@@ -245,7 +245,7 @@ def test_run_gives_the_numbers_soc_writes(name, tmp_path):
     out = tmp_path / name
     subprocess.run([SOC_BIN, name, "--runs", str(runs), "--seed", str(seed), "--threads", "1", "--quiet", "--out",
                     str(out)], check=True, stdout=subprocess.DEVNULL)
-    summary_table, per_run_table = soc._soc._python_tables()[name]  # the file behind each table
+    summary_table, per_run_table, _ = soc._soc._python_tables()[name]  # the file behind each table
     _same_table(summary, out / f"{summary_table}.csv")
     _same_table(per_run, out / f"{per_run_table}.csv")
     with open(out / "claims.csv", newline="") as f:

@@ -90,4 +90,14 @@ double FrustrationController::error_factor() const noexcept {
   return std::clamp(soc::error_factor(signal_, params_.learning_rate.k), 0.0, 1.0);
 }
 
+void FrustrationController::restore(const State& s) {
+  if (!std::isfinite(s.fast) || !std::isfinite(s.slow) || !std::isfinite(s.signal)) {
+    throw std::invalid_argument("frustration state: the values must be finite");
+  }
+  regimes_.restore(s.regimes);
+  frustration_.set_value(s.fast);
+  slow_.set_value(s.slow);
+  signal_ = s.signal;
+}
+
 }  // namespace soc

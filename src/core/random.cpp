@@ -1,7 +1,11 @@
 #include "soc/core/random.hpp"
 
 #include <cmath>
+#include <charconv>
 #include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace soc {
 
@@ -34,7 +38,7 @@ std::uint64_t stream_key(std::uint64_t seed, std::string_view experiment, std::s
   return mix64(k ^ run);
 }
 
-Rng::Rng(std::uint64_t key) {
+Rng::Rng(std::uint64_t key) : key_(key) {
   const std::uint64_t w0 = mix64(key);
   const std::uint64_t w1 = mix64(w0);
   const std::uint64_t w2 = mix64(w1);
@@ -46,6 +50,31 @@ double Rng::normal() noexcept {
   const double u1 = 1.0 - uniform();  // in (0, 1]: the logarithm is finite
   const double u2 = uniform();
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+std::string Rng::state() const {
+  const Rng start(key_);
+  const pcg_extras::pcg128_t steps = engine_ - start.engine_;
+  return fmt::format("{} {} {}", key_, static_cast<std::uint64_t>(steps >> 64), static_cast<std::uint64_t>(steps));
+}
+
+Rng Rng::from_state(std::string_view text) {
+  std::uint64_t word[3] = {0, 0, 0};
+  const char* p = text.data();
+  const char* end = text.data() + text.size();
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0) {
+      if (p == end || *p != ' ') p = nullptr;
+      else ++p;
+    }
+    const auto r = p == nullptr ? std::from_chars_result{end, std::errc::invalid_argument} : std::from_chars(p, end, word[k]);
+    if (r.ec != std::errc()) throw std::invalid_argument("Rng state: not \"KEY STEPS_HIGH STEPS_LOW\" (three decimal words)");
+    p = r.ptr;
+  }
+  if (p != end) throw std::invalid_argument("Rng state: not \"KEY STEPS_HIGH STEPS_LOW\" (three decimal words)");
+  Rng r(word[0]);
+  r.engine_.advance((pcg_extras::pcg128_t{word[1]} << 64) | word[2]);
+  return r;
 }
 
 }  // namespace soc

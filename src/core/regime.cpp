@@ -61,6 +61,21 @@ Regime RegimeClassifier::update(double f) noexcept {
   return regime_;
 }
 
+void RegimeClassifier::restore(const State& s) {
+  if (s.above_frustrated < 0 || s.above_helpless < 0 || s.in_elation < 0) {
+    throw std::invalid_argument("regime state: the counts must be >= 0");
+  }
+  if (static_cast<int>(s.regime) < 0 || static_cast<int>(s.regime) > static_cast<int>(Regime::kElation)) {
+    throw std::invalid_argument("regime state: unknown regime");
+  }
+  regime_ = s.regime;
+  previous_ = s.previous;
+  has_previous_ = s.has_previous;
+  above_frustrated_ = s.above_frustrated;
+  above_helpless_ = s.above_helpless;
+  in_elation_ = s.in_elation;
+}
+
 RegimeParams parse_regimes(ConfigSection r, const RegimeParams& d) {
   RegimeParams p;
   p.optimal_low = r.number("optimal_low", d.optimal_low);

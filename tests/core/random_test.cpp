@@ -1,6 +1,7 @@
 #include "soc/core/random.hpp"
 
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -53,6 +54,22 @@ TEST(Random, BelowIsUniformOnItsRange) {
   }
   for (int c : count) EXPECT_NEAR(c, 10000, 450);  // ~5 standard deviations
   EXPECT_EQ(rng.below(1), 0u);
+}
+
+TEST(Rng, ItsStateRestoresTheStreamWhereItWas) {
+  Rng a(42);
+  EXPECT_EQ(a.state(), "42 0 0");
+  for (int i = 0; i < 1000; ++i) (void)a.next();
+  EXPECT_EQ(a.state(), "42 0 1000");
+  Rng b = Rng::from_state(a.state());
+  EXPECT_TRUE(a == b);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(a.next(), b.next());
+  // A count past 2^64 draws: the high word.
+  const Rng far = Rng::from_state("7 1 5");
+  EXPECT_EQ(far.state(), "7 1 5");
+  for (const char* bad : {"", "42", "42 0", "42 0 0 0", "42 0 x", "-1 0 0", "42  0 0", "42 0 0 "}) {
+    EXPECT_THROW((void)Rng::from_state(bad), std::invalid_argument) << bad;
+  }
 }
 
 }  // namespace

@@ -192,5 +192,31 @@ TEST(Signal, TheAgentFeedsItsTdError) {
   EXPECT_DOUBLE_EQ(agent.frustration(), -9.5);
 }
 
+// A controller that restores another's state continues exactly as it would: both integrators, the
+// signal and the classifier (elation included).
+TEST(ControllerState, RestoredControllerContinuesExactly) {
+  ControllerParams p;
+  p.frustration.leak = 0.5;
+  p.signal.slow_leak = 0.1;
+  p.regimes.elation_drop = 0.5;
+  p.regimes.elation_after = 2;
+  FrustrationController a(p);
+  for (double x : {3.0, 3.0, 3.0, 3.0, -20.0}) a.observe(x);
+  FrustrationController b(p);
+  b.restore(a.state());
+  EXPECT_EQ(b.frustration(), a.frustration());
+  EXPECT_EQ(b.regime(), a.regime());
+  for (double x : {0.0, -1.0, 4.0, 4.0, 4.0, -30.0, 0.0}) {
+    EXPECT_EQ(b.observe(x), a.observe(x));
+    EXPECT_EQ(b.regime(), a.regime());
+  }
+  FrustrationController::State bad = a.state();
+  bad.regimes.above_helpless = -1;
+  EXPECT_THROW(b.restore(bad), std::invalid_argument);
+  bad = a.state();
+  bad.fast = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(b.restore(bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace soc

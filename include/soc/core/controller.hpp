@@ -112,6 +112,21 @@ class FrustrationController {
   [[nodiscard]] Regime regime() const noexcept { return regimes_.regime(); }
   [[nodiscard]] const ControllerParams& params() const noexcept { return params_; }
 
+  /// What observe() has accumulated: both integrators, the signal and the classifier. A controller
+  /// of the same parameters that restore()s it continues exactly as this one would (a checkpoint,
+  /// Python's pickle).
+  struct State {
+    double fast = 0.0;
+    double slow = 0.0;
+    double signal = 0.0;
+    RegimeClassifier::State regimes{};
+  };
+  [[nodiscard]] State state() const noexcept {
+    return {frustration_.value(), slow_.value(), signal_, regimes_.state()};
+  }
+  /// Throws std::invalid_argument for a non-finite value or an impossible classifier state.
+  void restore(const State& s);
+
  private:
   ControllerParams params_;
   Frustration frustration_;

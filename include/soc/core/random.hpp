@@ -13,6 +13,7 @@
 //   below(n)   : Lemire's multiply-and-reject method, exactly uniform on [0, n)
 //   normal()   : Box-Muller from two uniforms
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include <pcg_random.hpp>
@@ -54,7 +55,14 @@ class Rng {
 
   bool operator==(const Rng& other) const noexcept { return engine_ == other.engine_; }
 
+  /// The stream's whole state as text, "KEY STEPS_HIGH STEPS_LOW" (its key and the 128-bit count of
+  /// words drawn since, in decimal), and the stream such a text names, advanced to where it was
+  /// (std::invalid_argument for anything else): a checkpoint.
+  [[nodiscard]] std::string state() const;
+  static Rng from_state(std::string_view text);
+
  private:
+  std::uint64_t key_ = 0;
   pcg64 engine_;
 };
 

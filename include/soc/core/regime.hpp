@@ -55,6 +55,21 @@ class RegimeClassifier {
   [[nodiscard]] Regime regime() const noexcept { return regime_; }
   [[nodiscard]] const RegimeParams& params() const noexcept { return params_; }
 
+  /// Everything update() has accumulated (a checkpoint: restore() of it continues exactly).
+  struct State {
+    Regime regime = Regime::kControl;
+    double previous = 0.0;
+    bool has_previous = false;
+    std::int64_t above_frustrated = 0;
+    std::int64_t above_helpless = 0;
+    std::int64_t in_elation = 0;
+  };
+  [[nodiscard]] State state() const noexcept {
+    return {regime_, previous_, has_previous_, above_frustrated_, above_helpless_, in_elation_};
+  }
+  /// Throws std::invalid_argument for a state no run of the classifier could reach (a negative count).
+  void restore(const State& s);
+
  private:
   RegimeParams params_;
   Regime regime_ = Regime::kControl;
