@@ -3,14 +3,14 @@
 // soc::AgentType<Spec>, written beside the agent's own definition. There is no primary
 // definition, so a spec without its descriptor is a compile error wherever it is used.
 //
-//   template <> struct AgentType<VdbeSpec> {
-//     static constexpr std::string_view name = "vdbe";                  // type = "vdbe"
+//   template <> struct AgentType<MySpec> {
+//     static constexpr std::string_view name = "my-agent";              // type = "my-agent"
 //     static constexpr std::array<AgentAlias, 0> aliases{};             // other names (Python)
-//     static VdbeSpec parse(ConfigSection table, const OutcomeEvents& events);
-//     static std::unique_ptr<Agent> make(const VdbeSpec& spec, int states, int actions);
-//     static std::string_view main_key(const VdbeSpec& spec);           // "sigma"
-//     static double& main_value(VdbeSpec& spec);                        // spec.sigma
-//     static double work(const VdbeSpec& spec);                         // backups per real step
+//     static MySpec parse(ConfigSection table, const OutcomeEvents& events);
+//     static std::unique_ptr<Agent> make(const MySpec& spec, int states, int actions);
+//     static std::string_view main_key(const MySpec& spec);             // e.g. "c"
+//     static double& main_value(MySpec& spec);                          // spec.c
+//     static double work(const MySpec& spec);                           // backups per real step
 //   };
 //
 // `parse` reads the agent's [agents.NAME] table (soc::ConfigSection: a wrong key, type or range
