@@ -10,7 +10,6 @@
 #include "soc/core/regime.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/envs/body.hpp"
-#include "soc/envs/reaching_env.hpp"
 #include "soc/experiments/experiment.hpp"
 #include "soc/experiments/infants.hpp"
 #include "soc/io/csv.hpp"
@@ -101,16 +100,7 @@ InfantsConfig parse_infants_config(Config& config) {
   c.frustration.leak = m.number("leak", 0.01, Range::at_least(0.0));
   c.frustration.dt = m.number("dt", 1.0, Range::above(0.0));
   c.frustration.scheme = parse_scheme(m.string("scheme", "exact", {"exact", "euler"}));
-  ConfigSection o = m.section("outcomes");
-  // The task's events and their default outcomes (reaching_env.hpp).
-  const OutcomeEvents& events = reaching_outcome_events();
-  auto outcome = [&](ReachingEvent e) {
-    const auto i = static_cast<std::size_t>(e);
-    return o.number(events.names[i], events.defaults[i]);
-  };
-  c.learner.outcome_failure = outcome(ReachingEvent::kFailure);
-  c.learner.outcome_success = outcome(ReachingEvent::kSuccess);
-  c.learner.outcome_no_reach = outcome(ReachingEvent::kNoReach);
+  parse_reach_outcomes(m.section("outcomes"), c.learner);
   ConfigSection v = m.section("variability");
   // At most 5: a factor e^5 (~150) per standard deviation is already no longer one group.
   c.frustration_log_sd = v.number("frustration_log_sd", 0.3, Range::closed(0.0, 5.0));

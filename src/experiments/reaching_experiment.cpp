@@ -75,16 +75,7 @@ ReachingConfig parse_reaching_config(Config& config) {
   c.frustration.scheme = parse_scheme(f.string("scheme", "exact", {"exact", "euler"}));
   c.frustration.initial = f.number("initial", 1.0);
   c.onset_level = f.number("onset_level", 0.1, Range::at_least(0.0));
-  ConfigSection o = f.section("outcomes");
-  // The task's events and their default outcomes (reaching_env.hpp).
-  const OutcomeEvents& events = reaching_outcome_events();
-  auto outcome = [&](ReachingEvent e) {
-    const auto i = static_cast<std::size_t>(e);
-    return o.number(events.names[i], events.defaults[i]);
-  };
-  c.learner.outcome_failure = outcome(ReachingEvent::kFailure);
-  c.learner.outcome_success = outcome(ReachingEvent::kSuccess);
-  c.learner.outcome_no_reach = outcome(ReachingEvent::kNoReach);
+  parse_reach_outcomes(f.section("outcomes"), c.learner);
   c.regimes = parse_regimes(f.section("regimes"), {.optimal_low = 0.5,
                                                    .frustrated_above = 3.0,
                                                    .helpless_above = 50.0,

@@ -14,6 +14,8 @@
 
 namespace soc {
 
+class ConfigSection;
+
 enum class ErrorFactorTiming { kBefore, kAfter };
 
 struct ReacherParams {
@@ -28,6 +30,10 @@ struct ReachAttempt {
   bool reached_for = false;
   bool success = false;
 };
+
+/// The reach outcomes A_o of an `outcomes` table (failure, success, no_reach: the reaching task's
+/// events, reaching_outcome_events(), with their defaults) into `params`.
+void parse_reach_outcomes(ConfigSection outcomes, ReacherParams& params);
 
 /// One trial with an object the body can (`reachable`) or cannot reach. Updates
 /// `prediction` and `frustration` in place.
