@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -369,7 +368,11 @@ Grid run_compare(const CompareConfig& c, int threads, Progress* progress) {
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   return run_grid(c, c.agents, all, c.run.runs, threads, progress, "compare/");
 }
-std::vector<Claim> no_claims(const CompareConfig& /*c*/, const Grid& /*g*/) { return {}; }
+// soc compare checks no claim of the paper, in either mode.
+template <class Setup>
+std::vector<Claim> no_claims(const Setup& /*setup*/, const Grid& /*g*/) {
+  return {};
+}
 std::vector<std::string> compare_figures(const CompareConfig& c) {
   std::vector<std::string> figures;
   for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
@@ -389,7 +392,7 @@ const ExperimentSpec<CompareConfig, Grid>& compare_spec() {
                                                         .tasks = compare_tasks,
                                                         .run = run_compare,
                                                         .write = write_compare_tables,
-                                                        .claims = no_claims,
+                                                        .claims = no_claims<CompareConfig>,
                                                         .plot = plot_compare,
                                                         .figures = {},
                                                         .engine = compare_engine_record,
@@ -480,7 +483,6 @@ void write_sweep_table(const fs::path& dir, const CompareSweep& s, const Grid& g
   }
   t.close();
 }
-std::vector<Claim> no_sweep_claims(const CompareSweep& /*s*/, const Grid& /*g*/) { return {}; }
 nlohmann::json sweep_engine_record(const CompareSweep& s, int threads) {
   return engine::engine_record(s.variants, engine::experiment_engine_options(s.c.reference, threads));
 }
@@ -494,7 +496,7 @@ const ExperimentSpec<CompareSweep, Grid>& sweep_spec() {
                                                        .tasks = sweep_tasks,
                                                        .run = run_sweep,
                                                        .write = write_sweep_table,
-                                                       .claims = no_sweep_claims,
+                                                       .claims = no_claims<CompareSweep>,
                                                        .plot = plot_compare,
                                                        .figures = {"compare_sweep.svg"},
                                                        .engine = sweep_engine_record,
