@@ -71,7 +71,7 @@ void BM_Engine(benchmark::State& state) {
   const auto width = static_cast<std::size_t>(state.range(1));
   const soc::engine::MazeTables maze(s.config.schedule, s.config.cap, s.config.rewards,
                                      s.config.epochs);
-  const soc::engine::MazeAgent spec = *soc::engine::maze_agent(agent.spec);
+  const soc::AgentSpec& spec = agent.spec;
   constexpr std::size_t kRuns = 64;
   std::vector<std::uint64_t> runs(kRuns);
   std::uint64_t first = 0;

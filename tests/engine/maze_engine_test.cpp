@@ -392,7 +392,7 @@ const std::vector<std::string>& width1(const std::string& name) {
     hwy::SetSupportedTargetsForTest(0);
     const Fixture& fx = fixture();
     const NamedAgent& a = agent_named_in(fx.agents, name);
-    it = made.emplace(name, bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name},
+    it = made.emplace(name, bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name},
                                                   run_indices(kRuns), {.width = 1, .threads = 1})))
              .first;
     hwy::SetSupportedTargetsForTest(restricted);
@@ -409,7 +409,7 @@ TEST(MazeEngine, MatchesThePerRunReferenceBitForBit) {
       const std::uint64_t key = stream_key(0, "maze", a.name, run);
       const std::vector<std::uint64_t> one{run};
       const auto engine =
-          run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name}, one, {.width = 1});
+          run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, one, {.width = 1});
       EXPECT_EQ(bytes(engine.at(0)), bytes(reference_run(fx.config, a.spec, key)))
           << a.name << " run " << run;
     }
@@ -420,7 +420,7 @@ TEST(MazeEngine, OutputsHaveTheShapeOfMazeRun) {
   const Fixture& fx = fixture();
   const std::vector<std::uint64_t> one{0};
   for (const NamedAgent& a : fx.agents) {
-    const MazeRun r = run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name}, one).at(0);
+    const MazeRun r = run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, one).at(0);
     const auto epochs = static_cast<std::size_t>(fx.config.epochs);
     ASSERT_EQ(r.steps.size(), epochs);
     const bool frustration = a.name.starts_with("frustration");
@@ -440,7 +440,7 @@ TEST(MazeEngine, TheRegimeTestAgentsSeeEveryRegime) {
   for (const NamedAgent& a : fx.agents) {
     if (!a.name.starts_with("frustration-regimes")) continue;
     const auto out =
-        run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name}, run_indices(kRuns));
+        run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, run_indices(kRuns));
     for (const MazeRun& r : out) {
       for (Regime g : r.regime) ++seen[static_cast<std::size_t>(g)];
     }
@@ -463,13 +463,13 @@ TEST(MazeEngine, WidthsAndThreadsGiveTheSameBytes) {
     const std::vector<int> thread_counts = sanitized() ? std::vector<int>{2} : std::vector<int>{1, 2};
     for (std::size_t width : widths) {
       for (int threads : thread_counts) {
-        const auto got = bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name},
+        const auto got = bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name},
                                                runs, {.width = width, .threads = threads}));
         EXPECT_EQ(got, expected) << a.name << " width " << width << " threads " << threads;
       }
     }
     // Tasks of 3 runs on 2 threads: other batch compositions, other lanes.
-    const auto small = bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name}, runs,
+    const auto small = bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
                                              {.width = 8, .threads = 2, .runs_per_task = 3}));
     EXPECT_EQ(small, expected) << a.name << " tasks of 3";
   }
@@ -483,21 +483,22 @@ TEST(MazeEngine, ARunDoesNotDependOnTheOtherRunsOfItsBatch) {
   std::vector<std::uint64_t> runs = run_indices(kRuns - first, first);
   std::reverse(runs.begin(), runs.end());
   const auto got =
-      bytes(run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name}, runs, {.width = 4}));
+      bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs, {.width = 4}));
   const auto& all = width1(a.name);
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(got[i], all[runs[i]]) << runs[i];
 }
 
 TEST(MazeEngine, RejectsWhatItCannotRun) {
   const Fixture& fx = fixture();
-  EXPECT_TRUE(maze_agent(VdbeSpec{}).has_value());
-  EXPECT_TRUE(maze_agent(MetaSpec{}).has_value());
-  EXPECT_FALSE(maze_agent(DynaSpec{}).has_value());
+  EXPECT_TRUE(has_lane_kernel(VdbeSpec{}));
+  EXPECT_TRUE(has_lane_kernel(MetaSpec{}));
+  EXPECT_FALSE(has_lane_kernel(DynaSpec{}));
+  EXPECT_THROW(run_maze_engine(fx.maze, DynaSpec{}, {}, std::vector<std::uint64_t>{0}), std::invalid_argument);
   const std::vector<std::uint64_t> one{0};
-  const MazeAgent frustration = *maze_agent(agent_named(fx.config, "frustration").spec);
+  const AgentSpec frustration = agent_named(fx.config, "frustration").spec;
   EXPECT_THROW(run_maze_engine(fx.maze, frustration, {}, one, {.width = 0}), std::invalid_argument);
   EXPECT_THROW(
-      run_maze_engine(fx.maze, MazeAgent{EpsilonGreedySpec{.q = {}, .epsilon = 2.0}}, {}, one),
+      run_maze_engine(fx.maze, AgentSpec{EpsilonGreedySpec{.q = {}, .epsilon = 2.0}}, {}, one),
       std::invalid_argument);
   EXPECT_TRUE(run_maze_engine(fx.maze, frustration, {}, {}).empty());
 }
@@ -529,7 +530,7 @@ TEST(MazeEngine, JobsRunEachAgentWhereItBelongs) {
   EXPECT_EQ(stepper_of(frustration.spec, {.reference = true}), Stepper::kReference);
   run_maze_jobs(jobs, options);
   std::vector<MazeRun> lanes(keys.size());
-  run_maze_lanes(short_maze, *maze_agent(frustration.spec), keys, 8, lanes);
+  run_maze_lanes(short_maze, frustration.spec, keys, 8, lanes);
   for (std::size_t i = 0; i < keys.size(); ++i) {
     EXPECT_EQ(bytes(a[i]), bytes(lanes[i])) << i;
     const MazeRun once = run_maze_once(fx.config.schedule, kCap, fx.config.rewards, kEpochs, dyna, Rng(keys[i]));
@@ -655,7 +656,7 @@ TEST_P(MazeEngineTargets, EveryTargetGivesTheSameBytes) {
     // Under the sanitizers one width per target (the widths are compared on one target above).
     for (std::size_t width : sanitized() ? std::vector<std::size_t>{16} : std::vector<std::size_t>{1, 8, 16}) {
       const auto got = bytes(
-          run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name}, runs, {.width = width}));
+          run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs, {.width = width}));
       EXPECT_EQ(got, width1(a.name))
           << a.name << " width " << width << " on " << dispatch_target_name();
     }
@@ -679,12 +680,12 @@ TEST(MazeEngine, ReproducesThePapersChangingMaze) {
   const Fixture& fx = paper_fixture();
   const auto runs = run_indices(50);
   const EngineOptions options{.width = 16, .threads = 2};
-  const auto fru = run_maze_engine(fx.maze, *maze_agent(agent_named(fx.config, "frustration").spec),
+  const auto fru = run_maze_engine(fx.maze, agent_named(fx.config, "frustration").spec,
                                    {.experiment = "maze", .agent = "frustration"}, runs, options);
   EXPECT_LE(mean_over(fru, 61, 80), 1.5 * 12);    // M1: the path of M1 learned
   EXPECT_LE(mean_over(fru, 121, 140), 2.0 * 12);  // M3: the path of M2 learned
   const auto low =
-      run_maze_engine(fx.maze, *maze_agent(agent_named(fx.config, "annealed-0.001").spec),
+      run_maze_engine(fx.maze, agent_named(fx.config, "annealed-0.001").spec,
                       {.experiment = "maze", .agent = "annealed-0.001"}, runs, options);
   EXPECT_LE(mean_over(low, 61, 80), 1.5 * 12);
   std::size_t capped = 0;
@@ -702,7 +703,7 @@ TEST(MazeEngine, TheNonRewardVariantRelearnsAfterTheSwitch) {
   const Fixture& fx = paper_fixture();
   const NamedAgent& nr = agent_named_in(fx.agents, "frustration-nonreward");
   const auto runs = run_indices(50);
-  const auto out = run_maze_engine(fx.maze, *maze_agent(nr.spec), {.experiment = "maze", .agent = nr.name}, runs, {.width = 16, .threads = 2});
+  const auto out = run_maze_engine(fx.maze, nr.spec, {.experiment = "maze", .agent = nr.name}, runs, {.width = 16, .threads = 2});
   EXPECT_LE(mean_over(out, 61, 80), 1.5 * 12);    // M1's path
   EXPECT_LE(mean_over(out, 121, 140), 1.5 * 12);  // M2's path
   std::size_t capped = 0;
@@ -714,7 +715,7 @@ TEST(MazeEngine, TheNonRewardVariantRelearnsAfterTheSwitch) {
   // about 17%.
   EXPECT_LE(static_cast<double>(capped) / (50.0 * 60.0), 0.01);
   // The paper's agent, on the same runs' keys, needs more steps after the switch.
-  const auto paper = run_maze_engine(fx.maze, *maze_agent(agent_named(fx.config, "frustration").spec),
+  const auto paper = run_maze_engine(fx.maze, agent_named(fx.config, "frustration").spec,
                                      {.experiment = "maze", .agent = "frustration"}, runs, {.width = 16, .threads = 2});
   EXPECT_LT(mean_over(out, 81, 140), mean_over(paper, 81, 140));
 }
@@ -732,7 +733,7 @@ TEST(MazeEngine, SameDistributionAsTheScalarEngine) {
   const std::size_t kN = 200;  // the test holds at any n; 200 gives it power
   const auto runs = run_indices(kN);
   for (const NamedAgent& a : fx.agents) {
-    const auto batched = run_maze_engine(fx.maze, *maze_agent(a.spec), {.experiment = "maze", .agent = a.name}, runs,
+    const auto batched = run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
                                          {.width = 16, .threads = 2});
     std::vector<MazeRun> scalar(kN);
     parallel_for(kN, 2, [&](std::size_t i) {

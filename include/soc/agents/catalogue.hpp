@@ -1,4 +1,5 @@
-#pragma once
+#ifndef SOC_AGENTS_CATALOGUE_HPP_
+#define SOC_AGENTS_CATALOGUE_HPP_
 // The catalogue of agent types: every agent soc can build, read from a configuration and compare.
 // Each type is one header and one source of its own, with its descriptor soc::AgentType<Spec>
 // (agent_type.hpp); this file lists them, once, in soc::AgentSpec, and everything here works over
@@ -24,6 +25,10 @@
 //
 // All are tabular, learn with the one-step Q backup of q_table.hpp, and break ties between equal
 // greedy values uniformly at random (soc::greedy_action).
+//
+// The types that also run in the engine's lanes (soc/engine/lanes.hpp) each have a lane kernel,
+// <name>-inl.hpp beside the header, listed at the end of this file: the engine's vector step
+// includes them (defining SOC_LANE_KERNELS) once per Highway target.
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,7 +82,7 @@ AgentSpec parse_agent(ConfigSection agent, const OutcomeEvents& events);
 /// Every table under [agents], in key order; at least one.
 std::vector<NamedAgent> parse_agents(ConfigSection agents, const OutcomeEvents& events);
 
-/// The parameter `soc compare --sweep` varies for this agent (e.g. "sigma" for VDBE), and its value.
+/// The parameter `soc compare --sweep` varies for this agent (its descriptor's), and its value.
 std::string_view main_parameter(const AgentSpec& spec);
 double main_value(const AgentSpec& spec);
 /// The spec with its main parameter set to `value`: std::invalid_argument (naming the
@@ -98,3 +103,16 @@ std::optional<AgentName> find_agent_name(std::string_view name);
 std::vector<std::string> agent_names();
 
 }  // namespace soc
+#endif  // SOC_AGENTS_CATALOGUE_HPP_
+
+// The lane kernels, for the engine's vector step alone (src/engine/maze_engine.cpp), which
+// includes this file again once per Highway target with SOC_LANE_KERNELS defined. Each kernel's
+// scalar half is compiled once, its vector half per target (its own guards).
+#if defined(SOC_LANE_KERNELS) && !defined(SOC_LANE_KERNELS_LISTING_)
+#define SOC_LANE_KERNELS_LISTING_
+#include "soc/agents/epsilon_greedy-inl.hpp"
+#include "soc/agents/meta-inl.hpp"
+#include "soc/agents/q_softmax-inl.hpp"
+#include "soc/agents/vdbe-inl.hpp"
+#undef SOC_LANE_KERNELS_LISTING_
+#endif

@@ -1,0 +1,316 @@
+// The lane kernel of the paper's agents (q_softmax.hpp) in the engine's lockstep step
+// (soc/engine/lanes.hpp has the contract, lane_step-inl.hpp the shared step). Per lane:
+//
+//   tau      = the lane's temperature (below), and the softmax draw of maze_engine.hpp at tau;
+//              after the backup the temperature advances:
+//   constant     tau = value
+//   annealed     tau = max(floor, T), T = tau0 at the start of a run (of each epoch with
+//                clock = "epochs"), T = T * decay after each step while T > floor
+//   frustration  f = keep * f + gain * A_o (keep = exp_scalar(-L dt), gain = -expm1_scalar(-L dt) / L,
+//                dt when L = 0; Euler: 1 - L dt and dt), the lane's regime classifier fed f
+//                (soc::RegimeClassifier::update), and tau = min(max(floor, scale * f), DBL_MAX);
+//                with learning_rate = "frustration", alpha = alpha0 * clamp(1 - exp_scalar(-f / k),
+//                0, 1). The signal's variants (soc::SignalParams): the integrator is fed
+//                x = A_o - w * (target - Q(s, a)) when w = prediction_error != 0 (Q(s, a) before
+//                the backup); f = minimum where f < minimum when a minimum is set; with slow_leak
+//                a second integrator g = keep' * g + gain' * x (clamped alike, starting at
+//                f0 * L / L'), and f - (L'/L) g in place of f for tau, alpha, the classifier and
+//                the epoch's mean. (soc_core computes E_f with std::expm1, whose glibc
+//                implementation is chosen by CPU; the engine's own exponential keeps the bits the
+//                same everywhere. The two differ by about 1e-16 in absolute terms.)
+//
+// A frustration temperature without a controller is QSoftmaxAgent's f = 0 for good: the constant
+// min(max(floor, scale * 0), DBL_MAX). Every step draws one word (the softmax's uniform).
+
+#ifndef SOC_AGENTS_Q_SOFTMAX_INL_ONCE_
+#define SOC_AGENTS_Q_SOFTMAX_INL_ONCE_
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "soc/agents/q_softmax.hpp"
+#include "soc/core/controller.hpp"
+#include "soc/core/regime.hpp"
+#include "soc/engine/exp.hpp"
+#include "soc/engine/lanes.hpp"
+#include "soc/engine/maze_run.hpp"
+
+namespace soc::engine {
+
+class QSoftmaxLanes {
+ public:
+  using Spec = QSoftmaxSpec;
+  enum class Kind { kConstant, kAnnealed, kFrustration };
+
+  QSoftmaxLanes(const QSoftmaxSpec& spec, std::size_t lanes, int /*states*/)
+      : outcome{spec.outcomes[0], spec.outcomes[1], spec.outcomes[2]} {
+    if (spec.controller) {
+      const ControllerParams& p = *spec.controller;
+      kind = Kind::kFrustration;
+      // keep and gain as soc::Frustration defines them, with the engine's exponentials in place
+      // of glibc's (chosen by CPU): the exact scheme keep = e^(-L dt), gain = (1 - e^(-L dt)) / L
+      // (dt when L = 0), the Euler scheme 1 - L dt and dt.
+      const FrustrationParams& fp = p.frustration;
+      const auto keep_gain = [&fp](double leak, double& k, double& g) {
+        if (fp.scheme == IntegrationScheme::kExact) {
+          k = exp_scalar(-leak * fp.dt);
+          g = leak == 0.0 ? fp.dt : -expm1_scalar(-leak * fp.dt) / leak;
+        } else {
+          k = 1.0 - leak * fp.dt;
+          g = fp.dt;
+        }
+      };
+      keep_gain(fp.leak, keep, gain);
+      surprise = p.signal.prediction_error;
+      clamp = p.signal.minimum > -std::numeric_limits<double>::infinity();
+      minimum = p.signal.minimum;
+      two = p.signal.slow_leak.has_value();
+      if (two) {
+        keep_gain(*p.signal.slow_leak, keep_slow, gain_slow);
+        slow_weight = soc::slow_weight(p);
+        initial_slow = slow_start(p);
+      }
+      floor = p.temperature.floor;
+      scale = p.temperature.scale;
+      scale_learning = p.learning_rate.kind == LearningRateKind::kFrustration;
+      alpha0 = p.learning_rate.alpha;
+      k = p.learning_rate.k;
+      regimes = p.regimes;
+      initial_level = p.frustration.initial;
+    } else if (spec.temperature.kind == TemperatureKind::kAnnealed) {
+      kind = Kind::kAnnealed;
+      floor = spec.temperature.floor;
+      decay = spec.temperature.decay;
+      initial_level = spec.temperature.tau0;
+      per_epoch_clock = spec.temperature.per_epoch;
+    } else if (spec.temperature.kind == TemperatureKind::kConstant) {
+      value = spec.temperature.value;
+    } else {
+      const double sf = spec.temperature.scale * 0.0;
+      const double t = spec.temperature.floor < sf ? sf : spec.temperature.floor;
+      value = std::min(t, std::numeric_limits<double>::max());
+    }
+    for (auto* v : {&level, &slow, &f_sum, &previous}) v->assign(lanes, 0.0);
+    for (auto* v : {&regime, &has_previous, &above_f, &above_h, &in_elation, &in_regime[0], &in_regime[1],
+                    &in_regime[2], &in_regime[3]}) {
+      v->assign(lanes, 0);
+    }
+  }
+
+  [[nodiscard]] bool one_word_per_step() const noexcept { return true; }
+
+  void start_run(std::size_t l, LaneShared& s, MazeRun& out, std::size_t epochs) {
+    regime[l] = has_previous[l] = above_f[l] = above_h[l] = in_elation[l] = 0;
+    previous[l] = 0.0;
+    level[l] = initial_level;
+    slow[l] = initial_slow;
+    if (kind != Kind::kFrustration) return;
+    if (scale_learning) s.alpha[l] = learning_rate(signal(l));
+    out.frustration_mean.assign(epochs, 0.0);
+    out.regime.assign(epochs, Regime::kControl);
+  }
+
+  void start_epoch(std::size_t l) {
+    if (per_epoch_clock) level[l] = initial_level;  // the annealing clock restarts (clock = "epochs")
+    f_sum[l] = 0.0;
+    for (auto& c : in_regime) c[l] = 0;
+  }
+
+  void end_epoch(std::size_t l, std::size_t epoch, int steps, MazeRun& out) const {
+    if (kind != Kind::kFrustration) return;
+    out.frustration_mean[epoch] = f_sum[l] / steps;
+    std::size_t most = 0;  // the first regime with the most steps, as std::max_element
+    for (std::size_t r = 1; r < 4; ++r) most = in_regime[r][l] > in_regime[most][l] ? r : most;
+    out.regime[epoch] = static_cast<Regime>(most);
+  }
+
+  void after_step(std::size_t /*l*/, LaneShared& /*s*/) {}
+
+  void trace(std::size_t l, double tau, MazeTraceStep& step) const {
+    const bool frustration = kind == Kind::kFrustration;
+    step.frustration = frustration ? signal(l) : std::numeric_limits<double>::quiet_NaN();
+    step.temperature = tau;
+    step.regime = frustration ? static_cast<int>(regime[l]) : -1;
+  }
+
+  /// Lane l's frustration signal: f, or f - (L'/L) g with two integrators.
+  [[nodiscard]] double signal(std::size_t l) const noexcept { return two ? level[l] - slow_weight * slow[l] : level[l]; }
+
+  /// alpha0 * clamp(E_f, 0, 1), E_f = 1 - exp(-f / k), as the vector step computes it.
+  [[nodiscard]] double learning_rate(double f) const noexcept {
+    const double ef = 1.0 - exp_scalar(-f / k);
+    return alpha0 * (ef < 0.0 ? 0.0 : 1.0 < ef ? 1.0 : ef);
+  }
+
+  // The constants, as the vector step reads them.
+  Kind kind = Kind::kConstant;
+  double value = 1.0;             // constant: tau
+  double floor = 0.0;             // annealed, frustration
+  double decay = 1.0;             // annealed
+  double scale = 1.0;             // frustration: tau = min(max(floor, scale * f), DBL_MAX)
+  double keep = 1.0, gain = 1.0;  // frustration: f = keep * f + gain * A_o
+  // The signal's variants (soc::SignalParams): x = A_o - surprise * delta; each integrator
+  // clamped below at `minimum` when `clamp`; with `two`, a slow integrator g = keep_slow g +
+  // gain_slow x and the signal f - slow_weight g (slow_weight = L' / L).
+  double surprise = 0.0;
+  bool clamp = false;
+  double minimum = 0.0;
+  bool two = false;
+  double keep_slow = 1.0, gain_slow = 1.0, slow_weight = 0.0;
+  bool scale_learning = false;   // learning_rate = "frustration"
+  double alpha0 = 1.0, k = 2.0;  // alpha = alpha0 * clamp(1 - exp(-f / k), 0, 1)
+  std::array<double, 3> outcome{};  // A_o by soc::MazeEvent
+  RegimeParams regimes{};
+  double initial_level = 0.0;  // f (frustration) or T (annealed) at the start of a run
+  double initial_slow = 0.0;   // g (two integrators) at the start of a run
+  bool per_epoch_clock = false;  // annealed: T back to tau0 at every epoch
+
+  // The lanes' state.
+  std::vector<double> level;  // f (frustration) or T (annealed)
+  std::vector<double> slow;   // g (two integrators)
+  std::vector<double> f_sum;  // sum of the signal over the epoch's steps
+  // soc::RegimeClassifier's state, field by field, and the steps of the epoch in each regime.
+  std::vector<double> previous;
+  std::vector<std::int64_t> regime, has_previous, above_f, above_h, in_elation;
+  std::array<std::vector<std::int64_t>, 4> in_regime;
+};
+
+template <>
+struct LaneKernel<QSoftmaxSpec> {
+  using type = QSoftmaxLanes;
+};
+
+}  // namespace soc::engine
+#endif  // SOC_AGENTS_Q_SOFTMAX_INL_ONCE_
+
+// The vector step, per Highway target.
+#if defined(SOC_AGENTS_Q_SOFTMAX_INL_HPP_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SOC_AGENTS_Q_SOFTMAX_INL_HPP_
+#undef SOC_AGENTS_Q_SOFTMAX_INL_HPP_
+#else
+#define SOC_AGENTS_Q_SOFTMAX_INL_HPP_
+#endif
+
+#include "soc/engine/lane_step-inl.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace soc::engine::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <>
+struct LaneOps<QSoftmaxLanes> {
+  using Kind = QSoftmaxLanes::Kind;
+
+  template <class D>
+  static HWY_INLINE hn::Vec<hn::RebindToSigned<D>> choose(QSoftmaxLanes& c, DrawState<D>& st) {
+    const D d;
+    using V = hn::Vec<D>;
+    V tau = hn::Set(d, c.value);
+    if (c.kind == Kind::kFrustration) {
+      // min(max(floor, scale * sigma), DBL_MAX), sigma = f or f - (L'/L) g
+      const V level = hn::LoadU(d, c.level.data() + st.i);
+      const V sigma =
+          c.two ? hn::Sub(level, hn::Mul(hn::Set(d, c.slow_weight), hn::LoadU(d, c.slow.data() + st.i))) : level;
+      const V sf = hn::Mul(hn::Set(d, c.scale), sigma);
+      const V floor = hn::Set(d, c.floor);
+      const V t = hn::IfThenElse(hn::Lt(floor, sf), sf, floor);
+      const V big = hn::Set(d, std::numeric_limits<double>::max());
+      tau = hn::IfThenElse(hn::Lt(big, t), big, t);
+    } else if (c.kind == Kind::kAnnealed) {
+      const V level = hn::LoadU(d, c.level.data() + st.i);
+      const V floor = hn::Set(d, c.floor);
+      tau = hn::IfThenElse(hn::Lt(floor, level), level, floor);  // max(floor, T)
+    }
+    st.tau = tau;
+    return softmax_choice(st, tau, hn::FirstN(d, hn::Lanes(d)));
+  }
+
+  template <class D>
+  static HWY_INLINE bool learn(QSoftmaxLanes& c, LearnState<D>& st) {
+    const D d;
+    const hn::RebindToSigned<D> di;
+    using V = hn::Vec<D>;
+    using VI = hn::Vec<decltype(di)>;
+    const std::size_t i = st.i;
+    if (c.kind == Kind::kAnnealed) {
+      V level = hn::LoadU(d, c.level.data() + i);
+      level = hn::IfThenElse(hn::Gt(level, hn::Set(d, c.floor)), hn::Mul(level, hn::Set(d, c.decay)), level);
+      hn::StoreU(level, d, c.level.data() + i);
+      return false;
+    }
+    if (c.kind != Kind::kFrustration) return false;
+    const V one = hn::Set(d, 1.0);
+    const V zero = hn::Zero(d);
+    const VI ione = hn::Set(di, 1);
+    const VI izero = hn::Zero(di);
+    auto mask_i = [&](auto m) { return hn::RebindMask(di, m); };
+    auto ge_i = [&](VI a, VI b) { return hn::Not(hn::Lt(a, b)); };
+    // The integrator(s) (soc::FrustrationController::observe), then soc::RegimeClassifier::update
+    // on the signal, statement by statement.
+    V x = st.by_event(c.outcome);
+    if (c.surprise != 0.0) x = hn::Sub(x, hn::Mul(hn::Set(d, c.surprise), hn::Sub(st.target, st.qa)));
+    const V minimum = hn::Set(d, c.minimum);
+    V fast = hn::Add(hn::Mul(hn::Set(d, c.keep), hn::LoadU(d, c.level.data() + i)), hn::Mul(hn::Set(d, c.gain), x));
+    if (c.clamp) fast = hn::IfThenElse(hn::Lt(fast, minimum), minimum, fast);
+    hn::StoreU(fast, d, c.level.data() + i);
+    V f = fast;  // the signal
+    if (c.two) {
+      V g = hn::Add(hn::Mul(hn::Set(d, c.keep_slow), hn::LoadU(d, c.slow.data() + i)), hn::Mul(hn::Set(d, c.gain_slow), x));
+      if (c.clamp) g = hn::IfThenElse(hn::Lt(g, minimum), minimum, g);
+      hn::StoreU(g, d, c.slow.data() + i);
+      f = hn::Sub(fast, hn::Mul(hn::Set(d, c.slow_weight), g));
+    }
+    const RegimeParams& p = c.regimes;
+    const V previous = hn::LoadU(d, c.previous.data() + i);
+    const VI has_previous = hn::LoadU(di, c.has_previous.data() + i);
+    VI above_f = hn::LoadU(di, c.above_f.data() + i);
+    VI above_h = hn::LoadU(di, c.above_h.data() + i);
+    VI in_elation = hn::LoadU(di, c.in_elation.data() + i);
+    const VI regime = hn::LoadU(di, c.regime.data() + i);
+    const auto sudden_fall = hn::And(hn::Ne(has_previous, izero),
+                                     mask_i(hn::Ge(hn::Sub(previous, f), hn::Set(d, p.elation_drop))));
+    const auto long_spell = ge_i(above_f, hn::Set(di, p.elation_after));
+    above_f = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, p.frustrated_above))), hn::Add(above_f, ione), izero);
+    above_h = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, p.helpless_above))), hn::Add(above_h, ione), izero);
+    const auto low = mask_i(hn::Lt(f, hn::Set(d, p.optimal_low)));
+    const VI elation = hn::Set(di, static_cast<std::int64_t>(Regime::kElation));
+    const auto enter = hn::And(hn::And(sudden_fall, long_spell), low);
+    const auto was_elation = hn::AndNot(enter, hn::Eq(regime, elation));
+    const VI counted = hn::Add(in_elation, ione);
+    const auto stay = hn::And(hn::And(was_elation, low), hn::Lt(counted, hn::Set(di, p.elation_max)));
+    const VI ordinary = hn::IfThenElse(ge_i(above_h, hn::Set(di, p.helpless_after)),
+                                       hn::Set(di, static_cast<std::int64_t>(Regime::kHelpless)),
+                                       hn::IfThenElse(hn::Gt(above_f, izero),
+                                                      hn::Set(di, static_cast<std::int64_t>(Regime::kFrustrated)),
+                                                      hn::Set(di, static_cast<std::int64_t>(Regime::kControl))));
+    const VI new_regime = hn::IfThenElse(hn::Or(enter, stay), elation, ordinary);
+    in_elation = hn::IfThenElse(enter, izero, hn::IfThenElse(was_elation, counted, in_elation));
+    hn::StoreU(f, d, c.previous.data() + i);
+    hn::StoreU(ione, di, c.has_previous.data() + i);
+    hn::StoreU(above_f, di, c.above_f.data() + i);
+    hn::StoreU(above_h, di, c.above_h.data() + i);
+    hn::StoreU(in_elation, di, c.in_elation.data() + i);
+    hn::StoreU(new_regime, di, c.regime.data() + i);
+    for (std::int64_t r = 0; r < 4; ++r) {
+      std::int64_t* counts = c.in_regime[static_cast<std::size_t>(r)].data() + i;
+      hn::StoreU(hn::Add(hn::LoadU(di, counts), hn::IfThenElseZero(hn::Eq(new_regime, hn::Set(di, r)), ione)), di,
+                 counts);
+    }
+    if (c.scale_learning) {
+      // alpha0 * clamp(1 - exp(-f / k), 0, 1)
+      const V ef = hn::Sub(one, exp_vector(d, hn::Div(hn::Neg(f), hn::Set(d, c.k))));
+      const V clamped = hn::IfThenElse(hn::Lt(ef, zero), zero, hn::IfThenElse(hn::Lt(one, ef), one, ef));
+      hn::StoreU(hn::Mul(hn::Set(d, c.alpha0), clamped), d, st.s.alpha + i);
+    }
+    hn::StoreU(hn::Add(hn::LoadU(d, c.f_sum.data() + i), f), d, c.f_sum.data() + i);
+    return false;
+  }
+};
+
+}  // namespace soc::engine::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // SOC_AGENTS_Q_SOFTMAX_INL_HPP_

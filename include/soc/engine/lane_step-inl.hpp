@@ -1,0 +1,295 @@
+// The engine's shared vector step (maze_engine.hpp), written once over the lane kernels (the
+// contract is in lanes.hpp): per Highway target, included after hwy/highway.h by maze_engine.cpp
+// and, through catalogue.hpp's list, by every kernel's -inl file.
+//
+// One phase of one step of the lanes [i, i + Lanes(d)). Phase 0: the Q row of each lane's state
+// and its maximum, the lane's stream, then the kernel's choose (its draws and the action). Phase 1:
+// the maze's move, the backup, the kernel's learn (every update of its own state), the step
+// count, the next row and the end of the epoch. Each scalar operation of the definitions is one
+// vector operation, every conditional a select (a masked blend picks, per lane, the operand the
+// scalar code computes). Moves and next rows are gathered per lane, the new Q(s, a) scattered;
+// lanes never share a table, so no two lanes of a scatter write one address.
+
+// Per-target include guard (Highway's convention for -inl headers).
+#if defined(SOC_ENGINE_LANE_STEP_INL_HPP_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SOC_ENGINE_LANE_STEP_INL_HPP_
+#undef SOC_ENGINE_LANE_STEP_INL_HPP_
+#else
+#define SOC_ENGINE_LANE_STEP_INL_HPP_
+#endif
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "hwy/highway.h"
+#include "soc/engine/exp-inl.hpp"
+#include "soc/core/softmax.hpp"
+#include "soc/engine/lanes.hpp"
+#include "soc/engine/random-inl.hpp"
+#include "soc/envs/maze.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace soc::engine::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// The per-target half of a lane kernel K (lanes.hpp): specialised in K's -inl file.
+template <class K>
+struct LaneOps;
+
+/// Phase 0, as the kernel's choose sees it: the lanes [i, i + Lanes(d)), their state's Q row q0..q3
+/// (in action order) and its maximum m, their streams.
+template <class D>
+struct DrawState {
+  using V = hn::Vec<D>;
+  using DI = hn::RebindToSigned<D>;
+  using DU = hn::RebindToUnsigned<D>;
+  using VI = hn::Vec<DI>;
+  using VU = hn::Vec<DU>;
+
+  std::size_t i;
+  LaneShared& s;
+  VI row;  // where each lane's state's row starts in s.q
+  V q0, q1, q2, q3;
+  V m;  // max of q0..q3 by q_k > m in action order (not hn::Max: equal zeros, NaNs)
+  VU key, position, spare;
+  V tau;  // the step's temperature, for a traced batch; the kernel sets it where it has one
+
+  /// The next uniform of each active lane (PhiloxStream::uniform); the others draw nothing.
+  HWY_INLINE V uniform(hn::Mask<D> active) {
+    return uniform_vector(D(), key, s.streams->substream, position, spare, active);
+  }
+  /// below(n) for each active lane (PhiloxStream::below).
+  HWY_INLINE VI below(VI n, hn::Mask<DI> active) {
+    const DU du;
+    return hn::BitCast(DI(), below_vector(du, key, s.streams->substream, position, spare, hn::BitCast(du, n),
+                                          hn::RebindMask(du, active)));
+  }
+};
+
+/// Phase 1, as the kernel's learn sees it: the move and the backup just made.
+template <class D>
+struct LearnState {
+  using V = hn::Vec<D>;
+  using DI = hn::RebindToSigned<D>;
+  using VI = hn::Vec<DI>;
+
+  std::size_t i;
+  LaneShared& s;
+  VI row, a, next_row;  // the state's row, the action, the next state's row
+  hn::Mask<DI> goal, bump;
+  V r;        // the reward
+  V target;   // r at the goal, r + gamma max Q(s', .) otherwise
+  V qa;       // Q(s, a) before the backup
+  V updated;  // Q(s, a) after it
+  V alpha;    // the learning rate of the backup
+
+  /// v[event] per lane (v by soc::MazeEvent).
+  HWY_INLINE V by_event(const std::array<double, 3>& v) const {
+    const D d;
+    return hn::IfThenElse(hn::RebindMask(d, goal), hn::Set(d, v[2]),
+                          hn::IfThenElse(hn::RebindMask(d, bump), hn::Set(d, v[1]), hn::Set(d, v[0])));
+  }
+};
+
+/// v_at per lane, at in 0..3.
+template <class D, class VI = hn::Vec<hn::RebindToSigned<D>>, class V = hn::Vec<D>>
+HWY_INLINE V pick(D d, VI at, V v0, V v1, V v2, V v3) {
+  const hn::RebindToSigned<D> di;
+  return hn::IfThenElse(hn::RebindMask(d, hn::Eq(at, hn::Set(di, 1))), v1,
+                        hn::IfThenElse(hn::RebindMask(d, hn::Eq(at, hn::Set(di, 2))), v2,
+                                       hn::IfThenElse(hn::RebindMask(d, hn::Eq(at, hn::Set(di, 3))), v3, v0)));
+}
+
+/// The softmax draw at temperature tau (maze_engine.hpp's definition) for the lanes in `draw`,
+/// which each take one uniform; the action of the others is undefined.
+template <class D>
+HWY_INLINE hn::Vec<hn::RebindToSigned<D>> softmax_choice(DrawState<D>& st, hn::Vec<D> tau, hn::Mask<D> draw) {
+  const D d;
+  const hn::RebindToSigned<D> di;
+  using V = hn::Vec<D>;
+  using VI = hn::Vec<decltype(di)>;
+  const V one = hn::Set(d, 1.0);
+  const V zero = hn::Zero(d);
+  const VI ione = hn::Set(di, 1);
+  const VI izero = hn::Zero(di);
+  const V inv = hn::Div(one, tau);
+  const V negligible = hn::Set(d, kNegligibleExponent);  // docs/model.md 2.1: e^-38
+  const V m = st.m;
+  // The exponential only where some lane needs it: when every lane's weight is 1 (the maximum)
+  // or 0 (below e^-38), as in most steps of a nearly greedy agent, its result would be selected
+  // away in every lane.
+  auto weight = [&](V qk) {
+    const V x = hn::Mul(hn::Sub(qk, m), inv);
+    const auto at_max = hn::Eq(qk, m);
+    const auto negligible_x = hn::Lt(x, negligible);
+    const V fixed = hn::IfThenElseZero(at_max, one);
+    if (hn::AllTrue(d, hn::Or(at_max, negligible_x))) return fixed;
+    return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, zero, exp_vector(d, x)));
+  };
+  const V w0 = weight(st.q0), w1 = weight(st.q1), w2 = weight(st.q2), w3 = weight(st.q3);
+  const V total = hn::Add(hn::Add(hn::Add(w0, w1), w2), w3);
+  const V u = hn::Mul(st.uniform(draw), total);
+  auto counted = [&](V cum) { return hn::IfThenElseZero(hn::RebindMask(di, hn::Le(cum, u)), ione); };
+  V cum = w0;
+  VI a = counted(cum);
+  cum = hn::Add(cum, w1);
+  a = hn::Add(a, counted(cum));
+  cum = hn::Add(cum, w2);
+  a = hn::Add(a, counted(cum));
+  // A zero weight at the drawn index is rare (rounding at the top of the total): a branch that is
+  // nearly always predicted, not three rounds of selects on every step.
+  auto step_back = [&](VI at) {
+    return hn::And(hn::Gt(at, izero), hn::RebindMask(di, hn::Eq(pick(d, at, w0, w1, w2, w3), zero)));
+  };
+  for (auto back = step_back(a); !hn::AllFalse(di, back); back = step_back(a)) {
+    a = hn::IfThenElse(back, hn::Sub(a, ione), a);
+  }
+  return a;
+}
+
+/// The greedy action (soc::greedy_action) for the lanes outside `explore`: the pick-th of the
+/// maximal values, pick = below(ties) when there are ties. The lanes in `explore` take
+/// `otherwise`, or, with kExploreUniformly, below(4), drawn in the same call as the ties.
+template <bool kExploreUniformly, class D>
+HWY_INLINE hn::Vec<hn::RebindToSigned<D>> greedy_choice(DrawState<D>& st, hn::Mask<D> explore,
+                                                        hn::Vec<hn::RebindToSigned<D>> otherwise) {
+  const hn::RebindToSigned<D> di;
+  using VI = hn::Vec<decltype(di)>;
+  const VI ione = hn::Set(di, 1);
+  const VI izero = hn::Zero(di);
+  const auto explore_i = hn::RebindMask(di, explore);
+  VI ties = izero;
+  for (const auto qk : {st.q0, st.q1, st.q2, st.q3}) {
+    ties = hn::Add(ties, hn::IfThenElseZero(hn::RebindMask(di, hn::Eq(qk, st.m)), ione));
+  }
+  const auto tied = hn::AndNot(explore_i, hn::Gt(ties, ione));
+  const auto draws = kExploreUniformly ? hn::Or(tied, explore_i) : tied;
+  VI drawn = izero;
+  if (!hn::AllFalse(di, draws)) {
+    const VI n = kExploreUniformly ? hn::IfThenElse(explore_i, hn::Set(di, kMazeActions), ties) : ties;
+    drawn = st.below(n, draws);
+  }
+  const VI nth = hn::IfThenElseZero(tied, drawn);
+  VI count = izero, greedy = izero;
+  std::int64_t k = 0;
+  for (const auto qk : {st.q0, st.q1, st.q2, st.q3}) {
+    const auto maximal = hn::RebindMask(di, hn::Eq(qk, st.m));
+    greedy = hn::IfThenElse(hn::And(maximal, hn::Eq(count, nth)), hn::Set(di, k), greedy);
+    count = hn::Add(count, hn::IfThenElseZero(maximal, ione));
+    ++k;
+  }
+  return hn::IfThenElse(explore_i, kExploreUniformly ? drawn : otherwise, greedy);
+}
+
+/// One phase of one step of the lanes [i, i + Lanes(d)) of kernel K. Phase 0 returns false;
+/// phase 1 whether some lane ended its epoch (done != 0) or was flagged by K's learn.
+template <int kPhase, class K, class D>
+HWY_INLINE bool lane_step_at(D d, K& kernel, LaneShared& s, std::size_t i) {
+  using V = hn::Vec<D>;
+  const hn::RebindToSigned<D> di;
+  using VI = hn::Vec<decltype(di)>;
+  const VI ione = hn::Set(di, 1);
+  const VI izero = hn::Zero(di);
+
+  // The Q row of each lane's state: the one the last step gathered as its next state's (kept in
+  // s.current, with the backup's new value where the move stayed in the same state), or the
+  // scalar part's at the start of an epoch: four loads instead of four gathers.
+  const VI row = hn::LoadU(di, s.row + i);
+  const V q0 = hn::LoadU(d, s.current[0] + i);
+  const V q1 = hn::LoadU(d, s.current[1] + i);
+  const V q2 = hn::LoadU(d, s.current[2] + i);
+  const V q3 = hn::LoadU(d, s.current[3] + i);
+  if constexpr (kPhase == 0) {
+    V m = q0;
+    m = hn::IfThenElse(hn::Gt(q1, m), q1, m);
+    m = hn::IfThenElse(hn::Gt(q2, m), q2, m);
+    m = hn::IfThenElse(hn::Gt(q3, m), q3, m);
+    DrawState<D> st{.i = i, .s = s, .row = row, .q0 = q0, .q1 = q1, .q2 = q2, .q3 = q3, .m = m,
+                    .key = {}, .position = {}, .spare = {}, .tau = hn::Set(d, 1.0)};
+    const hn::RebindToUnsigned<D> du;
+    load_streams(du, *s.streams, i, st.key, st.position, st.spare);
+    const VI a = LaneOps<K>::choose(kernel, st);
+    store_streams(du, *s.streams, i, st.position, st.spare);
+    hn::StoreU(a, di, s.action + i);
+    if (s.tau != nullptr) hn::StoreU(st.tau, d, s.tau + i);
+    return false;
+  } else {
+    const VI a = hn::LoadU(di, s.action + i);
+    // The move: next * 4 + event from the lane's layout.
+    const VI base = hn::LoadU(di, s.base + i);
+    const VI code = hn::GatherIndex(di, s.table, hn::Add(hn::LoadU(di, s.tab + i), hn::Add(hn::Sub(row, base), a)));
+    const VI event = hn::And(code, hn::Set(di, 3));
+    const auto goal = hn::Eq(event, hn::Set(di, 2));
+    const auto bump = hn::Eq(event, ione);
+    const VI next_row = hn::Add(base, hn::AndNot(hn::Set(di, 3), code));
+
+    // The backup: target = r at the goal, r + gamma max Q(s', .) otherwise.
+    LearnState<D> st{.i = i, .s = s, .row = row, .a = a, .next_row = next_row, .goal = goal, .bump = bump,
+                     .r = {}, .target = {}, .qa = {}, .updated = {}, .alpha = hn::LoadU(d, s.alpha + i)};
+    st.r = st.by_event(s.reward);
+    const V n0 = hn::GatherIndex(d, s.q, next_row);
+    const V n1 = hn::GatherIndex(d, s.q, hn::Add(next_row, ione));
+    const V n2 = hn::GatherIndex(d, s.q, hn::Add(next_row, hn::Set(di, 2)));
+    const V n3 = hn::GatherIndex(d, s.q, hn::Add(next_row, hn::Set(di, 3)));
+    V m2 = n0;
+    m2 = hn::IfThenElse(hn::Gt(n1, m2), n1, m2);
+    m2 = hn::IfThenElse(hn::Gt(n2, m2), n2, m2);
+    m2 = hn::IfThenElse(hn::Gt(n3, m2), n3, m2);
+    st.target = hn::IfThenElse(hn::RebindMask(d, goal), st.r, hn::Add(st.r, hn::Mul(hn::Set(d, s.gamma), m2)));
+    st.qa = pick(d, a, q0, q1, q2, q3);
+    st.updated = hn::Add(st.qa, hn::Mul(st.alpha, hn::Sub(st.target, st.qa)));
+    hn::ScatterIndex(st.updated, d, s.q, hn::Add(row, a));
+    const bool attention = LaneOps<K>::learn(kernel, st);  // some lane needs after_step
+
+    const VI steps = hn::Add(hn::LoadU(di, s.steps + i), ione);
+    hn::StoreU(steps, di, s.steps + i);
+    hn::StoreU(next_row, di, s.row + i);
+    // The next state's row for the next step: Q(s', .) as gathered, which the scatter above
+    // changed only where s' = s (a bump), at the action taken.
+    const auto same = hn::Eq(next_row, row);
+    const V nk[4] = {n0, n1, n2, n3};
+    for (std::int64_t k = 0; k < 4; ++k) {
+      const auto changed = hn::RebindMask(d, hn::And(same, hn::Eq(a, hn::Set(di, k))));
+      hn::StoreU(hn::IfThenElse(changed, st.updated, nk[k]), d, s.current[static_cast<std::size_t>(k)] + i);
+    }
+    const VI done = hn::IfThenElse(goal, hn::Set(di, 2),
+                                   hn::IfThenElseZero(hn::Not(hn::Lt(steps, hn::Set(di, s.cap))), ione));
+    hn::StoreU(done, di, s.done + i);
+    return attention || !hn::AllTrue(di, hn::Eq(done, izero));
+  }
+}
+
+/// Phase 0 of every vector of lanes, then phase 1 of every vector: each phase's vectors are
+/// independent, so their latency chains (the exponentials and the draw; the gathers of the move
+/// and the next row) overlap in the core instead of one vector's whole step waiting on the last's.
+template <int kPhase, class K>
+HWY_INLINE bool lane_phase(K& kernel, LaneShared& s) {
+  const hn::ScalableTag<double> d;
+  const std::size_t n = hn::Lanes(d);
+  const std::size_t lanes = s.lanes;
+  bool any = false;
+  std::size_t i = 0;
+  for (; i + n <= lanes; i += n) any |= lane_step_at<kPhase>(d, kernel, s, i);
+  // The rest in vectors of at most 4, 2 and 1 lanes (a width of 4 on AVX-512 is one half
+  // vector, not four single lanes).
+  const hn::CappedTag<double, 4> d4;
+  const hn::CappedTag<double, 2> d2;
+  for (; i + hn::Lanes(d4) <= lanes; i += hn::Lanes(d4)) any |= lane_step_at<kPhase>(d4, kernel, s, i);
+  for (; i + hn::Lanes(d2) <= lanes; i += hn::Lanes(d2)) any |= lane_step_at<kPhase>(d2, kernel, s, i);
+  for (; i < lanes; ++i) any |= lane_step_at<kPhase>(hn::CappedTag<double, 1>(), kernel, s, i);
+  return any;
+}
+
+/// One batch step of kernel K: a LaneStepFunction.
+template <class K>
+bool lane_step(void* kernel, LaneShared& s) {
+  K& k = *static_cast<K*>(kernel);
+  lane_phase<0>(k, s);
+  return lane_phase<1>(k, s);
+}
+
+}  // namespace soc::engine::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // SOC_ENGINE_LANE_STEP_INL_HPP_

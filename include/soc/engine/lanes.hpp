@@ -1,0 +1,104 @@
+#pragma once
+// The engine's side of a lane kernel (maze_engine.hpp): what every lane keeps whatever its agent,
+// and what an agent type provides to run in lanes. Internal to the engine and the kernels.
+//
+// The shared step (lane_step-inl.hpp) does what every agent does: load the Q row of each lane's
+// state, its maximum and the lane's stream; then, after the agent's choice, the maze's move, the
+// Q backup, the step count and the end of an epoch. An agent type runs in lanes when its
+// `<name>-inl.hpp`, beside its header in agents/ and listed at the end of catalogue.hpp, defines
+// a kernel class K (the traits of the step, as Highway's vqsort is written once over its traits)
+// and specialises LaneKernel<Spec>:
+//
+//   compiled once (the scalar part, which soc::engine's LaneBatch<K> calls):
+//     using Spec = ...;                   the agent's spec
+//     K(const Spec&, std::size_t lanes, int states);  its constants and lane state, allocated
+//     bool one_word_per_step() const;     every step draws exactly one word (LaneBatch then starts
+//                                         runs at even steps, so one Philox block serves two)
+//     void start_run(l, LaneShared&, MazeRun&);  lane l starts a run (LaneShared's part is done;
+//                                         alpha[l] is spec.q.alpha, the kernel may change it)
+//     void start_epoch(l);                lane l starts an epoch
+//     void end_epoch(l, epoch, steps, MazeRun&) const;  what the kernel records of an epoch
+//     void after_step(l, LaneShared&);    a lane the step flagged (learn's return) and which did
+//                                         not end its epoch, or which just started the next one
+//     void trace(l, tau, MazeTraceStep&) const;  the kernel's fields of a traced step
+//   compiled per Highway target, in soc::engine::HWY_NAMESPACE:
+//     template <> struct LaneOps<K> {
+//       template <class D> static VI choose(K&, DrawState<D>&);  phase 0: draws, the action
+//       template <class D> static bool learn(K&, LearnState<D>&);  phase 1: after the backup;
+//                                         true if some lane needs after_step
+//     };
+//
+// Structure of arrays: entry l of every array is lane l. Integers are 64-bit so that an integer
+// lane lines up with a double lane on every target (one run per lane for both).
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "soc/engine/log.hpp"
+#include "soc/engine/random.hpp"
+
+namespace soc::engine {
+
+/// Every lane's state that the shared step reads and writes (pointers into arrays of `lanes`
+/// entries owned by the batch), and the maze's constants.
+struct LaneShared {
+  std::size_t lanes = 0;
+  double* q = nullptr;                  // the Q tables, lane after lane
+  const std::int64_t* table = nullptr;  // every layout's moves: next * 4 + event
+  const std::int64_t* base = nullptr;   // where lane l's Q table starts in q
+  std::int64_t* row = nullptr;          // where its state's row starts in q
+  std::int64_t* tab = nullptr;          // where its epoch's layout starts in table
+  std::int64_t* steps = nullptr;        // steps taken in the epoch
+  std::int64_t* done = nullptr;         // after a step: 0, 1 (capped) or 2 (reached the goal)
+  double* alpha = nullptr;              // the learning rate of the next backup
+  std::array<double*, 4> current{};     // Q(s, a) of the lane's state s, a = 0..3
+  std::int64_t* action = nullptr;       // between the step's two phases
+  double* tau = nullptr;                // when not null (a traced batch): the step's temperature
+  PhiloxBatch* streams = nullptr;
+  double gamma = 0.99;
+  std::array<double, 3> reward{};  // by soc::MazeEvent
+  std::int64_t cap = 1;
+};
+
+/// The lane kernel of an agent type, where it has one: specialised with `using type = K;` in the
+/// type's -inl file. Without a specialisation the type runs in the reference stepper only.
+template <class Spec>
+struct LaneKernel {};
+template <class Spec>
+concept HasLaneKernel = requires { typename LaneKernel<Spec>::type; };
+
+/// One batch step of kernel K (both phases over every vector of lanes): the per-target function
+/// the engine dispatches; true if some lane ended its epoch or was flagged by learn.
+using LaneStepFunction = bool (*)(void* kernel, LaneShared& shared);
+
+// PhiloxStream's draws on entry l of a batch (the state in its arrays), for the scalar part.
+inline std::uint64_t next_word(PhiloxBatch& b, std::size_t l) noexcept {
+  std::uint64_t& position = b.position[l];
+  std::uint64_t w;
+  if ((position & 1) == 0) {
+    const PhiloxBlock block = philox_block(b.key[l], b.substream, position >> 1);
+    w = block.first;
+    b.spare[l] = block.second;
+  } else {
+    w = b.spare[l];
+  }
+  ++position;
+  return w;
+}
+inline double next_uniform(PhiloxBatch& b, std::size_t l) noexcept { return uniform_from_word(next_word(b, l)); }
+
+/// A standard normal deviate from entry l's stream: Marsaglia's polar method (two uniforms per
+/// try, 1.27 tries on average, the second deviate of the pair discarded), with the engine's own
+/// logarithm. soc::Rng::normal's Box-Muller needs a cosine, which would be one more function of
+/// the engine's own.
+inline double normal_draw(PhiloxBatch& streams, std::size_t l) noexcept {
+  while (true) {
+    const double u = 2.0 * next_uniform(streams, l) - 1.0;
+    const double v = 2.0 * next_uniform(streams, l) - 1.0;
+    const double r2 = u * u + v * v;
+    if (r2 < 1.0 && r2 > 0.0) return u * std::sqrt(-2.0 * log_scalar(r2) / r2);
+  }
+}
+
+}  // namespace soc::engine
