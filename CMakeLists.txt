@@ -20,7 +20,12 @@ find_package(Threads REQUIRED)
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the input files in manifest.json
 
+# The agent types are sources of their own (src/agents/<name>.cpp, one per type, with the
+# catalogue and the shared pieces): a new type is a new file here, found without an edit.
+file(GLOB SOC_AGENT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/agents/*.cpp)
+
 add_library(soc_core STATIC
+  ${SOC_AGENT_SOURCES}
   src/core/frustration.cpp
   src/core/validate.cpp
   src/core/controller.cpp
@@ -30,17 +35,7 @@ add_library(soc_core STATIC
   src/core/softmax.cpp
   src/core/random.cpp
   src/core/stats.cpp
-  src/agents/q_table.cpp
-  src/agents/q_softmax.cpp
-  src/agents/epsilon_greedy.cpp
-  src/agents/meta.cpp
-  src/agents/vdbe.cpp
-  src/agents/dyna.cpp
-  src/agents/ucb.cpp
-  src/agents/catalogue.cpp
   src/engine/maze_run.cpp
-  src/agents/reacher.cpp
-  src/agents/goal_selector.cpp
   src/envs/maze.cpp
   src/envs/maze_family.cpp
   src/envs/body.cpp

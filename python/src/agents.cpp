@@ -70,7 +70,7 @@ namespace {
 // unchecked) against the sizes of its Q table.
 struct Checked {
   std::unique_ptr<Agent> agent;
-  // The stream of the latest act(): Dyna-Q+ keeps a pointer to it for its planning in observe(),
+  // The stream of the latest act(): a model-based agent keeps a pointer to it for its planning in observe(),
   // so it must outlive that call. One reference, replaced on every act (py::keep_alive would add
   // one per call and never let go).
   py::object rng{};
@@ -106,7 +106,7 @@ void init_agents(py::module_& m) {
             return a.agent->act(state, rng);
           },
           py::arg("state"), py::arg("rng"),
-          "The action for `state`, drawn with `rng` (which the agent keeps alive: Dyna-Q+ plans with it).")
+          "The action for `state`, drawn with `rng` (which the agent keeps alive: a model-based agent plans with it).")
       .def(
           "observe",
           [](Checked& a, const Int& state_arg, const Int& action_arg, double reward, const Int& next_state_arg,

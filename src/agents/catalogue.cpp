@@ -33,7 +33,8 @@ QParams read_q_params(ConfigSection& a, const QParams& d) {
 }
 
 std::unique_ptr<Agent> make_agent(const AgentSpec& spec, int states, int actions) {
-  return std::visit([&](const auto& s) { return TypeOf<decltype(s)>::make(s, states, actions); }, spec);
+  return std::visit([&](const auto& s) -> std::unique_ptr<Agent> { return TypeOf<decltype(s)>::make(s, states, actions); },
+                    spec);
 }
 
 const std::vector<std::string>& agent_types() {
@@ -50,8 +51,9 @@ std::string_view agent_type(const AgentSpec& spec) {
 }
 
 AgentSpec parse_agent(ConfigSection a, const OutcomeEvents& events) {
-  const std::string type = a.string("type", "q-softmax", agent_types());
+  // The catalogue's first type (the paper's) is the default.
   const auto& types = agent_types();
+  const std::string type = a.string("type", types.front(), agent_types());
   const auto index = static_cast<std::size_t>(std::find(types.begin(), types.end(), type) - types.begin());
   return parse_as(index, a, events);
 }

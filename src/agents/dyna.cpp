@@ -68,7 +68,7 @@ DynaSpec AgentType<DynaSpec>::parse(ConfigSection a, const OutcomeEvents& /*even
   return s;
 }
 
-std::unique_ptr<Agent> AgentType<DynaSpec>::make(const DynaSpec& spec, int states, int actions) {
+std::unique_ptr<DynaQPlusAgent> AgentType<DynaSpec>::make(const DynaSpec& spec, int states, int actions) {
   return std::make_unique<DynaQPlusAgent>(spec, states, actions);
 }
 

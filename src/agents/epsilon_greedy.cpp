@@ -26,7 +26,7 @@ EpsilonGreedySpec AgentType<EpsilonGreedySpec>::parse(ConfigSection a, const Out
   return s;
 }
 
-std::unique_ptr<Agent> AgentType<EpsilonGreedySpec>::make(const EpsilonGreedySpec& spec, int states, int actions) {
+std::unique_ptr<EpsilonGreedyAgent> AgentType<EpsilonGreedySpec>::make(const EpsilonGreedySpec& spec, int states, int actions) {
   return std::make_unique<EpsilonGreedyAgent>(spec, states, actions);
 }
 

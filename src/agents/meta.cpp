@@ -77,7 +77,7 @@ MetaSpec AgentType<MetaSpec>::parse(ConfigSection a, const OutcomeEvents& /*even
   return s;
 }
 
-std::unique_ptr<Agent> AgentType<MetaSpec>::make(const MetaSpec& spec, int states, int actions) {
+std::unique_ptr<MetaAgent> AgentType<MetaSpec>::make(const MetaSpec& spec, int states, int actions) {
   return std::make_unique<MetaAgent>(spec, states, actions);
 }
 

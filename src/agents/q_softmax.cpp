@@ -71,7 +71,7 @@ QSoftmaxSpec AgentType<QSoftmaxSpec>::parse(ConfigSection a, const OutcomeEvents
   return s;
 }
 
-std::unique_ptr<Agent> AgentType<QSoftmaxSpec>::make(const QSoftmaxSpec& spec, int states, int actions) {
+std::unique_ptr<QSoftmaxAgent> AgentType<QSoftmaxSpec>::make(const QSoftmaxSpec& spec, int states, int actions) {
   return std::make_unique<QSoftmaxAgent>(spec, states, actions);
 }
 

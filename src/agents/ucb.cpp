@@ -45,7 +45,7 @@ UcbSpec AgentType<UcbSpec>::parse(ConfigSection a, const OutcomeEvents& /*events
   return s;
 }
 
-std::unique_ptr<Agent> AgentType<UcbSpec>::make(const UcbSpec& spec, int states, int actions) {
+std::unique_ptr<UcbAgent> AgentType<UcbSpec>::make(const UcbSpec& spec, int states, int actions) {
   return std::make_unique<UcbAgent>(spec, states, actions);
 }
 

@@ -48,7 +48,7 @@ VdbeSpec AgentType<VdbeSpec>::parse(ConfigSection a, const OutcomeEvents& /*even
   return s;
 }
 
-std::unique_ptr<Agent> AgentType<VdbeSpec>::make(const VdbeSpec& spec, int states, int actions) {
+std::unique_ptr<VdbeAgent> AgentType<VdbeSpec>::make(const VdbeSpec& spec, int states, int actions) {
   return std::make_unique<VdbeAgent>(spec, states, actions);
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <type_traits>
+#include <variant>
 
 #include "soc/core/controller.hpp"
 
@@ -61,14 +63,16 @@ MazeRun run_maze_once(const MazeSchedule& schedule, int cap, const MazeRewards& 
                       const NamedAgent& agent, Rng rng, std::vector<MazeTraceStep>* trace) {
   MazeEnv env(schedule, cap, rewards);
   MazeRun out;
-  if (const auto* q = std::get_if<QSoftmaxSpec>(&agent.spec)) {
-    // The paper's agents: the concrete type, so the step loop inlines.
-    QSoftmaxAgent a(*q, env.states(), env.actions());
-    run_epochs(env, a, a.controller(), epochs, rng, out, trace);
-  } else {
-    const std::unique_ptr<Agent> a = make_agent(agent.spec, env.states(), env.actions());
-    run_epochs(env, *a, static_cast<const FrustrationController*>(nullptr), epochs, rng, out, trace);
-  }
+  // The concrete (final) type of the agent, from its descriptor, so that the step loop calls it
+  // without virtual dispatch; an agent with a frustration controller records its mean and regime.
+  std::visit(
+      [&](const auto& spec) {
+        const auto a = AgentType<std::decay_t<decltype(spec)>>::make(spec, env.states(), env.actions());
+        const FrustrationController* ctl = nullptr;
+        if constexpr (requires { a->controller(); }) ctl = a->controller();
+        run_epochs(env, *a, ctl, epochs, rng, out, trace);
+      },
+      agent.spec);
   return out;
 }
 

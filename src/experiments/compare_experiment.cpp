@@ -343,7 +343,7 @@ bool plot_compare(const fs::path& dir) {
 
 namespace {
 
-// Every epoch capped is the most a run can take, times the backups of a step (Dyna-Q+'s planning);
+// Every epoch capped is the most a run can take, times the backups of a step (planning included);
 // one CSV row (~64 bytes) per epoch; one interval per (maze, agent, epoch) and per variant's
 // post-switch mean, over the runs.
 void add_work(WorkEstimate& work, const CompareConfig& c, const CompareMaze& m, const NamedAgent& a, double runs) {

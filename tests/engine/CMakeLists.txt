@@ -12,6 +12,11 @@ add_executable(soc_engine_tests
   random_test.cpp
   random_vector_test.cpp
   maze_engine_test.cpp
+  oracle/oracle.cpp
+  oracle/oracle_epsilon_greedy.cpp
+  oracle/oracle_meta.cpp
+  oracle/oracle_q_softmax.cpp
+  oracle/oracle_vdbe.cpp
 )
 target_link_libraries(soc_engine_tests PRIVATE soc::core GTest::gtest_main)
 target_include_directories(soc_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})  # for HWY_TARGET_INCLUDE

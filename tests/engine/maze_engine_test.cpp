@@ -1,6 +1,7 @@
 // The lockstep maze engine (soc/engine/maze_engine.hpp):
-//   - against an independent per-run loop written here from the equations (docs/model.md and
-//     the op sequence of maze_engine.hpp), bit for bit, for every temperature kind, the
+//   - against an independent per-run loop written from the equations (the oracle: the maze and
+//     the backup in oracle/oracle.cpp, each lane agent's choice and updates in its own
+//     oracle/oracle_<name>.cpp, none of it the engine's code), bit for bit, for every temperature kind, the
 //     frustration learning rate, the signal's variants (prediction error, minimum, two
 //     integrators), every branch of the regime classifier, epsilon-greedy,
 //     VDBE-Softmax and both meta-learners;
@@ -22,6 +23,9 @@
 #include <map>
 #include <numeric>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "soc/core/random.hpp"
@@ -34,6 +38,7 @@
 #include "soc/io/config.hpp"
 #include "soc/io/progress.hpp"
 #include "tests/engine/hwy_targets.hpp"
+#include "tests/engine/oracle/oracle.hpp"
 
 namespace soc::engine::test {
 namespace {
@@ -132,196 +137,6 @@ std::vector<NamedAgent> test_agents(const MazeExperimentConfig& c) {
   return agents;
 }
 
-// --- The reference: one run, straight from the equations ----------------------------------------
-
-double max4(const double* q) {
-  double m = q[0];
-  for (int i = 1; i < 4; ++i) m = q[i] > m ? q[i] : m;
-  return m;
-}
-
-MazeRun reference_run(const MazeExperimentConfig& c, const AgentSpec& spec, std::uint64_t key) {
-  PhiloxStream rng(key);
-  const QSoftmaxSpec* qs = std::get_if<QSoftmaxSpec>(&spec);
-  const EpsilonGreedySpec* eg = std::get_if<EpsilonGreedySpec>(&spec);
-  const VdbeSpec* vd = std::get_if<VdbeSpec>(&spec);
-  const MetaSpec* me = std::get_if<MetaSpec>(&spec);
-  const QParams qp = qs ? qs->q : eg ? eg->q : vd ? vd->q : me->q;
-  const int states = c.schedule.layouts.front().cells();
-  std::vector<double> Q(static_cast<std::size_t>(states) * 4, qp.initial);
-  const bool ctl = qs && qs->controller;
-  double f = ctl ? qs->controller->frustration.initial : 0.0;
-  double g = 0.0;  // the slow integrator (two integrators)
-  double keep = 1.0, gain = 1.0, keep_slow = 1.0, gain_slow = 1.0;
-  RegimeClassifier regimes(ctl ? qs->controller->regimes : RegimeParams{});
-  if (ctl) {
-    const FrustrationParams& fp = qs->controller->frustration;
-    const double dt = fp.dt;
-    auto constants = [&](double l, double& k, double& gn) {
-      if (fp.scheme == IntegrationScheme::kExact) {
-        k = exp_scalar(-l * dt);
-        gn = l == 0.0 ? dt : -expm1_scalar(-l * dt) / l;
-      } else {
-        k = 1.0 - l * dt;
-        gn = dt;
-      }
-    };
-    constants(fp.leak, keep, gain);
-    if (qs->controller->signal.slow_leak) {
-      constants(*qs->controller->signal.slow_leak, keep_slow, gain_slow);
-      g = fp.initial * fp.leak / *qs->controller->signal.slow_leak;
-    }
-  }
-  const SignalParams signal = ctl ? qs->controller->signal : SignalParams{};
-  const bool two = signal.slow_leak.has_value();
-  const double weight = two ? *signal.slow_leak / qs->controller->frustration.leak : 0.0;  // L' / L
-  double sigma = two ? f - weight * g : f;  // the signal
-  const bool scaled = ctl && qs->controller->learning_rate.kind == LearningRateKind::kFrustration;
-  auto rate = [&](double level) {
-    const LearningRateParams& lp = qs->controller->learning_rate;
-    return lp.alpha * std::clamp(1.0 - exp_scalar(-level / lp.k), 0.0, 1.0);
-  };
-  double alpha = scaled ? rate(sigma) : qp.alpha;
-  double annealed = qs ? qs->temperature.tau0 : 0.0;
-  std::vector<double> epsilon(static_cast<std::size_t>(states), vd ? vd->epsilon0 : 0.0);  // VDBE
-  // The meta-learners: running averages, b = log(beta), the perturbation and its clock.
-  double r_mid = 0.0, r_long = 0.0, b = me ? log_scalar(me->beta0) : 0.0, pert = 0.0;
-  int held = 0;
-  bool due = true;
-  // Softmax at tau and the greedy action with ties by below(ties), as defined in maze_engine.hpp.
-  auto softmax = [&](const double* q, double tau) {
-    const double mx = max4(q);
-    const double inv = 1.0 / tau;
-    double w[4];
-    for (int i = 0; i < 4; ++i) {
-      const double x = (q[i] - mx) * inv;
-      w[i] = q[i] == mx ? 1.0 : x < -38.0 ? 0.0 : exp_scalar(x);
-    }
-    const double total = ((w[0] + w[1]) + w[2]) + w[3];
-    const double u = rng.uniform() * total;
-    double cum = 0.0;
-    int a = 0;
-    for (int i = 0; i < 3; ++i) {
-      cum += w[i];
-      if (cum <= u) ++a;
-    }
-    while (a > 0 && w[a] == 0.0) --a;
-    return a;
-  };
-  auto greedy = [&](const double* q) {
-    const double best = max4(q);
-    std::vector<int> ties;
-    for (int i = 0; i < 4; ++i) {
-      if (q[i] == best) ties.push_back(i);
-    }
-    return ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
-  };
-  // Marsaglia's polar method, the first deviate of each accepted pair.
-  auto normal = [&] {
-    while (true) {
-      const double u = 2.0 * rng.uniform() - 1.0, v = 2.0 * rng.uniform() - 1.0;
-      const double r2 = u * u + v * v;
-      if (r2 < 1.0 && r2 > 0.0) return u * std::sqrt(-2.0 * log_scalar(r2) / r2);
-    }
-  };
-
-  MazeRun out;
-  out.steps.resize(static_cast<std::size_t>(c.epochs));
-  if (ctl) {
-    out.frustration_mean.resize(out.steps.size());
-    out.regime.resize(out.steps.size());
-  }
-  for (int e = 1; e <= c.epochs; ++e) {
-    const MazeLayout& m = c.schedule.layouts[c.schedule.layout_at(e)];
-    Cell at = m.start();
-    int steps = 0;
-    double f_sum = 0.0;
-    std::array<int, 4> in_regime{};
-    bool reached = false;
-    while (true) {
-      const double* q = &Q[static_cast<std::size_t>(m.index(at)) * 4];
-      int a = 0;
-      if (qs) {
-        double tau;
-        if (ctl) {
-          tau = std::min(
-              std::max(qs->controller->temperature.floor, qs->controller->temperature.scale * sigma),
-              std::numeric_limits<double>::max());
-        } else if (qs->temperature.kind == TemperatureKind::kAnnealed) {
-          tau = std::max(qs->temperature.floor, annealed);
-        } else {
-          tau = qs->temperature.value;
-        }
-        a = softmax(q, tau);
-      } else if (eg) {
-        a = rng.uniform() < eg->epsilon ? static_cast<int>(rng.below(4)) : greedy(q);
-      } else if (vd) {
-        a = rng.uniform() < epsilon[static_cast<std::size_t>(m.index(at))] ? softmax(q, vd->tau) : greedy(q);
-      } else {
-        if (me->perturb && due) {
-          pert = me->noise * normal();
-          held = 0;
-          due = false;
-        }
-        const double raw = me->perturb ? exp_scalar(b + pert) : me->beta_scale * exp_scalar(r_mid - r_long);
-        a = softmax(q, 1.0 / std::clamp(raw, me->beta_min, me->beta_max));
-      }
-      const Cell to = m.target(at, static_cast<MazeAction>(a));
-      const bool goal = to == m.goal();
-      const bool bump = to == at;
-      const double r = goal ? c.rewards.goal : bump ? c.rewards.bump : c.rewards.move;
-      ++steps;
-      const double target =
-          goal ? r : r + qp.gamma * max4(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
-      double& qa = Q[static_cast<std::size_t>(m.index(at)) * 4 + static_cast<std::size_t>(a)];
-      const double before = qa;
-      qa += alpha * (target - qa);
-      if (vd) {  // Tokic & Palm: x = e^(-|dQ|/sigma), f = (1-x)/(1+x), eps = f/|A| + (1-1/|A|) eps
-        const double x = exp_scalar(-std::fabs(qa - before) / vd->sigma);
-        double& eps = epsilon[static_cast<std::size_t>(m.index(at))];
-        eps = 0.25 * ((1.0 - x) / (1.0 + x)) + 0.75 * eps;
-      }
-      if (me) {
-        r_mid += (r - r_mid) / me->tau_mid;
-        r_long += (r - r_long) / me->tau_long;
-        if (me->perturb) {
-          b = std::clamp(b + me->mu * (r_mid - r_long) * pert, log_scalar(me->beta_min), log_scalar(me->beta_max));
-          if (++held >= me->hold) due = true;
-        }
-      }
-      if (ctl) {
-        const MazeEvent ev = goal ? MazeEvent::kGoal : bump ? MazeEvent::kBump : MazeEvent::kMove;
-        // x = A_o - w * delta, delta = target - Q(s, a) before the backup; each integrator
-        // clamped at the minimum; the signal f or f - (L'/L) g.
-        const double x = qs->outcomes[static_cast<std::size_t>(ev)] - signal.prediction_error * (target - before);
-        auto clamped = [&](double v) { return v < signal.minimum ? signal.minimum : v; };
-        f = clamped(keep * f + gain * x);
-        if (two) g = clamped(keep_slow * g + gain_slow * x);
-        sigma = two ? f - weight * g : f;
-        ++in_regime[static_cast<std::size_t>(regimes.update(sigma))];
-        if (scaled) alpha = rate(sigma);
-        f_sum += sigma;
-      } else if (qs && qs->temperature.kind == TemperatureKind::kAnnealed) {
-        if (annealed > qs->temperature.floor) annealed *= qs->temperature.decay;
-      }
-      at = to;
-      if (goal) {
-        reached = true;
-        break;
-      }
-      if (steps >= c.cap) break;
-    }
-    const auto ei = static_cast<std::size_t>(e - 1);
-    out.steps[ei] = reached ? steps : c.cap + 1;
-    if (ctl) {
-      out.frustration_mean[ei] = f_sum / steps;
-      out.regime[ei] = static_cast<Regime>(std::max_element(in_regime.begin(), in_regime.end()) -
-                                           in_regime.begin());
-    }
-  }
-  return out;
-}
-
 // --- Helpers ------------------------------------------------------------------------------------
 
 // A run's bytes: steps, the bit patterns of the frustration means, the regimes.
@@ -410,10 +225,36 @@ TEST(MazeEngine, MatchesThePerRunReferenceBitForBit) {
       const std::vector<std::uint64_t> one{run};
       const auto engine =
           run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, one, {.width = 1});
-      EXPECT_EQ(bytes(engine.at(0)), bytes(reference_run(fx.config, a.spec, key)))
+      EXPECT_EQ(bytes(engine.at(0)), bytes(oracle_run(fx.config.schedule, fx.config.cap, fx.config.rewards,
+                                                      fx.config.epochs, a.spec, key)))
           << a.name << " run " << run;
     }
   }
+}
+
+// Each agent type of the catalogue that runs in lanes has an oracle of its own, and the test
+// agents cover every such type.
+TEST(MazeEngine, EveryLaneAgentTypeHasAnOracle) {
+  const Fixture& fx = fixture();
+  int lane_types = 0;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (
+        [&] {
+          using S = std::variant_alternative_t<I, AgentSpec>;
+          const std::string_view name = AgentType<S>::name;
+          if (!has_lane_kernel(AgentSpec{S{}})) {
+            EXPECT_FALSE(has_oracle(name)) << name << " has an oracle but no lane kernel";
+            return;
+          }
+          ++lane_types;
+          EXPECT_TRUE(has_oracle(name)) << name << " runs in lanes: tests/engine/oracle/oracle_<name>.cpp is missing";
+          const bool tested = std::any_of(fx.agents.begin(), fx.agents.end(),
+                                          [&](const NamedAgent& a) { return agent_type(a.spec) == name; });
+          EXPECT_TRUE(tested) << name << " is not among the engine test's agents (test_agents)";
+        }(),
+        ...);
+  }(std::make_index_sequence<std::variant_size_v<AgentSpec>>{});
+  EXPECT_GE(lane_types, 4);
 }
 
 TEST(MazeEngine, OutputsHaveTheShapeOfMazeRun) {

@@ -7,7 +7,7 @@
 //     static constexpr std::string_view name = "my-agent";              // type = "my-agent"
 //     static constexpr std::array<AgentAlias, 0> aliases{};             // other names (Python)
 //     static MySpec parse(ConfigSection table, const OutcomeEvents& events);
-//     static std::unique_ptr<Agent> make(const MySpec& spec, int states, int actions);
+//     static std::unique_ptr<MyAgent> make(const MySpec& spec, int states, int actions);
 //     static std::string_view main_key(const MySpec& spec);             // e.g. "c"
 //     static double& main_value(MySpec& spec);                          // spec.c
 //     static double work(const MySpec& spec);                           // backups per real step
@@ -15,7 +15,9 @@
 //
 // `parse` reads the agent's [agents.NAME] table (soc::ConfigSection: a wrong key, type or range
 // is a ConfigError naming file:line and key) and returns a spec the agent's constructor accepts.
-// `main_key` and `main_value` are the parameter `soc compare --sweep` varies. `work` is the
+// `make` returns the concrete (final) class, so that a loop over one type's agent (the reference
+// stepper, soc::run_maze_once) calls it without virtual dispatch. `main_key` and `main_value` are
+// the parameter `soc compare --sweep` varies. `work` is the
 // number of Q backups one real step costs (1, or 1 + planning for a model-based agent), for the
 // work estimate that guards a run's size.
 #include <array>
@@ -36,7 +38,7 @@ template <class Spec>
 struct AgentType;
 
 /// Another name for an agent type, with the one key it presets unless given: Python's
-/// soc.make_agent("frustration") is type "q-softmax" with temperature = "frustration".
+/// soc.make_agent("frustration") is the paper's type with temperature = "frustration".
 struct AgentAlias {
   std::string_view name;
   std::string_view key;    ///< the key it presets

@@ -61,7 +61,7 @@ struct AgentType<DynaSpec> {
   static constexpr std::string_view name = "dyna-q+";
   static constexpr std::array<AgentAlias, 1> aliases{{"dyna-q", "kappa", "0.0"}};
   static DynaSpec parse(ConfigSection table, const OutcomeEvents& events);
-  static std::unique_ptr<Agent> make(const DynaSpec& spec, int states, int actions);
+  static std::unique_ptr<DynaQPlusAgent> make(const DynaSpec& spec, int states, int actions);
   static std::string_view main_key(const DynaSpec& spec);
   static double& main_value(DynaSpec& spec);
   static double work(const DynaSpec& spec);

@@ -40,7 +40,7 @@ struct AgentType<EpsilonGreedySpec> {
   static constexpr std::string_view name = "epsilon-greedy";
   static constexpr std::array<AgentAlias, 0> aliases{};
   static EpsilonGreedySpec parse(ConfigSection table, const OutcomeEvents& events);
-  static std::unique_ptr<Agent> make(const EpsilonGreedySpec& spec, int states, int actions);
+  static std::unique_ptr<EpsilonGreedyAgent> make(const EpsilonGreedySpec& spec, int states, int actions);
   static std::string_view main_key(const EpsilonGreedySpec& spec);
   static double& main_value(EpsilonGreedySpec& spec);
   static double work(const EpsilonGreedySpec& spec);

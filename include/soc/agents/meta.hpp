@@ -63,7 +63,7 @@ struct AgentType<MetaSpec> {
   static constexpr std::string_view name = "meta";
   static constexpr std::array<AgentAlias, 1> aliases{{"meta-simple", "perturb", "false"}};
   static MetaSpec parse(ConfigSection table, const OutcomeEvents& events);
-  static std::unique_ptr<Agent> make(const MetaSpec& spec, int states, int actions);
+  static std::unique_ptr<MetaAgent> make(const MetaSpec& spec, int states, int actions);
   static std::string_view main_key(const MetaSpec& spec);
   static double& main_value(MetaSpec& spec);
   static double work(const MetaSpec& spec);

@@ -101,7 +101,7 @@ struct AgentType<QSoftmaxSpec> {
                                                       {"annealed", "temperature", "\"annealed\""},
                                                       {"constant", "temperature", "\"constant\""}}};
   static QSoftmaxSpec parse(ConfigSection table, const OutcomeEvents& events);
-  static std::unique_ptr<Agent> make(const QSoftmaxSpec& spec, int states, int actions);
+  static std::unique_ptr<QSoftmaxAgent> make(const QSoftmaxSpec& spec, int states, int actions);
   /// leak (frustration), value (constant) or floor (annealed).
   static std::string_view main_key(const QSoftmaxSpec& spec);
   static double& main_value(QSoftmaxSpec& spec);

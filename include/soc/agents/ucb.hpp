@@ -56,7 +56,7 @@ struct AgentType<UcbSpec> {
   static constexpr std::string_view name = "ucb";
   static constexpr std::array<AgentAlias, 0> aliases{};
   static UcbSpec parse(ConfigSection table, const OutcomeEvents& events);
-  static std::unique_ptr<Agent> make(const UcbSpec& spec, int states, int actions);
+  static std::unique_ptr<UcbAgent> make(const UcbSpec& spec, int states, int actions);
   static std::string_view main_key(const UcbSpec& spec);
   static double& main_value(UcbSpec& spec);
   static double work(const UcbSpec& spec);

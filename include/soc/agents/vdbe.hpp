@@ -45,7 +45,7 @@ struct AgentType<VdbeSpec> {
   static constexpr std::string_view name = "vdbe";
   static constexpr std::array<AgentAlias, 0> aliases{};
   static VdbeSpec parse(ConfigSection table, const OutcomeEvents& events);
-  static std::unique_ptr<Agent> make(const VdbeSpec& spec, int states, int actions);
+  static std::unique_ptr<VdbeAgent> make(const VdbeSpec& spec, int states, int actions);
   static std::string_view main_key(const VdbeSpec& spec);
   static double& main_value(VdbeSpec& spec);
   static double work(const VdbeSpec& spec);

@@ -1,7 +1,7 @@
 #pragma once
 // The outcome events of a task, as an agent with frustration reads them: an environment names
 // its events (the maze's move, bump and goal) and the paper's outcome A_o of each (Table 1), and
-// an agent's `outcomes` table may set others (agents/q_softmax.hpp).
+// an agent's `outcomes` table may set others (its type's header says how).
 #include <string>
 #include <vector>
 

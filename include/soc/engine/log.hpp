@@ -1,8 +1,8 @@
 #pragma once
 // The engine's own natural logarithm, the same bits on every machine.
 //
-// Why: the meta-learners' lanes (maze_engine.cpp) need log(beta0), log(beta_min), log(beta_max)
-// and a normal perturbation every `hold` steps. glibc's log is chosen at run time by CPU (an FMA
+// Why: lane kernels need logarithms of their parameters and of normal deviates drawn by their
+// scalar part (engine::normal_draw, lanes.hpp). glibc's log is chosen at run time by CPU (an FMA
 // variant on AVX2 machines), so its bits are the machine's; the engine's results must not be.
 // This is one algorithm of separately rounded IEEE-754 operations (no FMA; compile with
 // -ffp-contract=off, as everything of the engine), scalar only: the lanes that use it are scalar.

@@ -23,7 +23,7 @@ struct MazeRun {
 };
 
 /// One step of a traced run (trace.csv): the agent in `state` took `action` at `temperature`
-/// (NaN for epsilon-greedy), the move's outcome was `event`, after which the agent's frustration
+/// (NaN for an agent without one), the move's outcome was `event`, after which the agent's frustration
 /// was `frustration` and its regime `regime` (NaN and -1 for agents without frustration).
 /// `epoch` counts from 1, `step` from 1 within the epoch; a state is row * cols + col.
 struct MazeTraceStep {

@@ -5,7 +5,7 @@
 // that `soc plot` reads), so a name is data and never becomes a path or a command:
 //
 //   name    1-48 characters: letters, digits and _ . + -, starting with a letter or digit
-//           ("annealed-0.05", "dyna-q+", "nine_months"); no '/', no space, no quote
+//           ("annealed-0.05", "frustration+pe", "nine_months"); no '/', no space, no quote
 //   label   1-80 characters, none of them a control character (no newline, tab or NUL)
 //   colour  "#rrggbb", "#aarrggbb", or a colour name of lower-case letters, digits and '-'
 //           ("dark-red"), at most 32 characters

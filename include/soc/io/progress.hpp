@@ -9,8 +9,8 @@
 // is wrong by 2x when the expensive runs come first. Runs of similar cost form a group (one agent
 // on one maze, add_group()); a group's unfinished runs are expected to cost what its finished
 // ones did on average (a group with none finished: the mean over all finished runs). The share
-// is of agent steps; the time left is of thread time (a Dyna-Q+ step, with its planning, costs
-// more than a Q-learning one), scaled by the wall time per thread second so far.
+// is of agent steps; the time left is of thread time (a step with planning, of a model-based
+// agent, costs more than a Q-learning one), scaled by the wall time per thread second so far.
 //
 // A ProgressMonitor lets someone else watch and stop a run (soc.run in Python): every advance()
 // publishes the state to it, and once it is cancelled the next advance() throws soc::Cancelled,

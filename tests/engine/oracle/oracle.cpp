@@ -1,0 +1,131 @@
+#include "tests/engine/oracle/oracle.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "soc/engine/exp.hpp"
+#include "soc/engine/log.hpp"
+
+namespace soc::engine::test {
+namespace {
+std::map<std::string, OracleFactory, std::less<>>& oracles() {
+  static std::map<std::string, OracleFactory, std::less<>> registry;
+  return registry;
+}
+}  // namespace
+
+bool register_oracle(std::string_view type, OracleFactory factory) {
+  oracles().emplace(std::string(type), factory);
+  return true;
+}
+
+bool has_oracle(std::string_view type) { return oracles().contains(type); }
+
+double max4(const double* q) {
+  double m = q[0];
+  for (int i = 1; i < 4; ++i) m = q[i] > m ? q[i] : m;
+  return m;
+}
+
+int softmax_draw(const double* q, double tau, PhiloxStream& rng) {
+  const double mx = max4(q);
+  const double inv = 1.0 / tau;
+  double w[4];
+  for (int i = 0; i < 4; ++i) {
+    const double x = (q[i] - mx) * inv;
+    w[i] = q[i] == mx ? 1.0 : x < -38.0 ? 0.0 : exp_scalar(x);
+  }
+  const double total = ((w[0] + w[1]) + w[2]) + w[3];
+  const double u = rng.uniform() * total;
+  double cum = 0.0;
+  int a = 0;
+  for (int i = 0; i < 3; ++i) {
+    cum += w[i];
+    if (cum <= u) ++a;
+  }
+  while (a > 0 && w[a] == 0.0) --a;
+  return a;
+}
+
+int greedy_draw(const double* q, PhiloxStream& rng) {
+  const double best = max4(q);
+  std::vector<int> ties;
+  for (int i = 0; i < 4; ++i) {
+    if (q[i] == best) ties.push_back(i);
+  }
+  return ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
+}
+
+double normal_deviate(PhiloxStream& rng) {
+  while (true) {
+    const double u = 2.0 * rng.uniform() - 1.0, v = 2.0 * rng.uniform() - 1.0;
+    const double r2 = u * u + v * v;
+    if (r2 < 1.0 && r2 > 0.0) return u * std::sqrt(-2.0 * log_scalar(r2) / r2);
+  }
+}
+
+MazeRun oracle_run(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
+                   const AgentSpec& spec, std::uint64_t key) {
+  PhiloxStream rng(key);
+  const QParams qp = std::visit([](const auto& s) { return s.q; }, spec);
+  const int states = schedule.layouts.front().cells();
+  const auto found = oracles().find(agent_type(spec));
+  if (found == oracles().end()) {
+    throw std::invalid_argument("no oracle for agent type " + std::string(agent_type(spec)));
+  }
+  const std::unique_ptr<OracleAgent> agent = found->second(spec, states);
+  std::vector<double> Q(static_cast<std::size_t>(states) * 4, qp.initial);
+  MazeRun out;
+  out.steps.resize(static_cast<std::size_t>(epochs));
+  if (agent->records_frustration()) {
+    out.frustration_mean.resize(out.steps.size());
+    out.regime.resize(out.steps.size());
+  }
+  for (int e = 1; e <= epochs; ++e) {
+    const MazeLayout& m = schedule.layouts[schedule.layout_at(e)];
+    Cell at = m.start();
+    int steps = 0;
+    bool reached = false;
+    agent->start_epoch();
+    while (true) {
+      const int s = m.index(at);
+      const double* q = &Q[static_cast<std::size_t>(s) * 4];
+      const int a = agent->act(q, s, rng);
+      const Cell to = m.target(at, static_cast<MazeAction>(a));
+      const bool goal = to == m.goal();
+      const bool bump = to == at;
+      const double r = goal ? rewards.goal : bump ? rewards.bump : rewards.move;
+      ++steps;
+      const double target = goal ? r : r + qp.gamma * max4(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
+      double& qa = Q[static_cast<std::size_t>(s) * 4 + static_cast<std::size_t>(a)];
+      const double before = qa;
+      qa += agent->alpha() * (target - qa);
+      agent->learn({.state = s,
+                    .action = a,
+                    .event = goal ? MazeEvent::kGoal : bump ? MazeEvent::kBump : MazeEvent::kMove,
+                    .reward = r,
+                    .target = target,
+                    .before = before,
+                    .after = qa});
+      at = to;
+      if (goal) {
+        reached = true;
+        break;
+      }
+      if (steps >= cap) break;
+    }
+    const auto ei = static_cast<std::size_t>(e - 1);
+    out.steps[ei] = reached ? steps : cap + 1;
+    if (agent->records_frustration()) {
+      out.frustration_mean[ei] = agent->epoch_mean(steps);
+      out.regime[ei] = agent->epoch_regime();
+    }
+  }
+  return out;
+}
+
+}  // namespace soc::engine::test

@@ -1,0 +1,71 @@
+#pragma once
+// The engine test's oracle: one run of an agent on the changing maze, written here from the
+// equations (docs/model.md, maze_engine.hpp and each lane kernel's definition) without the
+// engine's kernels, one scalar step after another. The maze, the backup and the epoch records
+// are here (oracle.cpp); each agent type's choice and updates are in a file of their own,
+// oracle_<name>.cpp, which registers it under the type's name (OpenSpiel's registration by the
+// game's own file). The engine test checks that every type with a lane kernel has one.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "soc/agents/catalogue.hpp"
+#include "soc/core/regime.hpp"
+#include "soc/engine/maze_run.hpp"
+#include "soc/engine/random.hpp"
+#include "soc/envs/maze.hpp"
+
+namespace soc::engine::test {
+
+/// A step as the oracle's agents learn from it: after the backup of Q(state, action).
+struct OracleStep {
+  int state = 0;
+  int action = 0;
+  MazeEvent event = MazeEvent::kMove;
+  double reward = 0.0;
+  double target = 0.0;  // r at the goal, r + gamma max Q(s', .) otherwise
+  double before = 0.0;  // Q(s, a) before the backup
+  double after = 0.0;   // and after it
+};
+
+class OracleAgent {
+ public:
+  virtual ~OracleAgent() = default;
+  /// The action in `state`, whose Q row is q[0..3].
+  virtual int act(const double* q, int state, PhiloxStream& rng) = 0;
+  /// After the backup.
+  virtual void learn(const OracleStep& /*step*/) {}
+  /// The learning rate of the next backup.
+  [[nodiscard]] virtual double alpha() const = 0;
+  virtual void start_epoch() {}
+  /// Whether the run records a frustration mean and a regime per epoch, and those of the epoch
+  /// just ended (of `steps` steps).
+  [[nodiscard]] virtual bool records_frustration() const { return false; }
+  [[nodiscard]] virtual double epoch_mean(int /*steps*/) const { return 0.0; }
+  [[nodiscard]] virtual Regime epoch_regime() const { return Regime::kControl; }
+};
+
+/// Makes the oracle of a spec of one type.
+using OracleFactory = std::unique_ptr<OracleAgent> (*)(const AgentSpec& spec, int states);
+/// Registers the oracle of the agent type named `type` (AgentType<Spec>::name); returns true, for
+/// a namespace-scope initialiser in the oracle's file.
+bool register_oracle(std::string_view type, OracleFactory factory);
+/// Whether an agent type has an oracle.
+bool has_oracle(std::string_view type);
+
+/// One run of the agent on the maze with the stream of `key`: what the engine must give, bit for
+/// bit.
+MazeRun oracle_run(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
+                   const AgentSpec& spec, std::uint64_t key);
+
+// The choices the agents share, as maze_engine.hpp defines them.
+double max4(const double* q);
+/// The softmax draw at temperature tau (one uniform).
+int softmax_draw(const double* q, double tau, PhiloxStream& rng);
+/// The greedy action, ties by below(ties).
+int greedy_draw(const double* q, PhiloxStream& rng);
+/// Marsaglia's polar method, the first deviate of each accepted pair, with log_scalar.
+double normal_deviate(PhiloxStream& rng);
+
+}  // namespace soc::engine::test
