@@ -101,22 +101,6 @@ HWY_INLINE V pick(D d, VI at, V v0, V v1, V v2, V v3) {
                                        hn::IfThenElse(hn::RebindMask(d, hn::Eq(at, hn::Set(di, 3))), v3, v0)));
 }
 
-/// The weight of an action of value qk in the softmax draw: 1 at the maximum m, 0 below e^-38 of
-/// it (docs/model.md 2.1), else exp((qk - m) inv). The exponential only where some lane needs it:
-/// when every lane's weight is 1 or 0, as in most steps of a nearly greedy agent, its result
-/// would be selected away in every lane. (A function, not a lambda: forced inline, which a
-/// lambda at one lane was not.)
-template <class D, class V = hn::Vec<D>>
-HWY_INLINE V softmax_weight(D d, V qk, V m, V inv) {
-  const V one = hn::Set(d, 1.0);
-  const V x = hn::Mul(hn::Sub(qk, m), inv);
-  const auto at_max = hn::Eq(qk, m);
-  const auto negligible_x = hn::Lt(x, hn::Set(d, kNegligibleExponent));
-  const V fixed = hn::IfThenElseZero(at_max, one);
-  if (hn::AllTrue(d, hn::Or(at_max, negligible_x))) return fixed;
-  return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, hn::Zero(d), exp_vector(d, x)));
-}
-
 /// The softmax draw at temperature tau (maze_engine.hpp's definition) for the lanes in `draw`,
 /// which each take one uniform; the action of the others is undefined.
 template <class D>
@@ -130,8 +114,20 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<D>> softmax_choice(DrawState<D>& st, hn::V
   const VI ione = hn::Set(di, 1);
   const VI izero = hn::Zero(di);
   const V inv = hn::Div(one, tau);
-  const V w0 = softmax_weight(d, st.q0, st.m, inv), w1 = softmax_weight(d, st.q1, st.m, inv);
-  const V w2 = softmax_weight(d, st.q2, st.m, inv), w3 = softmax_weight(d, st.q3, st.m, inv);
+  const V negligible = hn::Set(d, kNegligibleExponent);  // docs/model.md 2.1: e^-38
+  const V m = st.m;
+  // The exponential only where some lane needs it: when every lane's weight is 1 (the maximum)
+  // or 0 (below e^-38), as in most steps of a nearly greedy agent, its result would be selected
+  // away in every lane. Forced inline: at one lane GCC would call it (6% slower).
+  auto weight = [&](V qk) HWY_ATTR __attribute__((always_inline)) {
+    const V x = hn::Mul(hn::Sub(qk, m), inv);
+    const auto at_max = hn::Eq(qk, m);
+    const auto negligible_x = hn::Lt(x, negligible);
+    const V fixed = hn::IfThenElseZero(at_max, one);
+    if (hn::AllTrue(d, hn::Or(at_max, negligible_x))) return fixed;
+    return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, zero, exp_vector(d, x)));
+  };
+  const V w0 = weight(st.q0), w1 = weight(st.q1), w2 = weight(st.q2), w3 = weight(st.q3);
   const V total = hn::Add(hn::Add(hn::Add(w0, w1), w2), w3);
   const V u = hn::Mul(st.uniform(draw), total);
   auto counted = [&](V cum) { return hn::IfThenElseZero(hn::RebindMask(di, hn::Le(cum, u)), ione); };
@@ -243,8 +239,10 @@ HWY_INLINE bool lane_step_at(D d, K& kernel, LaneShared& s, std::size_t i) {
     st.target = hn::IfThenElse(hn::RebindMask(d, goal), st.r, hn::Add(st.r, hn::Mul(hn::Set(d, s.gamma), m2)));
     st.qa = pick(d, a, q0, q1, q2, q3);
     st.updated = hn::Add(st.qa, hn::Mul(st.alpha, hn::Sub(st.target, st.qa)));
-    hn::ScatterIndex(st.updated, d, s.q, hn::Add(row, a));
+    // The kernel's updates before the scatter of the new Q(s, a) (they do not read the Q table):
+    // their loads then precede the scatter instead of waiting behind it.
     const bool attention = LaneOps<K>::learn(kernel, st);  // some lane needs after_step
+    hn::ScatterIndex(st.updated, d, s.q, hn::Add(row, a));
 
     const VI steps = hn::Add(hn::LoadU(di, s.steps + i), ione);
     hn::StoreU(steps, di, s.steps + i);
