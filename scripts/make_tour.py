@@ -58,10 +58,12 @@ ax.set_xlabel("trial"); ax.set_ylabel("frustration"); ax.legend(); plt.show()"""
 
 `trace=1` records every step of run 0 of each agent (`output.trace_runs`): the state, the action, its
 outcome, the temperature it was drawn at, the frustration and the regime after it. The runs are those of
-the per-run table."""),
-    new_code_cell("""summary, runs, trace = soc.run("maze", runs=20, seed=0, per_run=True, trace=1, progress=False)
+the per-run table. `soc.run` returns every table `soc maze` writes, by its file's name (`r.steps`,
+`r.runs`, `r.trace`, `r.claims`, ...)."""),
+    new_code_cell("""r = soc.run("maze", runs=20, seed=0, trace=1, progress=False)
+runs, trace = r.steps, r.trace
 switch = 80
-post = runs[runs["epoch"] > switch].groupby("agent")["steps"].mean().rename("mean steps after the switch")
+post = runs[runs["epoch"] > switch].groupby("agent", observed=True)["steps"].mean().rename("mean steps after the switch")
 print(post.round(1).to_string())
 
 f = trace[(trace["agent"] == "frustration") & (trace["run"] == 0)].reset_index(drop=True)
@@ -87,25 +89,25 @@ print("steps per regime:", f.groupby("regime").size().to_dict())"""),
     new_markdown_cell("""## 3. A small sweep of the leak
 
 The frustration agent alone (`agents=`), four leaks, the same seeds for every value (common random numbers):
-the mean steps per epoch after the switch, with a 95% interval over runs."""),
+the mean steps per epoch after the switch (runs.csv's `post_mean_steps`, one value per run), with the 95%
+percentile bootstrap interval over runs that soc's own tables give (`soc.bootstrap_mean_ci`)."""),
     new_code_cell("""rows = []
 for leak in (0.25, 0.5, 1.0, 2.0):
-    _, runs = soc.run("maze", runs=30, seed=1, agents=["frustration"], per_run=True, progress=False,
-                      set={"agents.frustration.leak": leak})
-    per_run = runs[runs["epoch"] > switch].groupby("run")["steps"].mean()
-    half = 1.96 * per_run.std(ddof=1) / np.sqrt(len(per_run))
-    rows.append({"leak": leak, "mean": per_run.mean(), "low": per_run.mean() - half, "high": per_run.mean() + half})
+    per_run = soc.run("maze", runs=30, seed=1, agents=["frustration"], progress=False,
+                      set={"agents.frustration.leak": leak}).runs["post_mean_steps"]
+    low, high = soc.bootstrap_mean_ci(per_run, rng=soc.Rng(7))
+    rows.append({"leak": leak, "mean": per_run.mean(), "low": low, "high": high})
 sweep = pd.DataFrame(rows)
 print(sweep.round({"mean": 1, "low": 1, "high": 1}).to_string(index=False))
-assert len(sweep) == 4 and np.isfinite(sweep["mean"]).all()
+assert len(sweep) == 4 and np.isfinite(sweep["mean"]).all() and (sweep["high"] <= 5001).all()
 
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.errorbar(sweep["leak"], sweep["mean"], yerr=[sweep["mean"] - sweep["low"], sweep["high"] - sweep["mean"]],
             marker="o", capsize=3)
 ax.set_xscale("log"); ax.set_xlabel("leak L"); ax.set_ylabel("mean steps per epoch after the switch")
 plt.show()"""),
-    new_markdown_cell("""For a real grid over many seeds, see `soc compare --sweep` and the sweep documentation; the
-per-run tables here are the same numbers the command line writes to CSV."""),
+    new_markdown_cell("""For a real grid over many seeds, use `soc sweep` (docs/sweep.md: a resumable store,
+`soc.open_sweep` to read it here); the tables here are the same numbers the command line writes to CSV."""),
 ]
 
 nb = new_notebook(cells=cells, metadata={

@@ -16,8 +16,8 @@ engine, and gives its tables as pandas DataFrames for the same seed. A Python lo
 `soc maze --set 'run.engine="reference"'` (tested for the frustration and annealed agents), whose
 runs are other runs than the engine's of the same distribution (docs/model.md, 6.1).
 `ReachingEnv` draws its trial orders from a stream of its own (`reset(seed=...)`), not from the
-reaching experiment's. For `compare`, `soc.run` returns the learning curves (`curves.csv`); its
-metrics and rankings are in the command's output folder.
+reaching experiment's. `soc.run` returns a `soc.Result`: every table the command writes, by its file's
+name (for `compare`: `curves`, `metrics`, `runs`, `ranking`, `claims`), and the manifest.
 
 ## Install
 
@@ -47,9 +47,11 @@ a = agent.act(s, rng)
 s2, r, terminated, truncated, info = env.step(a)
 agent.observe(s, a, r, s2, terminated, info["event"])
 
-summary = soc.run("maze", runs=100, set={"agents.frustration.leak": 0.5})   # a pandas DataFrame
+r = soc.run("maze", runs=100, set={"agents.frustration.leak": 0.5})   # every table soc maze writes
+r.summary, r.runs, r.steps, r.claims        # pandas DataFrames by file name; r.manifest: manifest.json
 open("mine.toml", "w").write("[agents.frustration]\nleak = 0.5\n")     # changes that key alone
-summary, runs, trace = soc.run("maze", runs=20, config="mine.toml", per_run=True, trace=1)
+trace = soc.run("maze", runs=20, config="mine.toml", trace=1).trace    # every step of run 0
+low, high = soc.bootstrap_mean_ci(r.runs["post_mean_steps"], rng=soc.Rng(0))  # soc's 95% interval
 ```
 
 `soc.run` shows a tqdm bar in a terminal or a notebook (progress=False: none; a callable gets the

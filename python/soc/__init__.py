@@ -30,6 +30,7 @@ from ._soc import (  # noqa: E402
     Rng,
     Temperature,
     __version__,
+    bootstrap_mean_ci,
     data_file,
     error_factor,
     experiments,
@@ -96,10 +97,68 @@ def _tqdm_progress(name):
     return update
 
 
-def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, per_run=False,  # noqa: A002
-        trace=0, with_claims=False, sweep=False, progress=None, overrides=None, **keys):
+# Tidy dtypes, one reading of each concept wherever a table comes from (soc.run, a sweep's store): the
+# columns that name things are categorical, the 0/1 columns that say whether something happened are bool,
+# and an empty text cell (no regime where there is no frustration, no response) is missing (NaN).
+_CATEGORICAL = frozenset({"agent", "regime", "maze", "group", "stage", "kind", "metric", "measure", "parameter",
+                          "response", "label", "outcome", "comparison", "pass", "layout"})
+_BOOLEAN = frozenset({"reached", "reached_for", "success", "censored", "walking"})
+
+
+def _tidy(frame):
+    for column in frame.columns:
+        values = frame[column]
+        if values.dtype == object:
+            values = values.mask(values == "")
+            if column in _CATEGORICAL:
+                values = values.astype("category")
+            frame[column] = values
+        elif column in _BOOLEAN and values.dtype.kind in "iu" and values.isin([0, 1]).all():
+            frame[column] = values.astype(bool)
+    return frame
+
+
+class Result:
+    """What soc.run returns: every table the command writes, as pandas DataFrames named as its files
+    (`result.summary`, `result.runs` for runs.csv, `result.steps`, `result.claims` with claims.csv's columns
+    and values, `result.trace` when traced, ...), `result.tables` (the dict of them all, by name),
+    `result.manifest` (manifest.json as a dict) and `result.experiment`. `summary` is the experiment's main
+    table: summary.csv, compare's curves.csv, the sweep's sweep.csv. Dtypes are tidy: the columns that name
+    things (agent, regime, maze, group, ...) are categorical, the 0/1 outcome columns (reached, success, ...)
+    bool, an empty cell NaN; integer columns int64."""
+
+    def __init__(self, experiment, tables, manifest, summary):
+        self.experiment = experiment
+        self.tables = tables
+        self.manifest = manifest
+        self._summary = summary
+
+    @property
+    def summary(self):
+        return self.tables[self._summary]
+
+    def __getattr__(self, name):
+        tables = self.__dict__.get("tables")
+        if name.startswith("__") or tables is None:
+            raise AttributeError(name)
+        if name in tables:
+            return tables[name]
+        raise AttributeError(f"soc.run({self.__dict__.get('experiment')!r}) wrote no table {name!r}; "
+                             f"its tables: {', '.join(sorted(tables))}")
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self.__dict__.get("tables", {})))
+
+    def __repr__(self):
+        shown = ", ".join(f"{n} ({len(t)} rows)" for n, t in sorted(self.tables.items()))
+        return f"soc.Result({self.experiment}: {shown}; manifest)"
+
+
+def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, trace=0,  # noqa: A002
+        sweep=False, progress=None, overrides=None, per_run=None, with_claims=None, **keys):
     """Runs the experiment `name` ('maze', 'reaching', 'infants', 'helplessness', 'compare') as the soc
-    command does and returns its tables as pandas DataFrames.
+    command does and returns a soc.Result: every table the command writes, by its file's name
+    (result.summary, result.runs, result.claims, ...), and its manifest.
 
     `config` is a TOML file layered over the experiment's own configuration, as the command's --config
     (a file with only [maze] keeps the paper's agents). `set` is a dict of configuration keys (dotted, as
@@ -107,15 +166,12 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     more of them with '__' for the dots (agents__frustration__leak=0.5), and `overrides` is the old name
     of `set`. `agents` (a list of names) runs only those agents of the configuration, as --agents.
     `runs` (default: the configuration's), `seed` and `threads` (0: every core) are the
-    command's --runs, --seed and --threads; `sweep=True` runs compare's parameter sweep.
+    command's --runs, --seed and --threads; `sweep=True` runs compare's parameter sweep; `trace=N` records
+    every step of runs 0..N-1 of each agent (maze: output.trace_runs; result.trace).
 
-    Returns the summary table (summary.csv; compare: curves.csv; the sweep: sweep.csv), integer columns
-    as int64. With `per_run=True`, `trace=N` (maze: every step of runs 0..N-1 of each agent,
-    output.trace_runs) or `with_claims=True`, a tuple instead: the summary, then each requested table in
-    that order (per run: maze steps.csv, reaching sessions.csv, infants trials.csv, helplessness
-    epochs.csv, compare runs.csv; the trace: trace.csv; the claims: id, kind ('test' or
-    'by-construction'), description, value, comparison ('<=', '>=', '<', '>' or 'in' [threshold,
-    threshold_high]), threshold, threshold_high, verdict ('PASS', 'FAIL', 'SKIP') and the paper's words).
+    The tables are those of the output folder (docs/outputs.md), with tidy dtypes (soc.Result). The claims
+    (result.claims) have claims.csv's columns and values: id, description, value, comparison, threshold,
+    pass ('true', 'false' or 'skipped'), kind ('test' or 'by-construction'), threshold_high, paper, why.
 
     `progress`: None shows a tqdm bar in a notebook or a terminal (when tqdm is installed), False shows
     nothing, a callable is called on this thread with a dict (label, runs_done, runs_total, steps_done,
@@ -123,6 +179,9 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     within a fraction of a second and raises KeyboardInterrupt. Errors in the configuration raise
     soc.ConfigError naming the key.
     """
+    for old, instead in (("per_run", "result.steps, result.runs, ..."), ("with_claims", "result.claims")):
+        if locals()[old] is not None:
+            raise TypeError(f"soc.run: {old}= is gone; soc.run returns every table the command writes: {instead}")
     if isinstance(agents, str):
         agents = [agents]
     values = dict(overrides or {})
@@ -132,21 +191,13 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     known = _soc._python_tables()
     if name not in known:
         raise ConfigError(f'unknown experiment "{name}"; known: {", ".join(known)}')
-    summary_name, per_run_name, trace_name = known[name]
+    summary_name, _, trace_name = known[name]
     if trace:
         if not trace_name:
             traced = [n for n, t in known.items() if t[2]]
             raise ConfigError(f"soc.run: trace= is for {', '.join(map(repr, traced))} only, not {name!r}")
         values["output.trace_runs"] = int(trace)
     sets = [f"{key}={_toml(value)}" for key, value in values.items()]
-    summary_table = "sweep" if sweep else summary_name
-    tables = [summary_table]
-    if per_run:
-        if sweep:
-            raise ConfigError("soc.run: per_run=True is not for the sweep (its table is one row per variant)")
-        tables.append(per_run_name)
-    if trace:
-        tables.append(trace_name)
     callback = progress
     if progress is None:
         callback = _tqdm_progress(name) if (_sys.stderr.isatty() or _in_notebook()) else None
@@ -157,16 +208,15 @@ def run(name, runs=None, seed=0, threads=0, config=None, set=None, agents=None, 
     elif not callable(progress):
         raise TypeError("progress: expected None, True, False or a callable")
     try:
-        found, claims = _soc._run(name, runs, seed, threads, None if config is None else _os.fspath(config), sets,
-                                  sweep, tables, callback, list(agents or []))
+        found, manifest = _soc._run(name, runs, seed, threads, None if config is None else _os.fspath(config), sets,
+                                    sweep, [], callback, list(agents or []))
     finally:
         if callback is not None and hasattr(callback, "close"):
             callback.close()
-    frames = [_pd.DataFrame(found.get(t, {})) for t in tables]
-    if with_claims:
-        frames.append(_pd.DataFrame(claims, columns=["id", "kind", "description", "value", "comparison", "threshold",
-                                                     "threshold_high", "verdict", "paper"]))
-    return frames[0] if len(frames) == 1 else tuple(frames)
+    import json  # noqa: PLC0415
+
+    tables = {t: _tidy(_pd.DataFrame(columns)) for t, columns in found.items()}
+    return Result(name, tables, json.loads(manifest), "sweep" if sweep else summary_name)
 
 
 def _sets(set=None, keys=None):  # noqa: A002
@@ -253,7 +303,7 @@ class Sweep:
             raise KeyError(f"the store has no table {name!r}; it has: {', '.join(sorted(self._tables))}")
         if name not in self._frames:
             order = "cell" if name == "cells" else "key" if name == "meta" else "cell, row"
-            self._frames[name] = _pd.read_sql_query(f'SELECT * FROM "{name}" ORDER BY {order}', self._db)
+            self._frames[name] = _tidy(_pd.read_sql_query(f'SELECT * FROM "{name}" ORDER BY {order}', self._db))
         return self._frames[name]
 
     cells = property(lambda self: self.table("cells"))
@@ -292,8 +342,8 @@ def open_sweep(path):
 from . import _soc  # noqa: E402
 
 __all__ = [
-    "Agent", "ConfigError", "Discrete", "Frustration", "MazeEnv", "ReachingEnv", "Rng", "Temperature",
-    "Sweep", "__version__", "config", "data_file", "error_factor", "experiments", "gym", "make_agent", "open_sweep",
+    "Agent", "ConfigError", "Discrete", "Frustration", "MazeEnv", "ReachingEnv", "Result", "Rng", "Temperature",
+    "Sweep", "__version__", "bootstrap_mean_ci", "config", "data_file", "error_factor", "experiments", "gym", "make_agent", "open_sweep",
     "outcomes", "run",
     "softmax_entropy",
     "softmax_probabilities", "softmax_sample",

@@ -8,6 +8,7 @@
 #include "soc/core/controller.hpp"
 #include "soc/core/random.hpp"
 #include "soc/core/softmax.hpp"
+#include "soc/core/stats.hpp"
 #include "soc/core/temperature.hpp"
 #include "soc/agents/catalogue.hpp"
 
@@ -206,6 +207,20 @@ void init_core(py::module_& m) {
         return softmax_entropy(values_of(q), temperature);
       },
       py::arg("q"), py::arg("temperature"), "Entropy (nats) of the softmax distribution.");
+  m.def(
+      "bootstrap_mean_ci",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& values, int resamples, double level,
+         Rng& rng) {
+        const std::vector<double> v = values_of(values);
+        if (v.empty()) throw py::value_error("bootstrap_mean_ci: no values");
+        if (resamples < 1) throw py::value_error("bootstrap_mean_ci: resamples must be >= 1");
+        if (!(level > 0.0 && level < 1.0)) throw py::value_error("bootstrap_mean_ci: level must be in (0, 1)");
+        const Interval i = bootstrap_mean_ci(v, resamples, level, rng);
+        return py::make_tuple(i.low, i.high);
+      },
+      py::arg("values"), py::arg("resamples") = 1000, py::arg("level") = 0.95, py::arg("rng"),
+      "The percentile bootstrap interval (low, high) of the mean of `values` at `level`, from `resamples` "
+      "resamples drawn with `rng`: the interval soc's tables give (run.bootstrap resamples, 1000 by default).");
   m.def("error_factor", &error_factor, py::arg("f"), py::arg("k") = 2.0, "E_f = 1 - exp(-f/k) (the paper's eq. 5), raw: negative for negative f (Frustration.e_f() is the factor the model uses, in [0, 1]).");
 }
 

@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -246,37 +247,32 @@ void init_experiments(py::module_& m) {
         if (callback_error) throw std::move(*callback_error);
         if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
         if (error) std::rethrow_exception(error);
+        // Every table the run wrote (or those asked for), in this call's private folder: read whatever
+        // their size (a trace of a capped agent has 10^5 rows a run and more; the work limits bound it).
+        std::vector<std::string> names = tables;
+        if (names.empty()) {
+          for (const auto& entry : std::filesystem::directory_iterator(r.out)) {
+            if (entry.path().extension() == ".csv") names.push_back(entry.path().stem().string());
+          }
+          std::sort(names.begin(), names.end());
+        }
         py::dict out;
-        for (const std::string& t : tables) {
+        for (const std::string& t : names) {
           const std::filesystem::path file = r.out / (t + ".csv");
-          // The run's own tables, in this call's private folder: read whatever their size (a trace of a
-          // capped agent has 10^5 rows a run and more; the work limits bound it).
           if (std::filesystem::exists(file)) {
             out[py::str(t)] = columns_of(read_csv(file, std::numeric_limits<std::size_t>::max()));
           }
         }
-        py::list claims;
-        for (const Claim& c : r.claims) {
-          py::dict d;
-          d["id"] = c.id;
-          d["description"] = c.description;
-          d["value"] = c.value;
-          d["comparison"] = std::string(to_string(c.comparison));
-          d["threshold"] = c.threshold;
-          d["verdict"] = std::string(c.verdict());
-          d["kind"] = c.kind == ClaimKind::kTest ? "test" : "by-construction";
-          d["threshold_high"] = c.threshold_high;
-          d["paper"] = c.paper;
-          claims.append(d);
-        }
-        return py::make_tuple(out, claims);
+        const std::filesystem::path manifest = r.out / "manifest.json";
+        const std::string text = std::filesystem::exists(manifest) ? read_input_file(manifest, "the manifest") : std::string("{}");
+        return py::make_tuple(out, text);
       },
       py::arg("name"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = Int{py::int_(0)},
       py::arg("config") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("sweep") = false,
-      py::arg("tables") = std::vector<std::string>{"summary"}, py::arg("progress") = py::none(),
+      py::arg("tables") = std::vector<std::string>{}, py::arg("progress") = py::none(),
       py::arg("agents") = std::vector<std::string>{},
       "Runs a registered experiment: its configuration (or `config` layered over it) with `overrides` ('key=value' "
-      "strings, as --set), only `agents` when given (--agents); returns ({table: columns as NumPy arrays} for each of `tables` the run wrote, claims). `progress(state)` is called on this thread as runs finish. Ctrl-C stops the run (KeyboardInterrupt). "
+      "strings, as --set), only `agents` when given (--agents); returns ({table: columns as NumPy arrays} for each of `tables` the run wrote, every CSV when `tables` is empty; the manifest's JSON text). `progress(state)` is called on this thread as runs finish. Ctrl-C stops the run (KeyboardInterrupt). "
       "Use soc.run.");
 }
 

@@ -53,28 +53,62 @@ def test_python_loop_reproduces_soc_maze_step_for_step():
                 assert recorded == want[(name, run, epoch)], (name, run, epoch)
 
 
-def test_run_returns_the_summary_and_the_claims_as_data_frames():
-    summary, claims = soc.run("maze", runs=4, seed=0, with_claims=True, progress=False)
+def test_run_returns_every_table_by_name_and_the_manifest():
+    r = soc.run("maze", runs=4, seed=0, progress=False)
+    assert isinstance(r, soc.Result) and r.experiment == "maze"
+    summary, claims = r.summary, r.claims
     assert isinstance(summary, pd.DataFrame) and isinstance(claims, pd.DataFrame)
+    assert summary is r.tables["summary"]
     assert list(summary.columns) == ["agent", "epoch", "mean", "ci_low", "ci_high", "median", "capped_fraction"]
     assert len(summary) == 4 * 140
     assert summary["epoch"].dtype == np.int64 and summary["mean"].dtype == np.float64
+    # Every table soc maze writes, the per-run metrics (runs.csv) among them, and the manifest.
+    assert set(r.tables) == {"claims", "layouts", "runs", "steps", "summary"}
+    assert list(r.runs.columns[:4]) == ["agent", "run", "pre_mean_steps", "post_mean_steps"] and len(r.runs) == 4 * 4
+    assert r.manifest["experiment"] == "maze" and r.manifest["runs"] == 4
+    # The claims as claims.csv spells them: pass is true, false or skipped (as in a sweep's store).
+    assert list(claims.columns) == ["id", "description", "value", "comparison", "threshold", "pass", "kind",
+                                    "threshold_high", "paper", "why"]
     assert set(claims["id"]) >= {"M2", "M3", "M4"}
-    assert set(claims["verdict"]) <= {"PASS", "FAIL", "SKIP"}
+    assert set(claims["pass"]) <= {"true", "false", "skipped"}
+    assert "summary (560 rows)" in repr(r)
+    with pytest.raises(AttributeError, match="wrote no table 'trace'; its tables: claims, layouts"):
+        r.trace
     again = soc.run("maze", runs=4, seed=0, progress=False)
-    assert summary.equals(again)
+    assert summary.equals(again.summary)
     leak = soc.run("maze", runs=2, agents__frustration__leak=0.5, progress=False)
-    assert len(leak) == 4 * 140
+    assert len(leak.summary) == 4 * 140
     with pytest.raises(soc.ConfigError, match="laek"):
         soc.run("maze", runs=2, set={"agents.frustration.laek": 0.5})
     with pytest.raises(soc.ConfigError, match="unknown experiment"):
         soc.run("mazes")
+    # The flags of the positional tuple are gone, with a message saying where the tables are.
+    with pytest.raises(TypeError, match=r"per_run= is gone.*result.steps"):
+        soc.run("maze", runs=1, per_run=True)
+    with pytest.raises(TypeError, match=r"with_claims= is gone.*result.claims"):
+        soc.run("maze", runs=1, with_claims=True)
+
+
+def test_tables_have_tidy_dtypes():
+    """Names are categorical, 0/1 outcomes bool, an empty cell NaN: in soc.run's tables and a store's alike."""
+    steps = soc.run("maze", runs=2, set={"maze.epochs": 90}, progress=False).steps
+    assert steps["agent"].dtype == "category" and steps["regime"].dtype == "category"
+    assert steps["reached"].dtype == bool and steps["steps"].dtype == np.int64
+    # No regime where there is no frustration: missing, not "".
+    no_frustration = steps["frustration_mean"].isna()
+    assert no_frustration.any() and steps.loc[no_frustration, "regime"].isna().all()
+    assert steps.loc[~no_frustration, "regime"].notna().all()
+    trials = soc.run("infants", runs=1, progress=False).trials
+    assert trials["reached"].dtype == bool and trials["group"].dtype == "category"
+    sessions = soc.run("reaching", runs=1, progress=False).sessions
+    assert sessions["censored"].dtype == bool and sessions["stage"].dtype == "category"
 
 
 def test_run_takes_a_config_file_layered_over_the_defaults_and_sets(tmp_path):
     mine = tmp_path / "mine.toml"
     mine.write_text("[maze]\ncap = 3000\nepochs = 100\n[run]\nruns = 3\n")
-    summary, runs = soc.run("maze", config=mine, set={"maze.switch_after": [50]}, per_run=True, progress=False)
+    r = soc.run("maze", config=mine, set={"maze.switch_after": [50]}, progress=False)
+    summary, runs = r.summary, r.steps
     assert sorted(summary["agent"].unique()) == ["annealed-0.001", "annealed-0.05", "constant-0.1", "frustration"]
     assert summary["epoch"].max() == 100
     assert list(runs.columns) == ["agent", "run", "epoch", "steps", "reached", "frustration_mean", "regime"]
@@ -87,7 +121,8 @@ def test_run_takes_a_config_file_layered_over_the_defaults_and_sets(tmp_path):
 
 
 def test_run_traces_the_first_runs():
-    _, runs, trace = soc.run("maze", runs=2, trace=1, per_run=True, set={"maze.epochs": 90}, progress=False)
+    r = soc.run("maze", runs=2, trace=1, set={"maze.epochs": 90}, progress=False)
+    runs, trace = r.steps, r.trace
     assert list(trace.columns) == ["agent", "run", "epoch", "step", "state", "action", "outcome", "frustration",
                                    "temperature", "regime"]
     f = trace[trace["agent"] == "frustration"]
@@ -171,7 +206,7 @@ def test_concurrent_runs_do_not_collide():
 
     def one():
         try:
-            results.append(np.asarray(soc.run("maze", runs=3, seed=1, threads=1, progress=False)["mean"]))
+            results.append(np.asarray(soc.run("maze", runs=3, seed=1, threads=1, progress=False).summary["mean"]))
         except Exception as e:  # noqa: BLE001 - the test reports any failure
             errors.append(e)
 
@@ -236,30 +271,19 @@ def _same_table(frame, path):
 
 @pytest.mark.parametrize("name", soc.experiments())
 def test_run_gives_the_numbers_soc_writes(name, tmp_path):
-    """README: soc.run gives the same numbers as the command. The summary and per-run tables of soc.run,
-    value for value, are the files `soc NAME` writes for the same runs and seed; its claims are claims.csv's
-    (verdict PASS/FAIL/SKIP for pass true/false/skipped)."""
+    """README: soc.run gives the same numbers as the command. Every table of soc.run, value for value, is
+    the file `soc NAME` writes for the same runs and seed, claims.csv included; and it has every table."""
     runs, seed = 3, 11
-    summary, per_run, claims = soc.run(name, runs=runs, seed=seed, threads=2, per_run=True, with_claims=True,
-                                       progress=False)
+    r = soc.run(name, runs=runs, seed=seed, threads=2, progress=False)
     out = tmp_path / name
     subprocess.run([SOC_BIN, name, "--runs", str(runs), "--seed", str(seed), "--threads", "1", "--quiet", "--out",
                     str(out)], check=True, stdout=subprocess.DEVNULL)
-    summary_table, per_run_table, _ = soc._soc._python_tables()[name]  # the file behind each table
-    _same_table(summary, out / f"{summary_table}.csv")
-    _same_table(per_run, out / f"{per_run_table}.csv")
-    with open(out / "claims.csv", newline="") as f:
-        written = list(csv.DictReader(f))
-    assert [c["id"] for c in written] == list(claims["id"])
-    verdicts = {"true": "PASS", "false": "FAIL", "skipped": "SKIP"}
-    for c, (_, row) in zip(written, claims.iterrows()):
-        assert verdicts[c["pass"]] == row["verdict"], c["id"]
-        assert c["kind"] == row["kind"] and c["comparison"] == row["comparison"], c["id"]
-        for key in ("value", "threshold", "threshold_high"):
-            if c[key] == "":
-                assert row[key] is None or np.isnan(row[key]), (c["id"], key)
-            else:
-                assert float(c[key]) == row[key], (c["id"], key)
+    written = sorted(p.stem for p in out.glob("*.csv"))
+    assert sorted(r.tables) == written
+    for table in written:
+        _same_table(r.tables[table], out / f"{table}.csv")
+    summary_table, _, _ = soc._soc._python_tables()[name]  # the file behind the summary
+    assert r.summary is r.tables[summary_table]
 
 
 def test_config_is_what_print_config_prints():

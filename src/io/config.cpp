@@ -1,6 +1,8 @@
 #include "soc/io/config.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -700,6 +702,73 @@ void put_toml(toml::table& into, const std::string& key, const nlohmann::json& v
     into.insert_or_assign(key, v.get<std::string>());
   }
 }
+
+// toml++'s printer (the shared library Debian ships, built without floating-point to_chars) writes
+// every float with 17 significant digits: decay = 0.90000000000000002. This rewrites each float value
+// of its output in the shortest form that reads back to the same double (fmt's, e.g. 0.9, 1e-06),
+// with ".0" where it would read as an integer. Only values are touched: a token after '=' or, in a
+// value's array, after '[' or ','; never a key, a table header or anything inside a string.
+std::string shortest_floats(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  char last = '\n';    // the last character outside strings and spaces
+  int array_depth = 0;  // open '[' of values
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const char ch = text[i];
+    if (ch == '"' || ch == '\'') {  // a string, copied as it is (basic strings with their escapes)
+      const bool triple = text.substr(i, 3) == std::string(3, ch);
+      const std::size_t open = triple ? 3 : 1;
+      std::size_t j = i + open;
+      while (j < text.size()) {
+        if (ch == '"' && text[j] == '\\') {
+          j += 2;
+          continue;
+        }
+        if (text.substr(j, open) == std::string(open, ch)) break;
+        ++j;
+      }
+      j = std::min(text.size(), j + open);
+      out.append(text.substr(i, j - i));
+      last = ch;
+      i = j;
+      continue;
+    }
+    const bool value_start = last == '=' || (array_depth > 0 && (last == '[' || last == ','));
+    if (value_start && (std::isdigit(static_cast<unsigned char>(ch)) != 0 || ch == '-' || ch == '+')) {
+      std::size_t j = i;
+      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) != 0 || text[j] == '.' ||
+                                 text[j] == '-' || text[j] == '+' || text[j] == '_')) {
+        ++j;
+      }
+      const std::string_view token = text.substr(i, j - i);
+      const bool is_float = token.find_first_of(".eE") != std::string_view::npos &&
+                            token.find_first_of("_xobnai") == std::string_view::npos;
+      double v = 0.0;
+      const char* first = token.data() + (token.front() == '+' ? 1 : 0);
+      const auto [end, ec] = std::from_chars(first, token.data() + token.size(), v);
+      if (is_float && ec == std::errc() && end == token.data() + token.size() && std::isfinite(v)) {
+        std::string shortest = fmt::format("{}", v);
+        if (shortest.find_first_of(".e") == std::string::npos) shortest += ".0";
+        out += shortest;
+      } else {
+        out.append(token);
+      }
+      last = token.back();
+      i = j;
+      continue;
+    }
+    if (ch == '[') {
+      if (last == '=' || array_depth > 0) ++array_depth;
+    } else if (ch == ']') {
+      if (array_depth > 0) --array_depth;
+    }
+    out += ch;
+    if (ch != ' ' && ch != '\t') last = ch;
+    ++i;
+  }
+  return out;
+}
 }  // namespace
 
 std::string Config::resolved_toml() const {
@@ -707,7 +776,7 @@ std::string Config::resolved_toml() const {
   for (const auto& [k, v] : resolved_.items()) put_toml(t, k, v);
   std::ostringstream out;
   out << t << '\n';
-  return out.str();
+  return shortest_floats(out.str());
 }
 
 }  // namespace soc

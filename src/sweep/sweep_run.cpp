@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include "soc/core/error.hpp"
 #include "soc/experiments/common.hpp"
@@ -187,6 +188,15 @@ void validate(Sweep& s, const SweepOptions& o) {
   }
 }
 
+// Whether two printed configurations (TOML) hold the same tables, keys and values.
+bool same_values(const std::string& a, const std::string& b) {
+  try {
+    return toml::parse(a) == toml::parse(b);
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
 // The store's tables for this sweep; refuses a store of another sweep or with changed shared cells.
 // Returns the cells to run (store ids in Sweep::cells[i].index, renumbered to the store's).
 std::vector<std::size_t> prepare_store(Store& db, Sweep& s) {
@@ -207,12 +217,17 @@ std::vector<std::size_t> prepare_store(Store& db, Sweep& s) {
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     SweepCell& c = s.cells[i];
     const std::string identity = nlohmann::json(c.values).dump();
-    const auto found = db.query("SELECT cell, hash, done FROM cells WHERE identity = ?1", sweep::params(identity));
+    const auto found = db.query("SELECT cell, hash, done, config FROM cells WHERE identity = ?1", sweep::params(identity));
     if (found.empty()) {
       fresh.push_back(i);
       continue;
     }
     const auto& row = found.front();
+    // The same configuration printed otherwise (by an earlier soc, which wrote numbers with 17
+    // digits) is the same cell: the values decide, not their spelling. The store keeps its hash.
+    if (row[1].get<std::string>() != c.hash && same_values(row[3].get<std::string>(), c.config)) {
+      c.hash = row[1].get<std::string>();
+    }
     if (row[1].get<std::string>() != c.hash) {
       changed.push_back(fmt::format("cell {} ({}): config hash {} here, {} in the store",
                                     row[0].get<std::int64_t>(), sweep::describe(s, c), c.hash.substr(0, 12),

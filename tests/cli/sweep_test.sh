@@ -49,6 +49,14 @@ expect "a sweep runs its grid" 0 "ran 18 of 18 cells" -- sweep grid.toml --store
   = "$(sqlite3 -csv a.sqlite "SELECT agent, run, printf('%.9g', post_mean_steps) FROM runs WHERE cell = 3" | tr -d '"' | sort)" ] \
   && ok "a cell is soc maze with its keys" || bad "a cell is soc maze with its keys"
 expect "run again: nothing to do" 0 "ran 0 of 18 cells" -- sweep grid.toml --store a.sqlite --quiet
+# A store whose cells an earlier soc printed with 17-digit numbers (decay = 0.90000000000000002) and
+# hashed so: the same values, so the same cells; a changed value is still refused.
+cp a.sqlite old-spelling.sqlite
+sqlite3 old-spelling.sqlite "UPDATE cells SET config = replace(config, 'gamma = 0.99', 'gamma = 0.98999999999999999'), hash = 'old' || substr(hash, 4)"
+expect "numbers spelt with 17 digits are the same cells" 0 "ran 0 of 18 cells" -- sweep grid.toml --store old-spelling.sqlite --quiet
+sqlite3 old-spelling.sqlite "UPDATE cells SET config = replace(config, 'gamma = 0.98999999999999999', 'gamma = 0.98')"
+expect "a changed value is not" 2 "18 of the cells this sweep shares with the store have another configuration" \
+  -- sweep grid.toml --store old-spelling.sqlite --quiet
 
 # kill -9 in the middle, then the same command: the store equals the uninterrupted one.
 "$soc" sweep grid.toml --store b.sqlite --quiet >/dev/null 2>&1 &

@@ -23,7 +23,7 @@ import soc
 venv = os.path.realpath(sys.argv[1])
 assert os.path.realpath(soc.__file__).startswith(venv), soc.__file__
 assert os.path.realpath(soc.data_file("configs/maze.toml")).startswith(venv), soc.data_file("configs/maze.toml")
-summary = soc.run("maze", runs=2, progress=False)
+summary = soc.run("maze", runs=2, progress=False).summary
 assert len(summary) == 4 * 140 and summary["epoch"].dtype == "int64"
 env = soc.gym.make("soc/Maze-v0")
 assert env.reset(seed=0)[1] == {"epoch": 1, "layout": 0}

@@ -1,10 +1,13 @@
 #include "soc/io/config.hpp"
 
+#include <bit>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "soc/core/error.hpp"
@@ -36,6 +39,40 @@ TEST(Config, ReadsValuesAndRecordsDefaults) {
   EXPECT_EQ(c.resolved()["maze"]["cap"], 5000);
   EXPECT_EQ(c.resolved()["agents"]["annealed-0.05"]["floor"], 0.05);
   EXPECT_NO_THROW(c.check_unknown());
+}
+
+// --print-config writes each number in the shortest form that reads back to the same double
+// (decay = 0.9, not toml++'s 0.90000000000000002), and touches nothing but values: not a key that
+// looks like a number, not a table header, not a string.
+TEST(Config, PrintedNumbersAreShortestAndReadBackBitForBit) {
+  // Every value a configuration may hold lies within kMaxMagnitude (1e6) of 0.
+  const std::vector<double> values = {0.9, 0.1 + 0.2, 1e-6, -1e6, 5e-324, 999999.99999999988, 100.0, 0.0, 123456.0,
+                                      2.5e-300, 1.0 / 3.0};
+  std::string doc = "[\"1e5\"]\nlabel = \"0.90000000000000002 = 1e5\"\nlist = [0.5, 1, 2.25]\n";
+  for (std::size_t i = 0; i < values.size(); ++i) doc += fmt::format("v{} = {:.17g}\n", i, values[i]);
+  Config c = Config::from_string(doc, "t.toml");
+  ConfigSection t = c.root().section("1e5");
+  EXPECT_EQ(t.string("label", ""), "0.90000000000000002 = 1e5");
+  EXPECT_EQ(t.numbers("list", {}), (std::vector<double>{0.5, 1.0, 2.25}));
+  const Range any{};
+  for (std::size_t i = 0; i < values.size(); ++i) EXPECT_EQ(t.number(fmt::format("v{}", i), 0.0, any), values[i]);
+  const std::string printed = c.resolved_toml();
+  EXPECT_NE(printed.find("v0 = 0.9\n"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("v1 = 0.30000000000000004\n"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("v6 = 100.0\n"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("v7 = 0.0\n"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("[ 0.5, 1.0, 2.25 ]"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("0.90000000000000002 = 1e5"), std::string::npos) << "a string is not touched: " << printed;
+  EXPECT_NE(printed.find("1e5"), std::string::npos) << printed;
+  Config again = Config::from_string(printed, "printed.toml");
+  ConfigSection u = again.root().section("1e5");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double v = u.number(fmt::format("v{}", i), 0.0, any);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(v), std::bit_cast<std::uint64_t>(values[i])) << i << ": " << printed;
+  }
+  EXPECT_EQ(u.string("label", ""), "0.90000000000000002 = 1e5");
+  EXPECT_EQ(u.numbers("list", {}), (std::vector<double>{0.5, 1.0, 2.25}));
+  EXPECT_EQ(again.resolved_toml(), printed);
 }
 
 TEST(Config, UnknownKeysAreListedWithTheValidOnes) {
