@@ -231,7 +231,7 @@ class ReachingEnv(_Env):
 
     def __init__(self, distances=(30, 37, 47, 60, 70), repeats=6, shuffled=True, body=None, render_mode=None):
         self._init_common(render_mode)
-        self._env = _soc.ReachingEnv(list(distances), repeats, bool(shuffled), dict(body or {}))
+        self._env = _soc.ReachingEnv(list(distances), repeats, shuffled, dict(body or {}))
         self.observation_space = Discrete(self._env.observation_space.n)
         self.action_space = Discrete(2)
         self.reward_range = (0.0, 1.0)

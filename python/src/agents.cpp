@@ -109,11 +109,14 @@ void init_agents(py::module_& m) {
           "The action for `state`, drawn with `rng` (which the agent keeps alive: a model-based agent plans with it).")
       .def(
           "observe",
-          [](Checked& a, const Int& state_arg, const Int& action_arg, double reward, const Int& next_state_arg,
-             bool terminated, const py::object& event) {
+          [](Checked& a, const Int& state_arg, const Int& action_arg, const Real& reward_arg, const Int& next_state_arg,
+             const Flag& terminated_arg, const py::object& event) {
             const int state = a.state(state_arg, "state");
             const int next_state = a.state(next_state_arg, "next_state");
             const int action = a.action(action_arg);
+            const double reward = reward_arg.get("observe: reward");
+            if (!std::isfinite(reward)) throw ConfigError("observe: reward must be a finite number");
+            const bool terminated = terminated_arg.get("observe: terminated");
             a.agent->observe({state, action, reward, next_state, terminated, event_index(event)});
           },
           py::arg("state"), py::arg("action"), py::arg("reward"), py::arg("next_state"), py::arg("terminated"),

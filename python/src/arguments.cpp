@@ -1,4 +1,4 @@
-// The checks of what Python hands the bindings: integer arguments (Int) and dicts read as
+// The checks of what Python hands the bindings: integer, real and yes/no arguments (Int, Real, Flag) and dicts read as
 // configuration tables (table_config), one definition for every binding.
 #include <algorithm>
 #include <cmath>
@@ -51,6 +51,36 @@ std::int64_t Int::in(std::string_view what, std::int64_t low, std::int64_t high)
                                   printable(py::str(value).cast<std::string>().substr(0, 40)), low, high));
   }
   return x;
+}
+
+namespace {
+// A NumPy bool (numpy.bool_): a dtype of kind 'b'.
+bool is_numpy_bool(const py::handle& v) {
+  if (!py::hasattr(v, "dtype")) return false;
+  try {
+    return py::getattr(v, "dtype").attr("kind").cast<std::string>() == "b";
+  } catch (const py::error_already_set&) {
+    return false;
+  } catch (const py::cast_error&) {
+    return false;
+  }
+}
+}  // namespace
+
+double Real::get(std::string_view what) const {
+  const bool number = PyFloat_Check(value.ptr()) || is_integer(value) ||
+                      (!PyBool_Check(value.ptr()) && !PyUnicode_Check(value.ptr()) && !PyBytes_Check(value.ptr()) &&
+                       !is_numpy_bool(value) && py::hasattr(value, "__float__"));
+  if (!number) throw ConfigError(fmt::format("{}: expected a number, got {}", what, shown(value)));
+  const double x = PyFloat_AsDouble(value.ptr());
+  if (x == -1.0 && PyErr_Occurred() != nullptr) throw py::error_already_set();
+  return x;
+}
+
+bool Flag::get(std::string_view what) const {
+  if (PyBool_Check(value.ptr())) return value.ptr() == Py_True;
+  if (is_numpy_bool(value) && py::hasattr(value, "__bool__")) return py::bool_(value);
+  throw ConfigError(fmt::format("{}: expected True or False, got {}", what, shown(value)));
 }
 
 std::uint64_t Int::seed(std::string_view what, std::uint64_t low) const {

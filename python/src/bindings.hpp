@@ -37,6 +37,22 @@ struct Int {
   [[nodiscard]] std::uint64_t seed(std::string_view what, std::uint64_t low = 0) const;
 };
 
+/// A real-number argument as Python passed it, unconverted (a signature shows it as `float`): a
+/// Python int or float, a NumPy number, anything with __float__; not a bool (True is not 1.0 here),
+/// not a string. get() refuses the rest with soc.ConfigError naming the argument ("observe: reward:
+/// expected a number, got str 'x'"), not pybind11's "incompatible function arguments".
+struct Real {
+  pybind11::object value;
+  [[nodiscard]] double get(std::string_view what) const;
+};
+
+/// A yes/no argument: a Python bool or a NumPy bool and nothing else (0.3 is not True, as pybind11's
+/// own conversion would have it). get() refuses the rest with soc.ConfigError naming the argument.
+struct Flag {
+  pybind11::object value;
+  [[nodiscard]] bool get(std::string_view what) const;
+};
+
 /// A Python dict as the TOML table [table] of a Config, read as a configuration file is: the values
 /// may be numbers, bools, strings, lists and dicts of them, the keys bare names. `source` names the
 /// call in the errors (soc.ConfigError), which name the key (table.key) and its valid range.
@@ -78,6 +94,31 @@ struct type_caster<soc::python::Int> {
     return true;
   }
   static handle cast(const soc::python::Int& v, return_value_policy /*policy*/, handle /*parent*/) {
+    return v.value.inc_ref();
+  }
+};
+/// soc::python::Real and Flag: any Python object, passed on unconverted (the binding checks it).
+template <>
+struct type_caster<soc::python::Real> {
+  PYBIND11_TYPE_CASTER(soc::python::Real, const_name("float"));
+  bool load(handle src, bool /*convert*/) {
+    if (!src) return false;
+    value.value = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const soc::python::Real& v, return_value_policy /*policy*/, handle /*parent*/) {
+    return v.value.inc_ref();
+  }
+};
+template <>
+struct type_caster<soc::python::Flag> {
+  PYBIND11_TYPE_CASTER(soc::python::Flag, const_name("bool"));
+  bool load(handle src, bool /*convert*/) {
+    if (!src) return false;
+    value.value = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const soc::python::Flag& v, return_value_policy /*policy*/, handle /*parent*/) {
     return v.value.inc_ref();
   }
 };

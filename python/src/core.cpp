@@ -19,22 +19,31 @@ namespace soc::python {
 namespace {
 // The regime thresholds through the reader of a configuration's [regimes] table: the same keys,
 // types and ranges as in a config file.
+// A default value of a Real argument.
+Real real(double v) { return Real{py::float_(v)}; }
+
 RegimeParams regimes_from(const py::dict& d) {
   return read_table("regimes", d, "Frustration(regimes)",
                     [](ConfigSection r) { return parse_regimes(r, RegimeParams{}); });
 }
 
-FrustrationController make_frustration(double leak, double dt, const std::string& scheme, double initial, double floor,
-                                       double scale, double k, const py::dict& regimes, double prediction_error,
-                                       std::optional<double> minimum, std::optional<double> slow_leak) {
+FrustrationController make_frustration(const Real& leak, const Real& dt, const std::string& scheme, const Real& initial,
+                                       const Real& floor, const Real& scale, const Real& k, const py::dict& regimes,
+                                       const Real& prediction_error, const std::optional<Real>& minimum,
+                                       const std::optional<Real>& slow_leak) {
   ControllerParams p;
-  p.frustration = {.leak = leak, .dt = dt, .initial = initial, .scheme = parse_scheme(scheme)};
-  p.temperature = {.kind = TemperatureKind::kFrustration, .floor = floor, .scale = scale};
-  p.learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 1.0, .k = k};
+  p.frustration = {.leak = leak.get("Frustration: leak"),
+                   .dt = dt.get("Frustration: dt"),
+                   .initial = initial.get("Frustration: initial"),
+                   .scheme = parse_scheme(scheme)};
+  p.temperature = {.kind = TemperatureKind::kFrustration,
+                   .floor = floor.get("Frustration: floor"),
+                   .scale = scale.get("Frustration: scale")};
+  p.learning_rate = {.kind = LearningRateKind::kFrustration, .alpha = 1.0, .k = k.get("Frustration: k")};
   p.regimes = regimes_from(regimes);
-  p.signal.prediction_error = prediction_error;
-  if (minimum) p.signal.minimum = *minimum;
-  p.signal.slow_leak = slow_leak;
+  p.signal.prediction_error = prediction_error.get("Frustration: prediction_error");
+  if (minimum) p.signal.minimum = minimum->get("Frustration: minimum");
+  if (slow_leak) p.signal.slow_leak = slow_leak->get("Frustration: slow_leak");
   return FrustrationController(p);
 }
 
@@ -74,12 +83,12 @@ FrustrationController frustration_from(const py::tuple& t) {
   }
   const auto a = t[0].cast<py::dict>();
   auto opt = [&](const char* key) {
-    return a[key].is_none() ? std::optional<double>{} : std::optional<double>{a[key].cast<double>()};
+    return a[key].is_none() ? std::optional<Real>{} : std::optional<Real>{Real{a[key]}};
   };
-  FrustrationController c = make_frustration(
-      a["leak"].cast<double>(), a["dt"].cast<double>(), a["scheme"].cast<std::string>(), a["initial"].cast<double>(),
-      a["floor"].cast<double>(), a["scale"].cast<double>(), a["k"].cast<double>(), a["regimes"].cast<py::dict>(),
-      a["prediction_error"].cast<double>(), opt("minimum"), opt("slow_leak"));
+  auto num = [&](const char* key) { return Real{a[key]}; };
+  FrustrationController c = make_frustration(num("leak"), num("dt"), a["scheme"].cast<std::string>(), num("initial"),
+                                             num("floor"), num("scale"), num("k"), a["regimes"].cast<py::dict>(),
+                                             num("prediction_error"), opt("minimum"), opt("slow_leak"));
   const auto v = t[1].cast<py::tuple>();
   FrustrationController::State st;
   st.fast = v[0].cast<double>();
@@ -137,27 +146,32 @@ void init_core(py::module_& m) {
       "copies with what it has integrated (a checkpoint).")
       .def(py::pickle(&frustration_state, &frustration_from))
       .def(py::init(&make_frustration),
-           py::arg("leak") = 1.0, py::arg("dt") = 1.0, py::arg("scheme") = "exact", py::arg("initial") = 0.0,
-           py::arg("floor") = 0.001, py::arg("scale") = 1.0, py::arg("k") = 2.0, py::arg("regimes") = py::dict(),
-           py::arg("prediction_error") = 0.0, py::arg("minimum") = py::none(), py::arg("slow_leak") = py::none(),
+           py::arg("leak") = real(1.0), py::arg("dt") = real(1.0), py::arg("scheme") = "exact",
+           py::arg("initial") = real(0.0), py::arg("floor") = real(0.001), py::arg("scale") = real(1.0),
+           py::arg("k") = real(2.0), py::arg("regimes") = py::dict(), py::arg("prediction_error") = real(0.0),
+           py::arg("minimum") = py::none(), py::arg("slow_leak") = py::none(),
            "leak >= 0, dt > 0, scheme 'exact' or 'euler', floor > 0; regimes: a dict of the classifier's thresholds; "
            "prediction_error >= 0; minimum: None or a number <= initial; slow_leak: None or in (0, leak).")
       .def(
           "update",
-          [](FrustrationController& c, double outcome, double td_error) {
+          [](FrustrationController& c, const Real& outcome_arg, const Real& td_error_arg) {
+            const double outcome = outcome_arg.get("update: outcome");
+            const double td_error = td_error_arg.get("update: td_error");
             // The C++ step trusts its caller; from Python a NaN would be kept as "control".
             if (!std::isfinite(outcome)) throw std::invalid_argument("update: the outcome must be a finite number");
             if (!std::isfinite(td_error)) throw std::invalid_argument("update: td_error must be a finite number");
             return c.observe(outcome, td_error);
           },
-          py::arg("outcome"), py::arg("td_error") = 0.0,
+          py::arg("outcome"), py::arg("td_error") = Real{py::float_(0.0)},
           "Integrates one outcome A_o (finite) and, with prediction_error set, the step's TD error (target - Q(s, a) "
           "before the backup); returns the new frustration signal.")
       .def_property_readonly("value", &FrustrationController::frustration,
                              "The frustration signal: f, or f - (slow_leak/leak) g with two integrators.")
       .def_property_readonly("fast", &FrustrationController::fast, "The (paper's) integrator f.")
       .def_property_readonly("slow", &FrustrationController::slow, "The slow integrator g (0 without slow_leak).")
-      .def("set_value", &FrustrationController::set_frustration, py::arg("f"),
+      .def(
+          "set_value", [](FrustrationController& c, const Real& f) { c.set_frustration(f.get("set_value: f")); },
+          py::arg("f"),
            "Sets the signal directly (e.g. the reset at walking onset) and classifies it; with slow_leak the slow "
            "integrator keeps its value and the fast one is set to f + (slow_leak/leak) * slow.")
       .def("e_f", &FrustrationController::error_factor, "E_f = 1 - exp(-f/k) (the paper's eq. 5) as the model uses it, in [0, 1]: 0 for negative f.")
@@ -172,56 +186,65 @@ void init_core(py::module_& m) {
   py::class_<TemperatureSource>(m, "Temperature",
                                 "A softmax temperature source: 'constant' (value), 'annealed' (max(floor, tau0 * "
                                 "decay^t)) or 'frustration' (max(floor, scale * f)).")
-      .def(py::init([](const std::string& kind, double value, double tau0, double decay, double floor, double scale) {
+      .def(py::init([](const std::string& kind, const Real& value, const Real& tau0, const Real& decay,
+                       const Real& floor, const Real& scale) {
              return TemperatureSource({.kind = parse_temperature_kind(kind),
-                                       .value = value,
-                                       .tau0 = tau0,
-                                       .decay = decay,
-                                       .floor = floor,
-                                       .scale = scale});
+                                       .value = value.get("Temperature: value"),
+                                       .tau0 = tau0.get("Temperature: tau0"),
+                                       .decay = decay.get("Temperature: decay"),
+                                       .floor = floor.get("Temperature: floor"),
+                                       .scale = scale.get("Temperature: scale")});
            }),
-           py::arg("kind") = "annealed", py::arg("value") = 1.0, py::arg("tau0") = 9.0, py::arg("decay") = 0.9,
-           py::arg("floor") = 0.001, py::arg("scale") = 1.0)
-      .def("current", &TemperatureSource::current, py::arg("frustration") = 0.0, "The temperature for the next action.")
+           py::arg("kind") = "annealed", py::arg("value") = real(1.0), py::arg("tau0") = real(9.0),
+           py::arg("decay") = real(0.9), py::arg("floor") = real(0.001), py::arg("scale") = real(1.0))
+      .def(
+          "current",
+          [](const TemperatureSource& t, const Real& f) { return t.current(f.get("current: frustration")); },
+          py::arg("frustration") = real(0.0), "The temperature for the next action.")
       .def("advance", &TemperatureSource::advance, "One step of the annealing clock.")
       .def("reset", &TemperatureSource::reset, "Back to t = 0.");
 
   m.def(
       "softmax_sample",
-      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, double temperature, Rng& rng) {
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, const Real& temperature, Rng& rng) {
         const std::vector<double> v = values_of(q);
-        return softmax_sample(v, temperature, rng);
+        return softmax_sample(v, temperature.get("softmax_sample: temperature"), rng);
       },
       py::arg("q"), py::arg("temperature"), py::arg("rng"),
       "Draws an index with probability exp(q/T)/sum exp(q/T), computed stably (one uniform draw).");
   m.def(
       "softmax_probabilities",
-      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, double temperature) {
-        const std::vector<double> p = softmax_probabilities(values_of(q), temperature);
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, const Real& temperature) {
+        const std::vector<double> p =
+            softmax_probabilities(values_of(q), temperature.get("softmax_probabilities: temperature"));
         return py::array_t<double>(static_cast<py::ssize_t>(p.size()), p.data());
       },
       py::arg("q"), py::arg("temperature"), "The softmax distribution, as a NumPy array.");
   m.def(
       "softmax_entropy",
-      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, double temperature) {
-        return softmax_entropy(values_of(q), temperature);
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& q, const Real& temperature) {
+        return softmax_entropy(values_of(q), temperature.get("softmax_entropy: temperature"));
       },
       py::arg("q"), py::arg("temperature"), "Entropy (nats) of the softmax distribution.");
   m.def(
       "bootstrap_mean_ci",
-      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& values, int resamples, double level,
-         Rng& rng) {
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& values, const Int& resamples_arg,
+         const Real& level_arg, Rng& rng) {
         const std::vector<double> v = values_of(values);
-        if (v.empty()) throw py::value_error("bootstrap_mean_ci: no values");
-        if (resamples < 1) throw py::value_error("bootstrap_mean_ci: resamples must be >= 1");
-        if (!(level > 0.0 && level < 1.0)) throw py::value_error("bootstrap_mean_ci: level must be in (0, 1)");
+        if (v.empty()) throw ConfigError("bootstrap_mean_ci: no values");
+        const int resamples = resamples_arg.in_int("bootstrap_mean_ci: resamples", 1, 10'000'000);
+        const double level = level_arg.get("bootstrap_mean_ci: level");
+        if (!(level > 0.0 && level < 1.0)) throw ConfigError("bootstrap_mean_ci: level must be in (0, 1)");
         const Interval i = bootstrap_mean_ci(v, resamples, level, rng);
         return py::make_tuple(i.low, i.high);
       },
-      py::arg("values"), py::arg("resamples") = 1000, py::arg("level") = 0.95, py::arg("rng"),
+      py::arg("values"), py::arg("resamples") = Int{py::int_(1000)}, py::arg("level") = real(0.95), py::arg("rng"),
       "The percentile bootstrap interval (low, high) of the mean of `values` at `level`, from `resamples` "
       "resamples drawn with `rng`: the interval soc's tables give (run.bootstrap resamples, 1000 by default).");
-  m.def("error_factor", &error_factor, py::arg("f"), py::arg("k") = 2.0, "E_f = 1 - exp(-f/k) (the paper's eq. 5), raw: negative for negative f (Frustration.e_f() is the factor the model uses, in [0, 1]).");
+  m.def(
+      "error_factor",
+      [](const Real& f, const Real& k) { return error_factor(f.get("error_factor: f"), k.get("error_factor: k")); },
+      py::arg("f"), py::arg("k") = real(2.0), "E_f = 1 - exp(-f/k) (the paper's eq. 5), raw: negative for negative f (Frustration.e_f() is the factor the model uses, in [0, 1]).");
 }
 
 }  // namespace soc::python

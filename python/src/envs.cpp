@@ -92,8 +92,8 @@ class PyMazeEnv {
 
 class PyReachingEnv {
  public:
-  PyReachingEnv(const std::vector<double>& distances, const Int& repeats, bool shuffled, const py::dict& body)
-      : env_(make(distances, repeats.in_int("ReachingEnv: repeats", 1), shuffled, body)) {}
+  PyReachingEnv(const std::vector<double>& distances, const Int& repeats, const Flag& shuffled, const py::dict& body)
+      : env_(make(distances, repeats.in_int("ReachingEnv: repeats", 1), shuffled.get("ReachingEnv: shuffled"), body)) {}
 
   py::tuple reset(const std::optional<Int>& seed) {
     if (seed) rng_ = make_stream(seed->seed("ReachingEnv.reset: seed"), "reaching-env", "", 0);
@@ -187,9 +187,9 @@ void init_envs(py::module_& m) {
                             "The reaching task: an episode is a session of trials with objects at `distances` (cm), "
                             "each `repeats` times; action 0 = do not reach, 1 = reach; reward 1 when the know-how "
                             "module says the reach succeeds. `body`: a dict of body dimensions (cm, degrees).")
-      .def(py::init<const std::vector<double>&, const Int&, bool, const py::dict&>(),
+      .def(py::init<const std::vector<double>&, const Int&, const Flag&, const py::dict&>(),
            py::arg("distances") = std::vector<double>{30, 37, 47, 60, 70}, py::arg("repeats") = Int{py::int_(6)},
-           py::arg("shuffled") = true, py::arg("body") = py::dict())
+           py::arg("shuffled") = Flag{py::bool_(true)}, py::arg("body") = py::dict())
       .def("reset", &PyReachingEnv::reset, py::arg("seed") = py::none(),
            "Starts a session: (observation, info). With a seed the trial order's stream restarts from it.")
       .def("step", &PyReachingEnv::step, py::arg("action"),

@@ -191,3 +191,55 @@ def test_integer_arguments_are_checked_at_every_binding(call, value):
         assert "'move', 'bump', 'goal' or an index" in message  # an event is also a name
     else:
         assert "expected an integer, got " + type(value).__name__ in message, message
+
+
+# Every binding that takes a number or a yes/no: a value of another type is soc.ConfigError naming the
+# argument, never pybind11's "incompatible function arguments" nor a silent conversion (True as 1.0, 0.3 as
+# True, which pybind11's own conversion allows).
+NUMBERS = {
+    "observe reward": (lambda v: _agent().observe(0, 0, v, 0, False), "reward"),
+    "Frustration leak": (lambda v: soc.Frustration(leak=v), "leak"),
+    "Frustration minimum": (lambda v: soc.Frustration(initial=1.0, minimum=v), "minimum"),  # None: no minimum
+    "Frustration update": (lambda v: soc.Frustration().update(v), "outcome"),
+    "Frustration td_error": (lambda v: soc.Frustration().update(0.1, v), "td_error"),
+    "Frustration set_value": (lambda v: soc.Frustration().set_value(v), "f"),
+    "Temperature decay": (lambda v: soc.Temperature(decay=v), "decay"),
+    "Temperature current": (lambda v: soc.Temperature().current(v), "frustration"),
+    "softmax_sample temperature": (lambda v: soc.softmax_sample([0.0, 1.0], v, soc.Rng(0)), "temperature"),
+    "softmax_probabilities temperature": (lambda v: soc.softmax_probabilities([0.0, 1.0], v), "temperature"),
+    "softmax_entropy temperature": (lambda v: soc.softmax_entropy([0.0, 1.0], v), "temperature"),
+    "error_factor f": (lambda v: soc.error_factor(v), "f"),
+    "bootstrap_mean_ci level": (lambda v: soc.bootstrap_mean_ci([1.0, 2.0], level=v, rng=soc.Rng(0)), "level"),
+}
+FLAGS = {
+    "observe terminated": (lambda v: _agent().observe(0, 0, 0.0, 0, v), "terminated"),
+    "ReachingEnv shuffled": (lambda v: soc.ReachingEnv(shuffled=v), "shuffled"),
+}
+
+
+@pytest.mark.parametrize("call", sorted(NUMBERS))
+@pytest.mark.parametrize("value", ["0.5", True, None, [0.5]])
+def test_number_arguments_are_checked_at_every_binding(call, value):
+    f, name = NUMBERS[call]
+    if value is None and call == "Frustration minimum":
+        assert f(value).value == 1.0  # an optional argument: None is its default
+        return
+    with pytest.raises(soc.ConfigError, match=f"{name}: expected a number, got {type(value).__name__}"):
+        f(value)
+
+
+@pytest.mark.parametrize("call", sorted(NUMBERS))
+def test_number_arguments_take_python_and_numpy_numbers(call):
+    f, _ = NUMBERS[call]
+    for good in (0.5, np.float32(0.5), np.float64(0.5)):
+        f(good)
+
+
+@pytest.mark.parametrize("call", sorted(FLAGS))
+@pytest.mark.parametrize("value", [0.3, 1, 0, "True", None])
+def test_yes_no_arguments_take_only_a_bool(call, value):
+    f, name = FLAGS[call]
+    with pytest.raises(soc.ConfigError, match=f"{name}: expected True or False, got {type(value).__name__}"):
+        f(value)
+    f(True)
+    f(np.bool_(False))
