@@ -135,7 +135,9 @@ class MazeEnv(_Env):
     episode still meets the paper's change at epoch 81. options={"epoch": k} restarts the schedule at
     epoch k (options={"epoch": 1}: from the start), options={"layout": j} at the first epoch of layout j.
     render_mode "ansi" gives the maze as text with the agent as 'A'; "rgb_array" a (rows*16, cols*16, 3)
-    uint8 image (walls dark, start blue, goal green, agent red).
+    uint8 image (walls dark, start blue, goal green, agent red). It pickles and deep-copies mid-episode (the
+    layouts kept as text, so a copy does not depend on the folder it is loaded in) and the copy continues
+    exactly as the original.
     """
 
     def __init__(self, layouts, schedule=(), cap=5000, rewards=None, render_mode=None):
@@ -226,7 +228,8 @@ class ReachingEnv(_Env):
 
     reset(seed=s) restarts the trial order's stream from s; reset() continues it. render_mode "ansi"
     gives the trial as text; "rgb_array" a (48, 400, 3) uint8 strip: the reachable range green, the
-    object red (reachable) or grey, at its distance.
+    object red (reachable) or grey, at its distance. It pickles and deep-copies mid-episode, its stream
+    included, and the copy continues exactly as the original.
     """
 
     def __init__(self, distances=(30, 37, 47, 60, 70), repeats=6, shuffled=True, body=None, render_mode=None):

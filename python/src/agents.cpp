@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -70,6 +72,11 @@ namespace {
 // unchecked) against the sizes of its Q table.
 struct Checked {
   std::unique_ptr<Agent> agent;
+  // make_agent's arguments, which a pickle keeps with the agent's checkpoint (Agent::state).
+  std::string name;
+  int states = 0;
+  int actions = 0;
+  py::dict params{};
   // The stream of the latest act(): a model-based agent keeps a pointer to it for its planning in observe(),
   // so it must outlive that call. One reference, replaced on every act (py::keep_alive would add
   // one per call and never let go).
@@ -96,7 +103,30 @@ const std::string& make_agent_doc() {
 void init_agents(py::module_& m) {
   py::class_<Checked>(m, "Agent",
                     "A tabular agent: act(state, rng) -> action; observe(state, action, reward, next_state, "
-                    "terminated, event) after each step; reset() for a new run.")
+                    "terminated, event) after each step; reset() for a new run. It pickles and copies with "
+                    "what it has learned (a checkpoint: its values, counts, model and controller), and the "
+                    "copy continues exactly as the original would.")
+      .def(py::pickle(
+          [](const Checked& a) {
+            const std::vector<double> state = a.agent->state();
+            return py::make_tuple(a.name, a.states, a.actions, a.params,
+                                  py::array_t<double>(static_cast<py::ssize_t>(state.size()), state.data()));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5 || !py::isinstance<py::str>(t[0]) || !py::isinstance<py::dict>(t[3])) {
+              throw std::invalid_argument("Agent: a pickled state is (name, states, actions, parameters, checkpoint)");
+            }
+            const int states = Int{t[1]}.in_int("Agent pickle: states", 1);
+            const int actions = Int{t[2]}.in_int("Agent pickle: actions", 1);
+            const auto name = t[0].cast<std::string>();
+            const auto params = t[3].cast<py::dict>();
+            py::kwargs kwargs;
+            for (auto item : params) kwargs[item.first] = item.second;
+            Checked a{build_agent(name, states, actions, kwargs), name, states, actions, params, py::none()};
+            const auto state = t[4].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+            a.agent->restore(std::span<const double>(state.data(), static_cast<std::size_t>(state.size())));
+            return a;
+          }))
       .def(
           "act",
           [](Checked& a, const Int& state_arg, Rng& rng) {
@@ -165,7 +195,7 @@ void init_agents(py::module_& m) {
       [](const std::string& name, const Int& states_arg, const Int& actions_arg, const py::kwargs& params) {
         const int states = states_arg.in_int("make_agent: states", 1);
         const int actions = actions_arg.in_int("make_agent: actions", 1);
-        return Checked{build_agent(name, states, actions, params), py::none()};
+        return Checked{build_agent(name, states, actions, params), name, states, actions, py::dict(params), py::none()};
       },
       py::arg("name"), py::arg("states"), py::arg("actions") = Int{py::int_(kMazeActions)},
       make_agent_doc().c_str());

@@ -44,7 +44,28 @@ class PyMazeEnv {
  public:
   PyMazeEnv(const std::vector<std::string>& layouts, const std::vector<Int>& schedule, const Int& cap,
             const py::dict& rewards)
-      : env_(make(layouts, schedule, cap, rewards)) {}
+      : env_(make(layouts, schedule, cap, rewards)), rewards_(rewards) {
+    // What a pickle rebuilds it from: each layout's text (so that it does not depend on the folder it
+    // is read in), the schedule, the cap and the rewards.
+    for (const MazeLayout& l : env_.schedule().layouts) layouts_.push_back(l.to_text());
+  }
+
+  [[nodiscard]] py::tuple pickled() const {
+    const MazeEnv::State st = env_.state();
+    return py::make_tuple(layouts_, env_.schedule().switch_after, env_.cap(), rewards_,
+                          py::make_tuple(st.epoch, st.steps, st.position));
+  }
+  static PyMazeEnv unpickled(const py::tuple& t) {
+    if (t.size() != 5) throw std::invalid_argument("MazeEnv: a pickled state is (layouts, schedule, cap, rewards, state)");
+    std::vector<Int> schedule;
+    for (auto v : t[1].cast<py::list>()) schedule.push_back(Int{py::reinterpret_borrow<py::object>(v)});
+    PyMazeEnv e(t[0].cast<std::vector<std::string>>(), schedule, Int{t[2]}, t[3].cast<py::dict>());
+    const auto st = t[4].cast<py::tuple>();
+    e.env_.restore({.epoch = Int{st[0]}.in_int("MazeEnv pickle: epoch", 0),
+                    .steps = Int{st[1]}.in_int("MazeEnv pickle: steps", 0),
+                    .position = Int{st[2]}.in_int("MazeEnv pickle: position", 0)});
+    return e;
+  }
 
   py::tuple reset(const std::optional<Int>& seed) {
     if (seed) static_cast<void>(seed->seed("MazeEnv.reset: seed"));
@@ -88,12 +109,37 @@ class PyMazeEnv {
     });
   }
   MazeEnv env_;
+  std::vector<std::string> layouts_;
+  py::dict rewards_;
 };
 
 class PyReachingEnv {
  public:
   PyReachingEnv(const std::vector<double>& distances, const Int& repeats, const Flag& shuffled, const py::dict& body)
-      : env_(make(distances, repeats.in_int("ReachingEnv: repeats", 1), shuffled.get("ReachingEnv: shuffled"), body)) {}
+      : env_(make(distances, repeats.in_int("ReachingEnv: repeats", 1), shuffled.get("ReachingEnv: shuffled"), body)),
+        body_(body) {}
+  // The stream lives here and the environment points to it: a copy re-points its own.
+  PyReachingEnv(const PyReachingEnv& o) : env_(o.env_), rng_(o.rng_), body_(o.body_) { env_.restore(o.env_.state(), rng_); }
+  PyReachingEnv& operator=(const PyReachingEnv&) = delete;
+
+  [[nodiscard]] py::tuple pickled() const {
+    const ReachingEnv::State st = env_.state();
+    const ReachingEnvParams& p = env_.params();
+    return py::make_tuple(p.distances, p.repeats, p.shuffled, body_, rng_.state(),
+                          py::make_tuple(st.order, st.next, st.started));
+  }
+  static PyReachingEnv unpickled(const py::tuple& t) {
+    if (t.size() != 6) {
+      throw std::invalid_argument("ReachingEnv: a pickled state is (distances, repeats, shuffled, body, stream, state)");
+    }
+    PyReachingEnv e(t[0].cast<std::vector<double>>(), Int{t[1]}, Flag{t[2]}, t[3].cast<py::dict>());
+    e.rng_ = Rng::from_state(t[4].cast<std::string>());
+    const auto st = t[5].cast<py::tuple>();
+    e.env_.restore({.order = st[0].cast<std::vector<int>>(), .next = Int{st[1]}.in_int("ReachingEnv pickle: next", 0),
+                    .started = Flag{st[2]}.get("ReachingEnv pickle: started")},
+                   e.rng_);
+    return e;
+  }
 
   py::tuple reset(const std::optional<Int>& seed) {
     if (seed) rng_ = make_stream(seed->seed("ReachingEnv.reset: seed"), "reaching-env", "", 0);
@@ -131,6 +177,7 @@ class PyReachingEnv {
   }
   ReachingEnv env_;
   Rng rng_{0};
+  py::dict body_;
 };
 
 }  // namespace
@@ -144,6 +191,7 @@ void init_envs(py::module_& m) {
                         "A grid maze that changes between epochs, in the Gymnasium convention. `layouts`: maze "
                         "files (or maze text: '#' wall, '.' free, 'S' start, 'G' goal); `schedule`: the epochs after "
                         "which the next layout takes over; `cap`: steps after which an epoch is truncated.")
+      .def(py::pickle([](const PyMazeEnv& e) { return e.pickled(); }, &PyMazeEnv::unpickled))
       .def(py::init<const std::vector<std::string>&, const std::vector<Int>&, const Int&, const py::dict&>(),
            py::arg("layouts"), py::arg("schedule") = std::vector<Int>{}, py::arg("cap") = Int{py::int_(5000)},
            py::arg("rewards") = py::dict())
@@ -187,6 +235,7 @@ void init_envs(py::module_& m) {
                             "The reaching task: an episode is a session of trials with objects at `distances` (cm), "
                             "each `repeats` times; action 0 = do not reach, 1 = reach; reward 1 when the know-how "
                             "module says the reach succeeds. `body`: a dict of body dimensions (cm, degrees).")
+      .def(py::pickle([](const PyReachingEnv& e) { return e.pickled(); }, &PyReachingEnv::unpickled))
       .def(py::init<const std::vector<double>&, const Int&, const Flag&, const py::dict&>(),
            py::arg("distances") = std::vector<double>{30, 37, 47, 60, 70}, py::arg("repeats") = Int{py::int_(6)},
            py::arg("shuffled") = Flag{py::bool_(true)}, py::arg("body") = py::dict())

@@ -179,3 +179,57 @@ def test_a_bad_pickled_state_is_refused():
 
     with pytest.raises(soc.ConfigError, match="Rng state"):
         pickle.loads(pickle.dumps(soc.Rng(1)).replace(b"1 0 0", b"1 x 0"))
+
+
+CATALOGUE_NAMES = ["frustration", "annealed", "constant", "q-softmax", "epsilon-greedy", "meta", "meta-simple", "vdbe",
+                   "dyna-q+", "dyna-q", "ucb"]
+
+
+@pytest.mark.parametrize("clone", ["pickle", "deepcopy"])
+@pytest.mark.parametrize("name", CATALOGUE_NAMES)
+def test_agents_pickle_and_copy_mid_run(name, clone):
+    """A checkpoint of an agent (what it has learned: values, counts, model, controller) continues exactly as
+    the original, with the parameters it was made with; for multiprocessing and for saving a run."""
+    import copy
+    import pickle
+
+    make = {"pickle": lambda o: pickle.loads(pickle.dumps(o)), "deepcopy": copy.deepcopy}[clone]
+    env = soc.MazeEnv([soc.data_file("data/mazes/m1.txt")], cap=200)
+    params = {"leak": 0.5, "outcomes": {"move": 0.2, "bump": -1.0, "goal": 5.0}} if name == "frustration" else {}
+    agent = soc.make_agent(name, env.observation_space.n, **params)
+    rng = soc.Rng(4)
+
+    def play(a, e, r, steps):
+        actions = []
+        s, _ = e.reset() if e.epoch == 0 else (e._last, None)
+        for _ in range(steps):
+            act = a.act(s, r)
+            s2, reward, terminated, truncated, info = e.step(act)
+            a.observe(s, act, reward, s2, terminated, info["event"])
+            actions.append(act)
+            s = e.reset()[0] if terminated or truncated else s2
+        e._last = s
+        return actions
+
+    play(agent, env, rng, 500)
+    twin, twin_env, twin_rng = make(agent), make(env), make(rng)
+    assert (twin.q == agent.q).all()
+    same = lambda x, y: x == y or (np.isnan(x) and np.isnan(y))  # noqa: E731
+    assert same(twin.temperature, agent.temperature) and same(twin.frustration, agent.frustration)
+    assert play(twin, twin_env, twin_rng, 500) == play(agent, env, rng, 500)
+    assert (twin.q == agent.q).all()
+
+
+def test_a_bad_pickled_agent_is_refused():
+    import pickle
+
+    agent = soc.make_agent("vdbe", 4)
+    name, states, actions, params, state = agent.__getstate__()
+    for bad, match in ((state[:-1], "ends before"), (np.append(state, 0.0), "more than"),
+                       (np.where(np.arange(len(state)) == 0, np.nan, state), "not finite")):
+        fresh = soc.Agent.__new__(soc.Agent)
+        with pytest.raises(ValueError, match=match):
+            fresh.__setstate__((name, states, actions, params, bad))
+    with pytest.raises(soc.ConfigError, match="unknown agent"):
+        soc.Agent.__new__(soc.Agent).__setstate__(("sarsa", states, actions, params, state))
+    assert pickle.loads(pickle.dumps(agent)).q.shape == (4, 4)

@@ -220,3 +220,50 @@ def test_environments_name_their_outcome_events():
     reaching = soc.ReachingEnv()
     assert list(reaching.outcomes) == ["failure", "success", "no_reach"]
     assert reaching.outcomes == soc.outcomes("reaching")
+
+
+@pytest.mark.parametrize("clone", ["pickle", "deepcopy"])
+def test_environments_pickle_and_copy_mid_episode(clone, tmp_path, monkeypatch):
+    """A checkpoint of an environment continues exactly: the maze's epoch, layout, steps and position (its
+    layouts kept as text, so the copy does not depend on the folder), the reaching task's trial orders and
+    stream."""
+    import copy
+
+    make = {"pickle": lambda o: pickle.loads(pickle.dumps(o)), "deepcopy": copy.deepcopy}[clone]
+    maze = soc.MazeEnv([M1, M2], schedule=[2], cap=100)
+    for _ in range(3):
+        maze.reset()
+        for a in (0, 1, 2, 3, 1):
+            maze.step(a)
+    monkeypatch.chdir(tmp_path)  # the maze files are not where the copy is made
+    twin = make(maze)
+    assert twin.epoch == maze.epoch == 3
+    moves = [0, 1, 1, 2, 3, 3, 0, 2] * 4
+    assert [twin.step(a)[:4] for a in moves] == [maze.step(a)[:4] for a in moves]
+    assert [twin.reset()[1] for _ in range(3)] == [maze.reset()[1] for _ in range(3)]
+
+    reaching = soc.ReachingEnv(repeats=3)
+    reaching.reset(seed=9)
+    for _ in range(7):
+        reaching.step(1)
+    twin = make(reaching)
+    assert [twin.step(k % 2)[:4] for k in range(8)] == [reaching.step(k % 2)[:4] for k in range(8)]
+    assert twin.reset()[0] == reaching.reset()[0]  # the stream continues too
+
+
+def test_a_bad_pickled_environment_is_refused():
+    maze = soc._soc.MazeEnv([M1], [], 30, {})
+    layouts, schedule, cap, rewards, (epoch, steps, position) = maze.__getstate__()
+    for bad, match in (((epoch, 31, position), "steps must be in"), ((1, 0, 10**6), "position must be in"),
+                       ((0, 5, position), "0 before the first epoch")):
+        fresh = soc._soc.MazeEnv.__new__(soc._soc.MazeEnv)
+        with pytest.raises(ValueError, match=match):
+            fresh.__setstate__((layouts, schedule, cap, rewards, bad))
+    reaching = soc._soc.ReachingEnv()
+    reaching.reset(1)
+    distances, repeats, shuffled, body, stream, (order, nxt, started) = reaching.__getstate__()
+    for bad, match in (((order[:-1], nxt, started), "whole blocks"), (([0] * len(order), nxt, started), "permutation"),
+                       ((order, len(order) + 1, started), "outside")):
+        fresh = soc._soc.ReachingEnv.__new__(soc._soc.ReachingEnv)
+        with pytest.raises(ValueError, match=match):
+            fresh.__setstate__((distances, repeats, shuffled, body, stream, bad))

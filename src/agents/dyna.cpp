@@ -76,4 +76,45 @@ std::string_view AgentType<DynaSpec>::main_key(const DynaSpec& /*spec*/) { retur
 double& AgentType<DynaSpec>::main_value(DynaSpec& s) { return s.kappa; }
 double AgentType<DynaSpec>::work(const DynaSpec& s) { return 1.0 + s.planning; }
 
+// The checkpoint: Q, the step count, the visited states in the order they were first visited, then
+// each pair's model (reward, next state or -1, terminal, step last tried).
+std::vector<double> DynaQPlusAgent::state() const {
+  std::vector<double> out;
+  q_.save(out);
+  out.push_back(static_cast<double>(time_));
+  out.push_back(static_cast<double>(visited_list_.size()));
+  for (const std::int32_t s : visited_list_) out.push_back(s);
+  for (const Model& m : model_) {
+    out.insert(out.end(), {m.reward, static_cast<double>(m.next), m.terminal ? 1.0 : 0.0, static_cast<double>(m.last)});
+  }
+  return out;
+}
+
+void DynaQPlusAgent::restore(std::span<const double> state) {
+  DynaQPlusAgent next = *this;
+  StateReader in(state, "dyna-q+");
+  next.q_.load(in);
+  constexpr std::int64_t kMax = std::int64_t{1} << 53;
+  next.time_ = in.integer("the step count", 0, kMax);
+  const int states = q_.states();
+  const auto visited = static_cast<std::size_t>(in.integer("the visited states' count", 0, states));
+  next.visited_.assign(static_cast<std::size_t>(states), 0);
+  next.visited_list_.clear();
+  for (std::size_t i = 0; i < visited; ++i) {
+    const auto s = static_cast<std::int32_t>(in.integer("a visited state", 0, states - 1));
+    if (next.visited_[static_cast<std::size_t>(s)] != 0) throw std::invalid_argument("dyna-q+: a checkpoint lists a state twice");
+    next.visited_[static_cast<std::size_t>(s)] = 1;
+    next.visited_list_.push_back(s);
+  }
+  for (Model& m : next.model_) {
+    m.reward = in.real("a model's reward");
+    m.next = static_cast<std::int32_t>(in.integer("a model's next state", -1, states - 1));
+    m.terminal = in.flag("a model's terminal");
+    m.last = in.integer("a model's last step", 0, next.time_);
+  }
+  in.finish();
+  next.rng_ = rng_;
+  *this = std::move(next);
+}
+
 }  // namespace soc

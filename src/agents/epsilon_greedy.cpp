@@ -34,4 +34,18 @@ std::string_view AgentType<EpsilonGreedySpec>::main_key(const EpsilonGreedySpec&
 double& AgentType<EpsilonGreedySpec>::main_value(EpsilonGreedySpec& s) { return s.epsilon; }
 double AgentType<EpsilonGreedySpec>::work(const EpsilonGreedySpec& /*spec*/) { return 1.0; }
 
+std::vector<double> EpsilonGreedyAgent::state() const {
+  std::vector<double> out;
+  q_.save(out);
+  return out;
+}
+
+void EpsilonGreedyAgent::restore(std::span<const double> state) {
+  EpsilonGreedyAgent next = *this;
+  StateReader in(state, "epsilon-greedy");
+  next.q_.load(in);
+  in.finish();
+  *this = std::move(next);
+}
+
 }  // namespace soc

@@ -85,4 +85,25 @@ std::string_view AgentType<MetaSpec>::main_key(const MetaSpec& s) { return s.per
 double& AgentType<MetaSpec>::main_value(MetaSpec& s) { return (s.perturb ? s.mu : s.beta_scale); }
 double AgentType<MetaSpec>::work(const MetaSpec& /*spec*/) { return 1.0; }
 
+std::vector<double> MetaAgent::state() const {
+  std::vector<double> out;
+  q_.save(out);
+  out.insert(out.end(), {r_mid_, r_long_, b_, s_, static_cast<double>(held_), draw_ ? 1.0 : 0.0});
+  return out;
+}
+
+void MetaAgent::restore(std::span<const double> state) {
+  MetaAgent next = *this;
+  StateReader in(state, "meta");
+  next.q_.load(in);
+  next.r_mid_ = in.real("r_mid");
+  next.r_long_ = in.real("r_long");
+  next.b_ = in.real("b");
+  next.s_ = in.real("the perturbation");
+  next.held_ = static_cast<int>(in.integer("held", 0, spec_.hold));
+  next.draw_ = in.flag("draw");
+  in.finish();
+  *this = std::move(next);
+}
+
 }  // namespace soc

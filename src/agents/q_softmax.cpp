@@ -87,4 +87,43 @@ double& AgentType<QSoftmaxSpec>::main_value(QSoftmaxSpec& s) {
 
 double AgentType<QSoftmaxSpec>::work(const QSoftmaxSpec& /*spec*/) { return 1.0; }
 
+// The checkpoint: Q (and its learning rate), the annealing clock, then the controller's state when
+// there is one (both integrators, the signal and the classifier).
+std::vector<double> QSoftmaxAgent::state() const {
+  std::vector<double> out;
+  q_.save(out);
+  out.push_back(temperature_.clock());
+  if (controller_) {
+    const FrustrationController::State c = controller_->state();
+    const RegimeClassifier::State& r = c.regimes;
+    out.insert(out.end(), {c.fast, c.slow, c.signal, static_cast<double>(r.regime), r.previous,
+                           r.has_previous ? 1.0 : 0.0, static_cast<double>(r.above_frustrated),
+                           static_cast<double>(r.above_helpless), static_cast<double>(r.in_elation)});
+  }
+  return out;
+}
+
+void QSoftmaxAgent::restore(std::span<const double> state) {
+  QSoftmaxAgent next = *this;
+  StateReader in(state, "q-softmax");
+  next.q_.load(in);
+  next.temperature_.set_clock(in.real("the annealing clock"));
+  if (next.controller_) {
+    constexpr std::int64_t kMax = std::int64_t{1} << 53;
+    FrustrationController::State c;
+    c.fast = in.real("f");
+    c.slow = in.real("g");
+    c.signal = in.real("the signal");
+    c.regimes.regime = static_cast<Regime>(in.integer("the regime", 0, 3));
+    c.regimes.previous = in.real("the previous signal");
+    c.regimes.has_previous = in.flag("has_previous");
+    c.regimes.above_frustrated = in.integer("above_frustrated", 0, kMax);
+    c.regimes.above_helpless = in.integer("above_helpless", 0, kMax);
+    c.regimes.in_elation = in.integer("in_elation", 0, kMax);
+    next.controller_->restore(c);
+  }
+  in.finish();
+  *this = std::move(next);
+}
+
 }  // namespace soc

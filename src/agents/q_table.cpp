@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "soc/agents/agent.hpp"
+
 #include "soc/core/validate.hpp"
 
 namespace soc {
@@ -18,6 +20,20 @@ QTable::QTable(int states, int actions, const QParams& params)
 
 void QTable::set_learning_rate(double alpha) {
   require_in_half_open("alpha", alpha, 0.0, 1.0);
+  alpha_ = alpha;
+}
+
+void QTable::save(std::vector<double>& out) const {
+  out.insert(out.end(), values_.begin(), values_.end());
+  out.push_back(alpha_);
+}
+
+void QTable::load(StateReader& in) {
+  std::vector<double> values(values_.size());
+  in.reals("Q", values);
+  const double alpha = in.real("alpha");
+  if (!(alpha >= 0.0 && alpha <= 1.0)) throw std::invalid_argument("a checkpoint's alpha must be in [0, 1]");
+  values_ = std::move(values);
   alpha_ = alpha;
 }
 

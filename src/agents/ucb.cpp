@@ -1,5 +1,7 @@
 #include "soc/agents/ucb.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 
 #include "soc/core/softmax.hpp"
@@ -52,5 +54,24 @@ std::unique_ptr<UcbAgent> AgentType<UcbSpec>::make(const UcbSpec& spec, int stat
 std::string_view AgentType<UcbSpec>::main_key(const UcbSpec& /*spec*/) { return "c"; }
 double& AgentType<UcbSpec>::main_value(UcbSpec& s) { return s.c; }
 double AgentType<UcbSpec>::work(const UcbSpec& /*spec*/) { return 1.0; }
+
+std::vector<double> UcbAgent::state() const {
+  std::vector<double> out;
+  q_.save(out);
+  for (const std::int64_t n : visits_) out.push_back(static_cast<double>(n));
+  for (const std::int64_t n : tries_) out.push_back(static_cast<double>(n));
+  return out;
+}
+
+void UcbAgent::restore(std::span<const double> state) {
+  UcbAgent next = *this;
+  StateReader in(state, "ucb");
+  next.q_.load(in);
+  constexpr std::int64_t kMax = std::int64_t{1} << 53;
+  for (std::int64_t& n : next.visits_) n = in.integer("N(s)", 0, kMax);
+  for (std::int64_t& n : next.tries_) n = in.integer("N(s, a)", 0, kMax);
+  in.finish();
+  *this = std::move(next);
+}
 
 }  // namespace soc

@@ -56,4 +56,23 @@ std::string_view AgentType<VdbeSpec>::main_key(const VdbeSpec& /*spec*/) { retur
 double& AgentType<VdbeSpec>::main_value(VdbeSpec& s) { return s.sigma; }
 double AgentType<VdbeSpec>::work(const VdbeSpec& /*spec*/) { return 1.0; }
 
+std::vector<double> VdbeAgent::state() const {
+  std::vector<double> out;
+  q_.save(out);
+  out.insert(out.end(), epsilon_.begin(), epsilon_.end());
+  return out;
+}
+
+void VdbeAgent::restore(std::span<const double> state) {
+  VdbeAgent next = *this;
+  StateReader in(state, "vdbe");
+  next.q_.load(in);
+  in.reals("epsilon(s)", next.epsilon_);
+  for (double e : next.epsilon_) {
+    if (!(e >= 0.0 && e <= 1.0)) throw std::invalid_argument("vdbe: a checkpoint's epsilon(s) must be in [0, 1]");
+  }
+  in.finish();
+  *this = std::move(next);
+}
+
 }  // namespace soc

@@ -213,6 +213,25 @@ MazeReset MazeEnv::reset() {
   return {position_, epoch_, layout_};
 }
 
+void MazeEnv::restore(const State& s) {
+  if (s.epoch < 0) throw std::invalid_argument(fmt::format("a maze state's epoch must be >= 0, got {}", s.epoch));
+  if (s.steps < 0 || s.steps > cap_ || (s.epoch == 0 && s.steps != 0)) {
+    throw std::invalid_argument(fmt::format("a maze state's steps must be in [0, {}] (0 before the first epoch), got {}",
+                                            cap_, s.steps));
+  }
+  if (s.position < 0 || s.position >= states_) {
+    throw std::invalid_argument(fmt::format("a maze state's position must be in [0, {}), got {}", states_, s.position));
+  }
+  const std::size_t l = s.epoch == 0 ? 0 : schedule_.layout_at(s.epoch);
+  epoch_ = s.epoch;
+  steps_ = s.steps;
+  position_ = s.position;
+  if (l != layout_) {
+    layout_ = l;
+    build_table();
+  }
+}
+
 void MazeEnv::bad_action(int action) {
   throw std::invalid_argument(fmt::format("maze action must be in [0, {}), got {}", kMazeActions, action));
 }

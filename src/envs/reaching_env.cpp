@@ -1,5 +1,7 @@
 #include "soc/envs/reaching_env.hpp"
 
+#include <algorithm>
+
 #include <numeric>
 #include <stdexcept>
 
@@ -34,6 +36,33 @@ void ReachingEnv::draw_block() {
   std::iota(block.begin(), block.end(), 0);
   if (params_.shuffled) shuffle(block, *rng_);
   order_.insert(order_.end(), block.begin(), block.end());
+}
+
+void ReachingEnv::restore(const State& s, Rng& rng) {
+  const auto n = static_cast<int>(params_.distances.size());
+  const auto drawn = static_cast<int>(s.order.size());
+  if (drawn % n != 0 || drawn > trials() || (s.started && drawn == 0) || (!s.started && (drawn != 0 || s.next != 0))) {
+    throw std::invalid_argument(fmt::format("a reaching state's trial order has {} entries; it must be whole blocks of {}, "
+                                            "at most {}, some once started", drawn, n, trials()));
+  }
+  for (int b = 0; b < drawn; b += n) {  // each block a permutation of the distances
+    std::vector<int> block(s.order.begin() + b, s.order.begin() + b + n);
+    std::sort(block.begin(), block.end());
+    for (int i = 0; i < n; ++i) {
+      if (block[static_cast<std::size_t>(i)] != i) {
+        throw std::invalid_argument("a reaching state's trial order is not a permutation of the distances, block by block");
+      }
+    }
+  }
+  // Started, the next trial's block is drawn (next < drawn), or the episode is over (next = drawn = trials).
+  const bool next_ok = !s.started ? s.next == 0 : s.next >= 0 && (s.next < drawn || (s.next == drawn && drawn == trials()));
+  if (!next_ok) {
+    throw std::invalid_argument(fmt::format("a reaching state's next trial {} is outside the {} drawn", s.next, drawn));
+  }
+  order_ = s.order;
+  next_ = s.next;
+  started_ = s.started;
+  rng_ = &rng;
 }
 
 int ReachingEnv::reset(Rng& rng) {

@@ -123,6 +123,57 @@ TYPED_TEST(Catalogue, LearnsAStaticMazeWithItsDefaults) {
   EXPECT_LT(mean, 2.0 * 12) << TestFixture::Type::name << ": mean steps " << mean << " over the last 10 epochs";
 }
 
+// A checkpoint (Agent::state) continues exactly: an agent restored from one takes the same actions
+// and learns the same values as the original from there on, for the type's defaults and each alias
+// (the frustration agent's controller, the deterministic meta-learner, Dyna-Q). A checkpoint of
+// the wrong length or with a non-finite value is refused and changes nothing.
+TYPED_TEST(Catalogue, ACheckpointContinuesExactly) {
+  MazeSchedule maze;
+  maze.layouts.push_back(MazeLayout::load(find_data_file("data/mazes/m1.txt")));
+  std::vector<std::string> tables = {TestFixture::table()};
+  for (const AgentAlias& a : TestFixture::Type::aliases) {
+    tables.push_back(TestFixture::table(fmt::format("{} = {}\n", a.key, a.value)));
+  }
+  for (const std::string& text : tables) {
+    const AgentSpec spec = TestFixture::read(text);
+    MazeEnv env(maze, 200, {});
+    const auto a = make_agent(spec, env.states(), env.actions());
+    Rng rng(3);
+    int s = env.reset().observation;
+    auto step = [](Agent& agent, MazeEnv& e, Rng& r, int& at) {
+      const int action = agent.act(at, r);
+      const MazeStep st = e.step(action);
+      agent.observe({at, action, st.reward, st.observation, st.terminated, static_cast<int>(st.event)});
+      at = st.terminated || st.truncated ? e.reset().observation : st.observation;
+      return action;
+    };
+    for (int i = 0; i < 400; ++i) step(*a, env, rng, s);
+    const std::vector<double> saved = a->state();
+    const auto b = make_agent(spec, env.states(), env.actions());
+    b->restore(saved);
+    EXPECT_EQ(b->state(), saved) << text;
+    MazeEnv env_b = env;
+    Rng rng_b = rng;
+    int s_b = s;
+    for (int i = 0; i < 400; ++i) {
+      ASSERT_EQ(step(*a, env, rng, s), step(*b, env_b, rng_b, s_b)) << text << " step " << i;
+    }
+    EXPECT_EQ(a->state(), b->state()) << text;
+
+    const auto c = make_agent(spec, env.states(), env.actions());
+    const std::vector<double> fresh = c->state();
+    std::vector<double> shorter(saved.begin(), saved.end() - 1);
+    std::vector<double> longer = saved;
+    longer.push_back(0.0);
+    std::vector<double> not_finite = saved;
+    not_finite.front() = std::nan("");
+    for (const auto* bad : {&shorter, &longer, &not_finite}) {
+      EXPECT_THROW(c->restore(*bad), std::invalid_argument) << text;
+      EXPECT_EQ(c->state(), fresh) << text << ": a refused checkpoint changed the agent";
+    }
+  }
+}
+
 TEST(Catalogue, NamesAreUniqueAcrossTypesAndAliases) {
   std::vector<std::string> names = agent_names();
   std::sort(names.begin(), names.end());

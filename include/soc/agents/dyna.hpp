@@ -30,6 +30,8 @@ class DynaQPlusAgent final : public Agent {
  public:
   DynaQPlusAgent(const DynaSpec& spec, int states, int actions);
   void reset() override;
+  [[nodiscard]] std::vector<double> state() const override;
+  void restore(std::span<const double> state) override;
   int act(int state, Rng& rng) override;
   void observe(const Transition& t) override;
   [[nodiscard]] double temperature() const override { return std::numeric_limits<double>::quiet_NaN(); }

@@ -25,6 +25,8 @@ class EpsilonGreedyAgent final : public Agent {
  public:
   EpsilonGreedyAgent(const EpsilonGreedySpec& spec, int states, int actions);
   void reset() override { q_.reset(); }
+  [[nodiscard]] std::vector<double> state() const override;
+  void restore(std::span<const double> state) override;
   int act(int state, Rng& rng) override;
   void observe(const Transition& t) override { q_.backup(t.state, t.action, t.reward, t.next_state, t.terminated); }
   [[nodiscard]] double temperature() const override { return std::numeric_limits<double>::quiet_NaN(); }

@@ -38,6 +38,8 @@ class MetaAgent final : public Agent {
  public:
   MetaAgent(const MetaSpec& spec, int states, int actions);
   void reset() override;
+  [[nodiscard]] std::vector<double> state() const override;
+  void restore(std::span<const double> state) override;
   int act(int state, Rng& rng) override;
   void observe(const Transition& t) override;
   [[nodiscard]] double temperature() const override { return 1.0 / beta(); }

@@ -57,6 +57,8 @@ class QSoftmaxAgent final : public Agent {
   QSoftmaxAgent(const QSoftmaxSpec& spec, int states, int actions);
 
   void reset() override;
+  [[nodiscard]] std::vector<double> state() const override;
+  void restore(std::span<const double> state) override;
   void start_epoch() override {
     if (!controller_) temperature_.start_epoch();
   }

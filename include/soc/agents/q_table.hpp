@@ -28,6 +28,8 @@ struct QParams {
   double initial = 0.0;
 };
 
+class StateReader;  // agent.hpp
+
 class QTable {
  public:
   QTable(int states, int actions, const QParams& params = {});
@@ -62,6 +64,10 @@ class QTable {
   void set_learning_rate_unchecked(double alpha) noexcept { alpha_ = alpha; }
   [[nodiscard]] double learning_rate() const noexcept { return alpha_; }
   void reset();
+
+  /// Every value, state after state, then the learning rate: the table's part of a checkpoint.
+  void save(std::vector<double>& out) const;
+  void load(StateReader& in);
 
   [[nodiscard]] int states() const noexcept { return states_; }
   [[nodiscard]] int actions() const noexcept { return static_cast<int>(actions_); }

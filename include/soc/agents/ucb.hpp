@@ -31,6 +31,8 @@ class UcbAgent final : public Agent {
  public:
   UcbAgent(const UcbSpec& spec, int states, int actions);
   void reset() override;
+  [[nodiscard]] std::vector<double> state() const override;
+  void restore(std::span<const double> state) override;
   int act(int state, Rng& rng) override;
   void observe(const Transition& t) override;
   /// No softmax: NaN.

@@ -28,6 +28,8 @@ class VdbeAgent final : public Agent {
  public:
   VdbeAgent(const VdbeSpec& spec, int states, int actions);
   void reset() override;
+  [[nodiscard]] std::vector<double> state() const override;
+  void restore(std::span<const double> state) override;
   int act(int state, Rng& rng) override;
   void observe(const Transition& t) override;
   [[nodiscard]] double temperature() const override { return spec_.tau; }

@@ -64,6 +64,9 @@ class TemperatureSource {
     if (params_.per_epoch) reset();
   }
   [[nodiscard]] const TemperatureParams& params() const noexcept { return params_; }
+  /// The annealing clock's T (tau0 * decay^t), for a checkpoint; set_clock() puts it back.
+  [[nodiscard]] double clock() const noexcept { return annealed_; }
+  void set_clock(double t) noexcept { annealed_ = t; }
 
  private:
   TemperatureParams params_;

@@ -157,6 +157,17 @@ class MazeEnv {
   [[nodiscard]] const MazeLayout& layout() const noexcept { return schedule_.layouts[layout_]; }
   [[nodiscard]] const MazeSchedule& schedule() const noexcept { return schedule_; }
 
+  /// Where the environment is (a checkpoint): the epoch (0 before the first reset), the steps of
+  /// the epoch and the position. An environment of the same schedule that restore()s it continues
+  /// exactly as this one would; restore throws std::invalid_argument for a state it cannot be in.
+  struct State {
+    int epoch = 0;
+    int steps = 0;
+    int position = 0;
+  };
+  [[nodiscard]] State state() const noexcept { return {epoch_, steps_, position_}; }
+  void restore(const State& s);
+
  private:
   struct Transition {
     std::int32_t next;

@@ -66,6 +66,17 @@ class ReachingEnv {
   [[nodiscard]] bool reachable(int observation) const { return reachable_.at(static_cast<std::size_t>(observation)) != 0; }
   [[nodiscard]] const ReachingEnvParams& params() const noexcept { return params_; }
 
+  /// Where the episode is (a checkpoint): the trial orders drawn so far, the next trial, whether an
+  /// episode has started. restore() continues it with the stream `rng` (which must be in the state
+  /// the original's was, and outlive the episode); std::invalid_argument for an impossible state.
+  struct State {
+    std::vector<int> order;
+    int next = 0;
+    bool started = false;
+  };
+  [[nodiscard]] State state() const { return {order_, next_, started_}; }
+  void restore(const State& s, Rng& rng);
+
  private:
   ReachingEnvParams params_;
   void draw_block();
