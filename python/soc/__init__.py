@@ -108,7 +108,7 @@ _BOOLEAN = frozenset({"reached", "reached_for", "success", "censored", "walking"
 def _tidy(frame):
     for column in frame.columns:
         values = frame[column]
-        if values.dtype == object:
+        if _pd.api.types.is_object_dtype(values) or _pd.api.types.is_string_dtype(values):
             values = values.mask(values == "")
             if column in _CATEGORICAL:
                 values = values.astype("category")

@@ -144,6 +144,9 @@ class MazeEnv(_Env):
         self._init_common(render_mode)
         self._args = (list(layouts), list(schedule), cap, dict(rewards or {}))
         self._env = _soc.MazeEnv(*self._args)
+        # The layouts as text from here on (what the pickle keeps): a restart of the schedule after the
+        # environment was copied elsewhere does not need the files.
+        self._args = (list(self._env.__getstate__()[0]),) + self._args[1:]
         self.observation_space = Discrete(self._env.observation_space.n)
         self.action_space = Discrete(self._env.action_space.n)
         self.reward_range = (min(-0.5, 0.0), 10.0)

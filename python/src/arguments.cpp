@@ -28,7 +28,22 @@ std::string shown(const py::handle& v) {
   return fmt::format("{} {}", py::type::of(v).attr("__name__").cast<std::string>(), printable(text));
 }
 
-bool is_integer(const py::handle& v) { return !PyBool_Check(v.ptr()) && PyIndex_Check(v.ptr()) != 0; }
+// A NumPy bool (numpy.bool_): a dtype of kind 'b'.
+bool is_numpy_bool(const py::handle& v) {
+  if (!py::hasattr(v, "dtype")) return false;
+  try {
+    return py::getattr(v, "dtype").attr("kind").cast<std::string>() == "b";
+  } catch (const py::error_already_set&) {
+    return false;
+  } catch (const py::cast_error&) {
+    return false;
+  }
+}
+
+// An integer: not a bool (Python's or NumPy's), something with __index__.
+bool is_integer(const py::handle& v) {
+  return !PyBool_Check(v.ptr()) && PyIndex_Check(v.ptr()) != 0 && !is_numpy_bool(v);
+}
 
 // The integer value of `v` (is_integer), with `overflow` set (-1 or 1) when it does not fit 64 bits.
 long long integer_value(const py::handle& v, int& overflow) {
@@ -53,27 +68,16 @@ std::int64_t Int::in(std::string_view what, std::int64_t low, std::int64_t high)
   return x;
 }
 
-namespace {
-// A NumPy bool (numpy.bool_): a dtype of kind 'b'.
-bool is_numpy_bool(const py::handle& v) {
-  if (!py::hasattr(v, "dtype")) return false;
-  try {
-    return py::getattr(v, "dtype").attr("kind").cast<std::string>() == "b";
-  } catch (const py::error_already_set&) {
-    return false;
-  } catch (const py::cast_error&) {
-    return false;
-  }
-}
-}  // namespace
-
 double Real::get(std::string_view what) const {
   const bool number = PyFloat_Check(value.ptr()) || is_integer(value) ||
                       (!PyBool_Check(value.ptr()) && !PyUnicode_Check(value.ptr()) && !PyBytes_Check(value.ptr()) &&
                        !is_numpy_bool(value) && py::hasattr(value, "__float__"));
   if (!number) throw ConfigError(fmt::format("{}: expected a number, got {}", what, shown(value)));
   const double x = PyFloat_AsDouble(value.ptr());
-  if (x == -1.0 && PyErr_Occurred() != nullptr) throw py::error_already_set();
+  if (x == -1.0 && PyErr_Occurred() != nullptr) {
+    PyErr_Clear();  // an integer past a double's range, or a __float__ that fails
+    throw ConfigError(fmt::format("{}: {} is not a number a double holds", what, shown(value)));
+  }
   return x;
 }
 

@@ -33,6 +33,9 @@ MazeLayout layout_of(const std::string& s) {
   return MazeLayout::load(s);
 }
 
+// A copy of an argument dict that the caller's later changes do not reach (what a pickle records).
+py::dict deep_copy(const py::dict& d) { return py::module_::import("copy").attr("deepcopy")(d).cast<py::dict>(); }
+
 // An environment's outcome events as {name: A_o}, in event order.
 py::dict outcome_dict(const OutcomeEvents& events) {
   py::dict out;
@@ -44,7 +47,7 @@ class PyMazeEnv {
  public:
   PyMazeEnv(const std::vector<std::string>& layouts, const std::vector<Int>& schedule, const Int& cap,
             const py::dict& rewards)
-      : env_(make(layouts, schedule, cap, rewards)), rewards_(rewards) {
+      : env_(make(layouts, schedule, cap, rewards)), rewards_(deep_copy(rewards)) {
     // What a pickle rebuilds it from: each layout's text (so that it does not depend on the folder it
     // is read in), the schedule, the cap and the rewards.
     for (const MazeLayout& l : env_.schedule().layouts) layouts_.push_back(l.to_text());
@@ -117,7 +120,7 @@ class PyReachingEnv {
  public:
   PyReachingEnv(const std::vector<double>& distances, const Int& repeats, const Flag& shuffled, const py::dict& body)
       : env_(make(distances, repeats.in_int("ReachingEnv: repeats", 1), shuffled.get("ReachingEnv: shuffled"), body)),
-        body_(body) {}
+        body_(deep_copy(body)) {}
   // The stream lives here and the environment points to it: a copy re-points its own.
   PyReachingEnv(const PyReachingEnv& o) : env_(o.env_), rng_(o.rng_), body_(o.body_) { env_.restore(o.env_.state(), rng_); }
   PyReachingEnv& operator=(const PyReachingEnv&) = delete;

@@ -233,3 +233,15 @@ def test_a_bad_pickled_agent_is_refused():
     with pytest.raises(soc.ConfigError, match="unknown agent"):
         soc.Agent.__new__(soc.Agent).__setstate__(("sarsa", states, actions, params, state))
     assert pickle.loads(pickle.dumps(agent)).q.shape == (4, 4)
+
+
+def test_a_pickled_agent_keeps_the_parameters_it_was_made_with():
+    import pickle
+
+    outcomes = {"move": 0.2, "bump": -1.0, "goal": 5.0}
+    agent = soc.make_agent("frustration", 4, outcomes=outcomes)
+    outcomes["bump"] = 100.0  # the caller's dict changes afterwards; the agent was made with -1.0
+    copy = pickle.loads(pickle.dumps(agent))
+    copy.observe(0, 0, 0.0, 1, False, "bump")
+    agent.observe(0, 0, 0.0, 1, False, "bump")
+    assert copy.frustration == agent.frustration < 0

@@ -241,6 +241,7 @@ def test_environments_pickle_and_copy_mid_episode(clone, tmp_path, monkeypatch):
     moves = [0, 1, 1, 2, 3, 3, 0, 2] * 4
     assert [twin.step(a)[:4] for a in moves] == [maze.step(a)[:4] for a in moves]
     assert [twin.reset()[1] for _ in range(3)] == [maze.reset()[1] for _ in range(3)]
+    assert twin.reset(options={"epoch": 1})[1] == {"epoch": 1, "layout": 0}  # the schedule restarts from text
 
     reaching = soc.ReachingEnv(repeats=3)
     reaching.reset(seed=9)
@@ -254,16 +255,21 @@ def test_environments_pickle_and_copy_mid_episode(clone, tmp_path, monkeypatch):
 def test_a_bad_pickled_environment_is_refused():
     maze = soc._soc.MazeEnv([M1], [], 30, {})
     layouts, schedule, cap, rewards, (epoch, steps, position) = maze.__getstate__()
-    for bad, match in (((epoch, 31, position), "steps must be in"), ((1, 0, 10**6), "position must be in"),
-                       ((0, 5, position), "0 before the first epoch")):
+    for bad, match in (((epoch, -1, position), "steps = -1 is out of range"), ((1, 0, 10**6), "position must be in"),
+                       ((-1, 0, position), "epoch = -1 is out of range")):
         fresh = soc._soc.MazeEnv.__new__(soc._soc.MazeEnv)
         with pytest.raises(ValueError, match=match):
             fresh.__setstate__((layouts, schedule, cap, rewards, bad))
+    past_cap = soc._soc.MazeEnv([M1], [], 2, {})
+    past_cap.reset()
+    for _ in range(5):
+        past_cap.step(0)  # the C++ step counts on past the cap (the Python class refuses it)
+    assert pickle.loads(pickle.dumps(past_cap)).__getstate__() == past_cap.__getstate__()
     reaching = soc._soc.ReachingEnv()
     reaching.reset(1)
     distances, repeats, shuffled, body, stream, (order, nxt, started) = reaching.__getstate__()
     for bad, match in (((order[:-1], nxt, started), "whole blocks"), (([0] * len(order), nxt, started), "permutation"),
-                       ((order, len(order) + 1, started), "outside")):
+                       ((order, len(order) + 1, started), "outside"), ((order * 2, 0, started), "outside")):
         fresh = soc._soc.ReachingEnv.__new__(soc._soc.ReachingEnv)
         with pytest.raises(ValueError, match=match):
             fresh.__setstate__((distances, repeats, shuffled, body, stream, bad))

@@ -98,7 +98,7 @@ void MetaAgent::restore(std::span<const double> state) {
   next.q_.load(in);
   next.r_mid_ = in.real("r_mid");
   next.r_long_ = in.real("r_long");
-  next.b_ = in.real("b");
+  next.b_ = in.real("b");  // (b is not bounded: it starts at log(beta0), which may lie outside the clamp until the first step.)
   next.s_ = in.real("the perturbation");
   next.held_ = static_cast<int>(in.integer("held", 0, spec_.hold));
   next.draw_ = in.flag("draw");

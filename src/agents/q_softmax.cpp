@@ -107,7 +107,9 @@ void QSoftmaxAgent::restore(std::span<const double> state) {
   QSoftmaxAgent next = *this;
   StateReader in(state, "q-softmax");
   next.q_.load(in);
-  next.temperature_.set_clock(in.real("the annealing clock"));
+  const double clock = in.real("the annealing clock");
+  if (!(clock > 0.0)) throw std::invalid_argument("q-softmax: a checkpoint's annealing clock must be > 0");
+  next.temperature_.set_clock(clock);
   if (next.controller_) {
     constexpr std::int64_t kMax = std::int64_t{1} << 53;
     FrustrationController::State c;

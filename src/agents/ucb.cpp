@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "soc/core/softmax.hpp"
@@ -71,6 +73,16 @@ void UcbAgent::restore(std::span<const double> state) {
   for (std::int64_t& n : next.visits_) n = in.integer("N(s)", 0, kMax);
   for (std::int64_t& n : next.tries_) n = in.integer("N(s, a)", 0, kMax);
   in.finish();
+  // Every observed step counts once in N(s) and once in N(s, a).
+  const auto actions = static_cast<std::size_t>(q_.actions());
+  for (std::size_t st = 0; st < next.visits_.size(); ++st) {
+    std::int64_t sum = 0;
+    for (std::size_t a = 0; a < actions; ++a) sum += next.tries_[st * actions + a];
+    if (sum != next.visits_[st]) {
+      throw std::invalid_argument(fmt::format("ucb: a checkpoint's N(s) = {} of state {} is not the sum of its N(s, a), {}",
+                                              next.visits_[st], st, sum));
+    }
+  }
   *this = std::move(next);
 }
 

@@ -215,10 +215,8 @@ MazeReset MazeEnv::reset() {
 
 void MazeEnv::restore(const State& s) {
   if (s.epoch < 0) throw std::invalid_argument(fmt::format("a maze state's epoch must be >= 0, got {}", s.epoch));
-  if (s.steps < 0 || s.steps > cap_ || (s.epoch == 0 && s.steps != 0)) {
-    throw std::invalid_argument(fmt::format("a maze state's steps must be in [0, {}] (0 before the first epoch), got {}",
-                                            cap_, s.steps));
-  }
+  // Any count step() can reach (the C++ step counts on past the cap; the truncation flag says so).
+  if (s.steps < 0) throw std::invalid_argument(fmt::format("a maze state's steps must be >= 0, got {}", s.steps));
   if (s.position < 0 || s.position >= states_) {
     throw std::invalid_argument(fmt::format("a maze state's position must be in [0, {}), got {}", states_, s.position));
   }

@@ -55,7 +55,8 @@ void ReachingEnv::restore(const State& s, Rng& rng) {
     }
   }
   // Started, the next trial's block is drawn (next < drawn), or the episode is over (next = drawn = trials).
-  const bool next_ok = !s.started ? s.next == 0 : s.next >= 0 && (s.next < drawn || (s.next == drawn && drawn == trials()));
+  const bool next_ok = !s.started ? s.next == 0
+                                   : (s.next >= drawn - n && s.next < drawn) || (s.next == drawn && drawn == trials());
   if (!next_ok) {
     throw std::invalid_argument(fmt::format("a reaching state's next trial {} is outside the {} drawn", s.next, drawn));
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -711,39 +712,42 @@ void put_toml(toml::table& into, const std::string& key, const nlohmann::json& v
 std::string shortest_floats(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  char last = '\n';    // the last character outside strings and spaces
-  int array_depth = 0;  // open '[' of values
+  char last = '\n';       // the last character outside strings and blanks (a newline outside values)
+  std::vector<char> open;  // the value containers open: '[' arrays, '{' inline tables
+  const auto in_array = [&] { return !open.empty() && open.back() == '['; };
   std::size_t i = 0;
   while (i < text.size()) {
     const char ch = text[i];
     if (ch == '"' || ch == '\'') {  // a string, copied as it is (basic strings with their escapes)
       const bool triple = text.substr(i, 3) == std::string(3, ch);
-      const std::size_t open = triple ? 3 : 1;
-      std::size_t j = i + open;
+      const std::size_t quotes = triple ? 3 : 1;
+      std::size_t j = i + quotes;
       while (j < text.size()) {
         if (ch == '"' && text[j] == '\\') {
           j += 2;
           continue;
         }
-        if (text.substr(j, open) == std::string(open, ch)) break;
+        if (text.substr(j, quotes) == std::string(quotes, ch)) break;
         ++j;
       }
-      j = std::min(text.size(), j + open);
+      j = std::min(text.size(), j + quotes);
       out.append(text.substr(i, j - i));
       last = ch;
       i = j;
       continue;
     }
-    const bool value_start = last == '=' || (array_depth > 0 && (last == '[' || last == ','));
+    // A value starts after '=' (a key's, also in an inline table) or, in an array, after '[' or ','
+    // (in an inline table a ',' is followed by a key).
+    const bool value_start = last == '=' || (in_array() && (last == '[' || last == ','));
     if (value_start && (std::isdigit(static_cast<unsigned char>(ch)) != 0 || ch == '-' || ch == '+')) {
       std::size_t j = i;
       while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) != 0 || text[j] == '.' ||
-                                 text[j] == '-' || text[j] == '+' || text[j] == '_')) {
+                                 text[j] == '-' || text[j] == '+' || text[j] == '_' || text[j] == ':')) {
         ++j;
       }
       const std::string_view token = text.substr(i, j - i);
       const bool is_float = token.find_first_of(".eE") != std::string_view::npos &&
-                            token.find_first_of("_xobnai") == std::string_view::npos;
+                            token.find_first_of("_xobnaiT:Z") == std::string_view::npos;
       double v = 0.0;
       const char* first = token.data() + (token.front() == '+' ? 1 : 0);
       const auto [end, ec] = std::from_chars(first, token.data() + token.size(), v);
@@ -758,13 +762,16 @@ std::string shortest_floats(std::string_view text) {
       i = j;
       continue;
     }
-    if (ch == '[') {
-      if (last == '=' || array_depth > 0) ++array_depth;
-    } else if (ch == ']') {
-      if (array_depth > 0) --array_depth;
+    if (ch == '[' && (last == '=' || (in_array() && (last == '[' || last == ',')))) {
+      open.push_back('[');  // a value array (not a table header)
+    } else if (ch == '{') {
+      open.push_back('{');
+    } else if ((ch == ']' && in_array()) || (ch == '}' && !open.empty() && open.back() == '{')) {
+      open.pop_back();
     }
     out += ch;
-    if (ch != ' ' && ch != '\t') last = ch;
+    const bool blank = ch == ' ' || ch == '\t' || ch == '\r' || (ch == '\n' && !open.empty());
+    if (!blank) last = ch;
     ++i;
   }
   return out;

@@ -48,12 +48,19 @@ TEST(Config, PrintedNumbersAreShortestAndReadBackBitForBit) {
   // Every value a configuration may hold lies within kMaxMagnitude (1e6) of 0.
   const std::vector<double> values = {0.9, 0.1 + 0.2, 1e-6, -1e6, 5e-324, 999999.99999999988, 100.0, 0.0, 123456.0,
                                       2.5e-300, 1.0 / 3.0};
-  std::string doc = "[\"1e5\"]\nlabel = \"0.90000000000000002 = 1e5\"\nlist = [0.5, 1, 2.25]\n";
+  std::string doc = "[\"1e5\"]\nlabel = \"0.90000000000000002 = 1e5\"\nlist = [0.5, 1, 2.25]\nlong = [";
+  std::vector<double> long_list;  // long enough for toml++ to print it on several lines
+  for (int i = 1; i <= 40; ++i) {
+    long_list.push_back(0.1 * i);
+    doc += fmt::format("{}{:.17g}", i > 1 ? ", " : "", 0.1 * i);
+  }
+  doc += "]\n";
   for (std::size_t i = 0; i < values.size(); ++i) doc += fmt::format("v{} = {:.17g}\n", i, values[i]);
   Config c = Config::from_string(doc, "t.toml");
   ConfigSection t = c.root().section("1e5");
   EXPECT_EQ(t.string("label", ""), "0.90000000000000002 = 1e5");
   EXPECT_EQ(t.numbers("list", {}), (std::vector<double>{0.5, 1.0, 2.25}));
+  EXPECT_EQ(t.numbers("long", {}), long_list);
   const Range any{};
   for (std::size_t i = 0; i < values.size(); ++i) EXPECT_EQ(t.number(fmt::format("v{}", i), 0.0, any), values[i]);
   const std::string printed = c.resolved_toml();
@@ -62,6 +69,13 @@ TEST(Config, PrintedNumbersAreShortestAndReadBackBitForBit) {
   EXPECT_NE(printed.find("v6 = 100.0\n"), std::string::npos) << printed;
   EXPECT_NE(printed.find("v7 = 0.0\n"), std::string::npos) << printed;
   EXPECT_NE(printed.find("[ 0.5, 1.0, 2.25 ]"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("long = [\n"), std::string::npos) << "the long list on several lines: " << printed;
+  for (const double v : long_list) {  // every number shortest, on every line of the list
+    const std::string long_form = fmt::format("{:.17g}", v);
+    if (long_form != fmt::format("{}", v)) {
+      EXPECT_EQ(printed.find(long_form, printed.find("long = [")), std::string::npos) << long_form;
+    }
+  }
   EXPECT_NE(printed.find("0.90000000000000002 = 1e5"), std::string::npos) << "a string is not touched: " << printed;
   EXPECT_NE(printed.find("1e5"), std::string::npos) << printed;
   Config again = Config::from_string(printed, "printed.toml");
@@ -72,6 +86,7 @@ TEST(Config, PrintedNumbersAreShortestAndReadBackBitForBit) {
   }
   EXPECT_EQ(u.string("label", ""), "0.90000000000000002 = 1e5");
   EXPECT_EQ(u.numbers("list", {}), (std::vector<double>{0.5, 1.0, 2.25}));
+  EXPECT_EQ(u.numbers("long", {}), long_list);
   EXPECT_EQ(again.resolved_toml(), printed);
 }
 

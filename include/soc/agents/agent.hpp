@@ -49,7 +49,9 @@ class Agent {
 
   /// A checkpoint: everything reset() clears and act()/observe() change, as numbers (counts and
   /// flags exactly; every one within 2^53). An agent of the same spec and sizes that restore()s it
-  /// continues exactly as this one would (Python's pickle and copy).
+  /// continues exactly as this one would (Python's pickle and copy). Take it between steps, after
+  /// observe(): the stream an act() draws with is the caller's, not the agent's, and a model-based
+  /// agent plans in observe() with the stream of the act() before it.
   [[nodiscard]] virtual std::vector<double> state() const = 0;
   /// Throws std::invalid_argument naming what is wrong (the length, a value out of its range), and
   /// then leaves the agent as it was.
