@@ -195,9 +195,7 @@ void init_agents(py::module_& m) {
       [](const std::string& name, const Int& states_arg, const Int& actions_arg, const py::kwargs& params) {
         const int states = states_arg.in_int("make_agent: states", 1);
         const int actions = actions_arg.in_int("make_agent: actions", 1);
-        // The parameters as given, copied so that the caller's later changes do not reach the pickle.
-        const py::dict kept = py::module_::import("copy").attr("deepcopy")(py::dict(params)).cast<py::dict>();
-        return Checked{build_agent(name, states, actions, params), name, states, actions, kept, py::none()};
+        return Checked{build_agent(name, states, actions, params), name, states, actions, deep_copy(params), py::none()};
       },
       py::arg("name"), py::arg("states"), py::arg("actions") = Int{py::int_(kMazeActions)},
       make_agent_doc().c_str());

@@ -102,6 +102,8 @@ std::uint64_t Int::seed(std::string_view what, std::uint64_t low) const {
   return x;
 }
 
+py::dict deep_copy(const py::dict& d) { return py::module_::import("copy").attr("deepcopy")(d).cast<py::dict>(); }
+
 std::string toml_key(const py::handle& key, std::string_view what) {
   if (!py::isinstance<py::str>(key)) throw ConfigError(fmt::format("{}: {} is not a parameter name", what, shown(key)));
   const auto k = key.cast<std::string>();

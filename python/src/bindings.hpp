@@ -76,6 +76,10 @@ auto read_table(const std::string& table, const pybind11::dict& values, const st
   }
 }
 
+/// A deep copy of an argument dict (copy.deepcopy), which the caller's later changes do not reach: what
+/// a pickle records of the arguments an object was made with.
+pybind11::dict deep_copy(const pybind11::dict& d);
+
 /// A keyword name as a bare TOML key (so that it can add no TOML of its own); `what` begins the error.
 std::string toml_key(const pybind11::handle& key, std::string_view what);
 /// A Python value as TOML (numbers, bools, strings, lists, dicts as inline tables); `what` begins the error.

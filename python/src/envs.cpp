@@ -33,9 +33,6 @@ MazeLayout layout_of(const std::string& s) {
   return MazeLayout::load(s);
 }
 
-// A copy of an argument dict that the caller's later changes do not reach (what a pickle records).
-py::dict deep_copy(const py::dict& d) { return py::module_::import("copy").attr("deepcopy")(d).cast<py::dict>(); }
-
 // An environment's outcome events as {name: A_o}, in event order.
 py::dict outcome_dict(const OutcomeEvents& events) {
   py::dict out;
