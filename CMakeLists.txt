@@ -35,6 +35,7 @@ add_library(soc_core STATIC
   src/core/softmax.cpp
   src/core/random.cpp
   src/core/stats.cpp
+  src/core/comparison.cpp
   src/engine/maze_run.cpp
   src/envs/maze.cpp
   src/envs/maze_family.cpp

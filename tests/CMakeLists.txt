@@ -9,6 +9,7 @@ set(SOC_TEST_SOURCES
   core/temperature_test.cpp
   core/random_test.cpp
   core/stats_test.cpp
+  core/comparison_test.cpp
   core/prediction_test.cpp
   agents/q_table_test.cpp
   agents/agent_test.cpp

@@ -34,7 +34,10 @@ from ._soc import (  # noqa: E402
     data_file,
     error_factor,
     experiments,
+    interquartile_mean,
     make_agent,
+    mean_difference,
+    probability_of_improvement,
     softmax_entropy,
     softmax_probabilities,
     softmax_sample,
@@ -343,8 +346,7 @@ from . import _soc  # noqa: E402
 
 __all__ = [
     "Agent", "ConfigError", "Discrete", "Frustration", "MazeEnv", "ReachingEnv", "Result", "Rng", "Temperature",
-    "Sweep", "__version__", "bootstrap_mean_ci", "config", "data_file", "error_factor", "experiments", "gym", "make_agent", "open_sweep",
-    "outcomes", "run",
-    "softmax_entropy",
-    "softmax_probabilities", "softmax_sample",
+    "Sweep", "__version__", "bootstrap_mean_ci", "config", "data_file", "error_factor", "experiments", "gym",
+    "interquartile_mean", "make_agent", "mean_difference", "open_sweep", "outcomes", "probability_of_improvement",
+    "run", "softmax_entropy", "softmax_probabilities", "softmax_sample",
 ]

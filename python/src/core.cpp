@@ -8,6 +8,7 @@
 #include "soc/core/controller.hpp"
 #include "soc/core/random.hpp"
 #include "soc/core/softmax.hpp"
+#include "soc/core/comparison.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/core/temperature.hpp"
 #include "soc/agents/catalogue.hpp"
@@ -241,6 +242,54 @@ void init_core(py::module_& m) {
       py::arg("values"), py::arg("resamples") = Int{py::int_(1000)}, py::arg("level") = real(0.95), py::arg("rng"),
       "The percentile bootstrap interval (low, high) of the mean of `values` at `level`, from `resamples` "
       "resamples drawn with `rng`: the interval soc's tables give (run.bootstrap resamples, 1000 by default).");
+  using Values = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  const auto better_of = [](const std::string& b) {
+    if (b == "lower") return Better::kLower;
+    if (b == "higher") return Better::kHigher;
+    throw ConfigError("better must be 'lower' or 'higher', got '" + b + "'");
+  };
+  const auto checked = [](const Int& resamples, const Real& level, const char* who) {
+    const int r = resamples.in_int(std::string(who) + ": resamples", 1, 10'000'000);
+    const double l = level.get(std::string(who) + ": level");
+    if (!(l > 0.0 && l < 1.0)) throw ConfigError(std::string(who) + ": level must be in (0, 1)");
+    return std::pair{r, l};
+  };
+  const auto nonempty = [](const Values& v, const char* who) {
+    std::vector<double> out = values_of(v);
+    if (out.empty()) throw ConfigError(std::string(who) + ": no values");
+    return out;
+  };
+  m.def(
+      "interquartile_mean",
+      [nonempty](const Values& values) { return interquartile_mean(nonempty(values, "interquartile_mean")); },
+      py::arg("values"),
+      "The mean of the middle half of `values` (floor(n/4) cut from each end: rliable's IQM, Agarwal et al. 2021).");
+  m.def(
+      "probability_of_improvement",
+      [nonempty, better_of](const Values& x, const Values& y, const std::string& better) {
+        return probability_of_improvement(nonempty(x, "probability_of_improvement"),
+                                          nonempty(y, "probability_of_improvement"), better_of(better));
+      },
+      py::arg("x"), py::arg("y"), py::arg("better") = "lower",
+      "The probability that a run of x improves on a run of y: over every pair, 1 where x's is better ('lower' "
+      "or 'higher' values), 1/2 where they tie (the Mann-Whitney U over n m; Agarwal et al. 2021).");
+  m.def(
+      "mean_difference",
+      [nonempty, checked](const Values& x, const Values& y, Rng& rng, const Flag& paired, const Int& resamples,
+                          const Real& level) {
+        const auto [r, l] = checked(resamples, level, "mean_difference");
+        const std::vector<double> a = nonempty(x, "mean_difference"), b = nonempty(y, "mean_difference");
+        if (paired.get("mean_difference: paired") && a.size() != b.size()) {
+          throw ConfigError("mean_difference: paired samples need the same size");
+        }
+        const Estimate e = paired.get("mean_difference: paired") ? paired_mean_difference(a, b, r, l, rng)
+                                                                 : mean_difference(a, b, r, l, rng);
+        return py::make_tuple(e.value, e.interval.low, e.interval.high);
+      },
+      py::arg("x"), py::arg("y"), py::arg("rng"), py::arg("paired") = Flag{py::bool_(false)},
+      py::arg("resamples") = Int{py::int_(1000)}, py::arg("level") = real(0.95),
+      "(mean(x) - mean(y), low, high): the difference with its percentile bootstrap interval, each group "
+      "resampled on its own, or with paired=True (the same mazes or seeds) the differences x_i - y_i resampled.");
   m.def(
       "error_factor",
       [](const Real& f, const Real& k) { return error_factor(f.get("error_factor: f"), k.get("error_factor: k")); },

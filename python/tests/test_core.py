@@ -245,3 +245,19 @@ def test_a_pickled_agent_keeps_the_parameters_it_was_made_with():
     copy.observe(0, 0, 0.0, 1, False, "bump")
     agent.observe(0, 0, 0.0, 1, False, "bump")
     assert copy.frustration == agent.frustration < 0
+
+
+def test_comparison_statistics_against_hand_computed_values():
+    """soc's statistics of "A beats B" (soc/core/comparison.hpp), as Python gets them."""
+    assert soc.interquartile_mean([8, 1, 7, 2, 6, 3, 5, 4]) == 4.5  # the mean of 3, 4, 5, 6
+    assert soc.interquartile_mean([100, 2, 3, 4, 1]) == 3.0
+    assert soc.probability_of_improvement([1, 2], [2, 3]) == 0.875  # fewer is better: 3.5 of 4 pairs
+    assert soc.probability_of_improvement([1, 2], [2, 3], better="higher") == 0.125
+    value, low, high = soc.mean_difference([2, 2, 2], [1, 1], soc.Rng(0))
+    assert (value, low, high) == (1.0, 1.0, 1.0)
+    value, low, high = soc.mean_difference([1, 2, 3], [0, 0, 4], soc.Rng(0), paired=True)
+    assert value == pytest.approx(2 / 3) and -1.0 <= low <= value <= high <= 2.0
+    with pytest.raises(soc.ConfigError, match="'lower' or 'higher'"):
+        soc.probability_of_improvement([1], [2], better="less")
+    with pytest.raises(soc.ConfigError, match="same size"):
+        soc.mean_difference([1, 2], [1], soc.Rng(0), paired=True)
