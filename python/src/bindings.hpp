@@ -88,42 +88,31 @@ std::string toml_value(const pybind11::handle& value, std::string_view what);
 }  // namespace soc::python
 
 namespace pybind11::detail {
-/// soc::python::Int: any Python object, passed on unconverted (the binding checks it).
-template <>
-struct type_caster<soc::python::Int> {
-  PYBIND11_TYPE_CASTER(soc::python::Int, const_name("int"));
+/// soc::python::Int, Real and Flag: any Python object, passed on unconverted (the binding checks it
+/// with in(), get()); a signature shows the type the argument should have.
+template <class T, class Name>
+struct unconverted_caster {
+  PYBIND11_TYPE_CASTER(T, Name::text);
   bool load(handle src, bool /*convert*/) {
     if (!src) return false;
     value.value = reinterpret_borrow<object>(src);
     return true;
   }
-  static handle cast(const soc::python::Int& v, return_value_policy /*policy*/, handle /*parent*/) {
-    return v.value.inc_ref();
-  }
+  static handle cast(const T& v, return_value_policy /*policy*/, handle /*parent*/) { return v.value.inc_ref(); }
 };
-/// soc::python::Real and Flag: any Python object, passed on unconverted (the binding checks it).
-template <>
-struct type_caster<soc::python::Real> {
-  PYBIND11_TYPE_CASTER(soc::python::Real, const_name("float"));
-  bool load(handle src, bool /*convert*/) {
-    if (!src) return false;
-    value.value = reinterpret_borrow<object>(src);
-    return true;
-  }
-  static handle cast(const soc::python::Real& v, return_value_policy /*policy*/, handle /*parent*/) {
-    return v.value.inc_ref();
-  }
+struct int_name {
+  static constexpr auto text = const_name("int");
+};
+struct float_name {
+  static constexpr auto text = const_name("float");
+};
+struct bool_name {
+  static constexpr auto text = const_name("bool");
 };
 template <>
-struct type_caster<soc::python::Flag> {
-  PYBIND11_TYPE_CASTER(soc::python::Flag, const_name("bool"));
-  bool load(handle src, bool /*convert*/) {
-    if (!src) return false;
-    value.value = reinterpret_borrow<object>(src);
-    return true;
-  }
-  static handle cast(const soc::python::Flag& v, return_value_policy /*policy*/, handle /*parent*/) {
-    return v.value.inc_ref();
-  }
-};
+struct type_caster<soc::python::Int> : unconverted_caster<soc::python::Int, int_name> {};
+template <>
+struct type_caster<soc::python::Real> : unconverted_caster<soc::python::Real, float_name> {};
+template <>
+struct type_caster<soc::python::Flag> : unconverted_caster<soc::python::Flag, bool_name> {};
 }  // namespace pybind11::detail
