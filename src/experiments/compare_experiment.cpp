@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "soc/core/comparison.hpp"
 #include "soc/core/error.hpp"
 #include "soc/core/stats.hpp"
 #include "soc/engine/maze_engine.hpp"
@@ -67,6 +68,14 @@ CompareConfig parse_compare_config(Config& config) {
   }
   if (c.mazes.empty()) throw ConfigError(mazes.where("") + ": no mazes: add at least one [mazes.NAME] table");
   c.agents = parse_agents(root.section("agents"), maze_outcome_events());
+  {
+    ConfigSection vs = root.section("versus");
+    const auto named = [&](const std::string& n) {
+      return std::any_of(c.agents.begin(), c.agents.end(), [&](const NamedAgent& a) { return a.name == n; });
+    };
+    c.baseline = vs.string("baseline", named("frustration") ? "frustration" : c.agents.front().name);
+    if (!named(c.baseline)) vs.fail("baseline", fmt::format("\"{}\" is not one of the [agents]", c.baseline));
+  }
   ConfigSection sw = root.section("sweep");
   c.sweep_maze = sw.string("maze", c.mazes.front().name);
   if (std::none_of(c.mazes.begin(), c.mazes.end(), [&](const CompareMaze& m) { return m.name == c.sweep_maze; })) {
@@ -148,6 +157,41 @@ Grid run_grid(const CompareConfig& c, const std::vector<NamedAgent>& agents, con
   }
   engine::run_maze_jobs(jobs, engine::experiment_engine_options(c.reference, threads), progress);
   return g;
+}
+
+// versus.csv: each agent against the baseline on each maze, over its runs' mean steps per epoch after
+// the change (runs.csv's post_mean_steps; fewer is better), with the statistics of
+// soc/core/comparison.hpp and their percentile bootstrap intervals: the interquartile mean, the
+// difference of means from the baseline's (the runs of two agents are independent groups: their
+// streams differ), and the probability that a run of the agent needs fewer steps than one of the
+// baseline's. Each row draws from its own stream, so the table does not depend on the thread count.
+void write_versus_table(const fs::path& dir, const CompareConfig& c,
+                        const std::vector<std::vector<MetricSet>>& metric_sets) {
+  std::size_t base = 0;
+  while (c.agents[base].name != c.baseline) ++base;
+  CsvWriter t(dir / "versus.csv", {"maze", "agent", "baseline", "metric", "iqm", "iqm_low", "iqm_high", "difference",
+                                   "difference_low", "difference_high", "p_improvement", "p_improvement_low",
+                                   "p_improvement_high", "runs"});
+  for (std::size_t m = 0; m < c.mazes.size(); ++m) {
+    const CompareMaze& maze = c.mazes[m];
+    const double after = maze.epochs - maze.schedule.switch_after.front();
+    const auto post = [&](std::size_t a) {
+      std::vector<double> v;
+      for (const double auc : metric_sets[m][a].auc) v.push_back(auc / after);  // as runs.csv writes it
+      return v;
+    };
+    const std::vector<double> baseline = post(base);
+    for (std::size_t a = 0; a < c.agents.size(); ++a) {
+      const std::vector<double> x = post(a);
+      Rng rng = make_stream(c.run.seed, "compare/versus", fmt::format("{}/{}/{}", maze.name, c.agents[a].name, c.baseline), 0);
+      const Estimate iqm = interquartile_mean_ci(x, c.run.bootstrap, c.run.confidence, rng);
+      const Estimate d = mean_difference(x, baseline, c.run.bootstrap, c.run.confidence, rng);
+      const Estimate p = probability_of_improvement_ci(x, baseline, Better::kLower, c.run.bootstrap, c.run.confidence, rng);
+      t.row(maze.name, c.agents[a].name, c.baseline, "post_mean_steps", iqm.value, iqm.interval.low, iqm.interval.high,
+            d.value, d.interval.low, d.interval.high, p.value, p.interval.low, p.interval.high, x.size());
+    }
+  }
+  t.close();
 }
 
 void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Grid& g, int threads) {
@@ -235,6 +279,7 @@ void write_compare_tables(const fs::path& dir, const CompareConfig& c, const Gri
   curves.close();
   metrics.close();
   ranking.close();
+  write_versus_table(dir, c, metric_sets);
 }
 
 }  // namespace
@@ -356,7 +401,11 @@ void add_work(WorkEstimate& work, const CompareConfig& c, const CompareMaze& m, 
 WorkEstimate compare_work(const CompareConfig& c) {
   WorkEstimate work;
   for (const CompareMaze& m : c.mazes) {
-    for (const NamedAgent& a : c.agents) add_work(work, c, m, a, static_cast<double>(c.run.runs));
+    for (const NamedAgent& a : c.agents) {
+      add_work(work, c, m, a, static_cast<double>(c.run.runs));
+      // versus.csv: three intervals over the runs (the IQM, the difference, the probability of improvement).
+      work.resampled += bootstrap_work(3.0, static_cast<double>(c.run.runs), c.run.bootstrap);
+    }
   }
   return work;
 }

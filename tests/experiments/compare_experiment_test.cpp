@@ -8,7 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include "soc/core/comparison.hpp"
 #include "soc/core/error.hpp"
+#include "soc/core/stats.hpp"
+#include "soc/io/csv.hpp"
 #include "soc/experiments/maze.hpp"
 
 namespace soc {
@@ -83,7 +86,7 @@ TEST(Compare, SameSeedSameBytesWhateverTheThreadCount) {
     o.out = base / ("t" + std::to_string(threads));
     compare_experiment(o);
     std::string all;
-    for (const char* f : {"curves.csv", "metrics.csv", "ranking.csv"}) {
+    for (const char* f : {"curves.csv", "metrics.csv", "ranking.csv", "versus.csv"}) {
       std::ifstream in(o.out / f);
       all += std::string(std::istreambuf_iterator<char>(in), {});
     }
@@ -94,10 +97,56 @@ TEST(Compare, SameSeedSameBytesWhateverTheThreadCount) {
   fs::remove_all(base);
 }
 
+// versus.csv is the comparison statistics (soc/core/comparison.hpp) of runs.csv's post_mean_steps:
+// recomputed here from runs.csv, each agent against the baseline, the same numbers.
+TEST(Compare, VersusIsTheStatisticsOfThePerRunTable) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("soc_versus_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  RunOptions o;
+  o.runs = 6;
+  o.quiet = true;
+  o.figures = false;
+  o.out = dir;
+  o.sets = {"versus.baseline=\"dyna-q+\""};
+  compare_experiment(o);
+  const CsvTable runs = read_csv(dir / "runs.csv");
+  const CsvTable versus = read_csv(dir / "versus.csv");
+  std::map<std::pair<std::string, std::string>, std::vector<double>> post;  // (maze, agent) -> runs
+  for (const auto& r : runs.rows) {
+    post[{r[runs.column("maze")], r[runs.column("agent")]}].push_back(std::stod(r[runs.column("post_mean_steps")]));
+  }
+  ASSERT_EQ(versus.rows.size(), post.size());
+  const auto num = [&](const std::vector<std::string>& r, const char* col) { return std::stod(r[versus.column(col)]); };
+  for (const auto& r : versus.rows) {
+    const std::string maze = r[versus.column("maze")], agent = r[versus.column("agent")];
+    EXPECT_EQ(r[versus.column("baseline")], "dyna-q+");
+    const std::vector<double>& x = post.at({maze, agent});
+    const std::vector<double>& y = post.at({maze, "dyna-q+"});
+    EXPECT_DOUBLE_EQ(num(r, "iqm"), interquartile_mean(x)) << maze << " " << agent;
+    EXPECT_DOUBLE_EQ(num(r, "difference"), mean(x) - mean(y)) << maze << " " << agent;
+    EXPECT_DOUBLE_EQ(num(r, "p_improvement"), probability_of_improvement(x, y, Better::kLower)) << maze << " " << agent;
+    for (const char* s : {"iqm", "difference", "p_improvement"}) {  // an interval, of values the statistic can take
+      const std::string lo = std::string(s) + "_low", hi = std::string(s) + "_high";
+      EXPECT_LE(num(r, lo.c_str()), num(r, hi.c_str())) << maze << " " << agent << " " << s;
+    }
+    EXPECT_GE(num(r, "p_improvement_low"), 0.0);
+    EXPECT_LE(num(r, "p_improvement_high"), 1.0);
+    EXPECT_GE(num(r, "iqm_low"), *std::min_element(x.begin(), x.end()));
+    EXPECT_LE(num(r, "iqm_high"), *std::max_element(x.begin(), x.end()));
+    if (agent == "dyna-q+") {
+      EXPECT_EQ(num(r, "difference"), 0.0);
+      EXPECT_EQ(num(r, "p_improvement"), 0.5);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Compare, BadConfigurationsNameTheKey) {
   for (const char* bad : {"agents.vdbe.sigma=0", "agents.meta.tau_long=10", "agents.epsilon-greedy.epsilon=2",
                           "agents.epsilon-greedy.type=\"boltzmann\"", "sweep.maze=\"nowhere\"",
-                          "sweep.values.vdbe=[0.5, -1]", "mazes.blocking.switch_after=5"}) {
+                          "sweep.values.vdbe=[0.5, -1]", "mazes.blocking.switch_after=5",
+                          "versus.baseline=\"nobody\""}) {
     Config c = Config::from_file(find_data_file("configs/compare.toml"));
     c.set(bad);
     try {

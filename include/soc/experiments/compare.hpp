@@ -50,6 +50,9 @@ struct CompareConfig {
   std::vector<SweepSpec> sweeps;
   RunSettings run{};
   bool reference = false;  ///< [run] engine = "reference" (soc::read_reference_engine)
+  /// [versus] baseline: the agent every other is compared with in versus.csv (default: the paper's
+  /// frustration agent when the configuration has one, else its first agent).
+  std::string baseline;
 };
 
 CompareConfig parse_compare_config(Config& config);
