@@ -383,6 +383,43 @@ bool plot_compare(const fs::path& dir) {
   plots.resize(plots.size() - 2);
   body += "plot " + plots + "\n";
   ok = run_gnuplot(dir, "compare_recovery", svg_and_png("compare_recovery", body, 1000, 520)) && ok;
+  // Against the baseline: the probability of improvement per agent and maze, with its interval.
+  if (fs::exists(dir / "versus.csv")) {
+    const CsvTable versus = read_csv(dir / "versus.csv");
+    const std::size_t vm = versus.column("maze"), va = versus.column("agent"), vb = versus.column("baseline"),
+                      vp = versus.column("p_improvement"), vlo = versus.column("p_improvement_low"),
+                      vhi = versus.column("p_improvement_high");
+    const std::string baseline = versus.rows.empty() ? std::string() : versus.rows.front()[vb];
+    std::ofstream vd(dir / "compare_versus.dat", std::ios::binary | std::ios::trunc);
+    vd << "# agent";
+    for (const auto& maze : mazes) vd << ' ' << maze << " low high";
+    vd << "   (probability that a run beats one of the baseline's: fewer steps per epoch after the change)\n";
+    for (const auto& a : agents) {
+      if (a == baseline) continue;
+      vd << '"' << a << '"';
+      for (const auto& maze : mazes) {
+        for (const auto& r : versus.rows) {
+          if (r[vm] == maze && r[va] == a) vd << ' ' << r[vp] << ' ' << r[vlo] << ' ' << r[vhi];
+        }
+      }
+      vd << '\n';
+    }
+    vd.close();
+    std::string vbody =
+        "set style data histograms\nset style histogram errorbars gap 1 lw 1\n"
+        "set style fill solid 0.85 border rgb '#333333'\n" +
+        fmt::format("set ylabel {}\n", gnuplot_quote("P(a run beats one of " + baseline + "'s) (95% CI)")) +
+        "set key outside right box\nset grid ytics lc rgb '#dddddd'\nset xtics rotate by -30\nset yrange [0:1]\n"
+        "set arrow from graph 0, first 0.5 to graph 1, first 0.5 nohead dt 2 lw 1.5 lc rgb '#444444' front\n";
+    std::string vplots;
+    for (std::size_t i = 0; i < mazes.size(); ++i) {
+      vplots += fmt::format("'compare_versus.dat' using {}:{}:{}:xtic(1) lc rgb '{}' title {}, ", 3 * i + 2, 3 * i + 3,
+                            3 * i + 4, series_colour(i), gnuplot_quote(mazes[i]));
+    }
+    vplots.resize(vplots.size() - 2);
+    vbody += "plot " + vplots + "\n";
+    ok = run_gnuplot(dir, "compare_versus", svg_and_png("compare_versus", vbody, 1000, 520)) && ok;
+  }
   return ok;
 }
 
@@ -426,6 +463,7 @@ std::vector<std::string> compare_figures(const CompareConfig& c) {
   std::vector<std::string> figures;
   for (const auto& m : c.mazes) figures.push_back("compare_" + m.name + ".svg");
   figures.push_back("compare_recovery.svg");
+  figures.push_back("compare_versus.svg");
   return figures;
 }
 nlohmann::json compare_engine_record(const CompareConfig& c, int threads) {
