@@ -42,6 +42,7 @@ bool is_numpy_bool(const py::handle& v) {
 
 // An integer: not a bool (Python's or NumPy's), something with __index__.
 bool is_integer(const py::handle& v) {
+  if (PyLong_CheckExact(v.ptr())) return true;  // the common case, without the attribute lookup below
   return !PyBool_Check(v.ptr()) && PyIndex_Check(v.ptr()) != 0 && !is_numpy_bool(v);
 }
 

@@ -15,19 +15,14 @@
 
 namespace soc::engine {
 
-class EpsilonGreedyLanes {
+class EpsilonGreedyLanes : public LaneKernelHooks {
  public:
   using Spec = EpsilonGreedySpec;
   EpsilonGreedyLanes(const EpsilonGreedySpec& spec, std::size_t /*lanes*/, int /*states*/) : epsilon(spec.epsilon) {}
 
   [[nodiscard]] bool one_word_per_step() const noexcept { return false; }  // ties and explorations draw more
-  void start_run(std::size_t /*l*/, LaneShared& /*s*/, MazeRun& /*out*/, std::size_t /*epochs*/) {}
-  void start_epoch(std::size_t /*l*/) {}
-  void end_epoch(std::size_t /*l*/, std::size_t /*epoch*/, int /*steps*/, MazeRun& /*out*/) const {}
-  void after_step(std::size_t /*l*/, LaneShared& /*s*/) {}
-  void trace(std::size_t /*l*/, double /*tau*/, MazeTraceStep& step) const {
-    step.frustration = step.temperature = std::numeric_limits<double>::quiet_NaN();
-    step.regime = -1;
+  void trace(std::size_t l, double /*tau*/, MazeTraceStep& step) const {
+    LaneKernelHooks::trace(l, std::numeric_limits<double>::quiet_NaN(), step);  // no temperature
   }
 
   double epsilon;

@@ -12,7 +12,6 @@
 #define SOC_AGENTS_META_INL_ONCE_
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "soc/agents/meta.hpp"
@@ -22,7 +21,7 @@
 
 namespace soc::engine {
 
-class MetaLanes {
+class MetaLanes : public LaneKernelHooks {
  public:
   using Spec = MetaSpec;
   MetaLanes(const MetaSpec& m, std::size_t lanes, int /*states*/)
@@ -50,15 +49,8 @@ class MetaLanes {
     // soc::MetaAgent draws its first perturbation at its first action, before any other draw.
     if (perturb) new_perturbation(l, *s.streams);
   }
-  void start_epoch(std::size_t /*l*/) {}
-  void end_epoch(std::size_t /*l*/, std::size_t /*epoch*/, int /*steps*/, MazeRun& /*out*/) const {}
   void after_step(std::size_t l, LaneShared& s) {
     if (due[l] != 0) new_perturbation(l, *s.streams);  // the hold is over
-  }
-  void trace(std::size_t /*l*/, double tau, MazeTraceStep& step) const {
-    step.frustration = std::numeric_limits<double>::quiet_NaN();
-    step.temperature = tau;
-    step.regime = -1;
   }
 
   // The constants: beta = clamp(exp(b + s)) or clamp(beta_scale exp(r_mid - r_long)).

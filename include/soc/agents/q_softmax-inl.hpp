@@ -40,7 +40,7 @@
 
 namespace soc::engine {
 
-class QSoftmaxLanes {
+class QSoftmaxLanes : public LaneKernelHooks {
  public:
   using Spec = QSoftmaxSpec;
   enum class Kind { kConstant, kAnnealed, kFrustration };
@@ -126,8 +126,6 @@ class QSoftmaxLanes {
     for (std::size_t r = 1; r < 4; ++r) most = in_regime[r][l] > in_regime[most][l] ? r : most;
     out.regime[epoch] = static_cast<Regime>(most);
   }
-
-  void after_step(std::size_t /*l*/, LaneShared& /*s*/) {}
 
   void trace(std::size_t l, double tau, MazeTraceStep& step) const {
     const bool frustration = kind == Kind::kFrustration;

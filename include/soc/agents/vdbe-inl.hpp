@@ -10,7 +10,6 @@
 #define SOC_AGENTS_VDBE_INL_ONCE_
 #include <algorithm>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 #include "soc/agents/vdbe.hpp"
@@ -19,7 +18,7 @@
 
 namespace soc::engine {
 
-class VdbeLanes {
+class VdbeLanes : public LaneKernelHooks {
  public:
   using Spec = VdbeSpec;
   VdbeLanes(const VdbeSpec& spec, std::size_t lanes, int states)
@@ -33,14 +32,6 @@ class VdbeLanes {
   [[nodiscard]] bool one_word_per_step() const noexcept { return false; }  // exploring and tied lanes draw more
   void start_run(std::size_t l, LaneShared& /*s*/, MazeRun& /*out*/, std::size_t /*epochs*/) {
     std::fill_n(epsilon.begin() + static_cast<std::ptrdiff_t>(l * states), states, epsilon0);
-  }
-  void start_epoch(std::size_t /*l*/) {}
-  void end_epoch(std::size_t /*l*/, std::size_t /*epoch*/, int /*steps*/, MazeRun& /*out*/) const {}
-  void after_step(std::size_t /*l*/, LaneShared& /*s*/) {}
-  void trace(std::size_t /*l*/, double t, MazeTraceStep& step) const {
-    step.frustration = std::numeric_limits<double>::quiet_NaN();
-    step.temperature = t;
-    step.regime = -1;
   }
 
   double tau, sigma, epsilon0;

@@ -14,13 +14,16 @@
 //     K(const Spec&, std::size_t lanes, int states);  its constants and lane state, allocated
 //     bool one_word_per_step() const;     every step draws exactly one word (LaneBatch then starts
 //                                         runs at even steps, so one Philox block serves two)
-//     void start_run(l, LaneShared&, MazeRun&);  lane l starts a run (LaneShared's part is done;
-//                                         alpha[l] is spec.q.alpha, the kernel may change it)
+//     void start_run(l, LaneShared&, MazeRun&, epochs);  lane l starts a run (LaneShared's part is
+//                                         done; alpha[l] is spec.q.alpha, the kernel may change it)
 //     void start_epoch(l);                lane l starts an epoch
 //     void end_epoch(l, epoch, steps, MazeRun&) const;  what the kernel records of an epoch
 //     void after_step(l, LaneShared&);    a lane the step flagged (learn's return) and which did
 //                                         not end its epoch, or which just started the next one
 //     void trace(l, tau, MazeTraceStep&) const;  the kernel's fields of a traced step
+//   (LaneKernelHooks gives each of the last five a default: nothing to do, and a trace with no
+//   frustration, the step's temperature and no regime; a kernel derives from it and writes the
+//   hooks it needs.)
 //   compiled per Highway target, in soc::engine::HWY_NAMESPACE:
 //     template <> struct LaneOps<K> {
 //       template <class D> static VI choose(K&, DrawState<D>&);  phase 0: draws, the action
@@ -34,8 +37,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "soc/engine/log.hpp"
+#include "soc/engine/maze_run.hpp"
 #include "soc/engine/random.hpp"
 
 namespace soc::engine {
@@ -67,6 +72,19 @@ template <class Spec>
 struct LaneKernel {};
 template <class Spec>
 concept HasLaneKernel = requires { typename LaneKernel<Spec>::type; };
+
+/// The scalar hooks' defaults (above); a kernel's own hooks hide them.
+struct LaneKernelHooks {
+  void start_run(std::size_t /*l*/, LaneShared& /*s*/, MazeRun& /*out*/, std::size_t /*epochs*/) {}
+  void start_epoch(std::size_t /*l*/) {}
+  void end_epoch(std::size_t /*l*/, std::size_t /*epoch*/, int /*steps*/, MazeRun& /*out*/) const {}
+  void after_step(std::size_t /*l*/, LaneShared& /*s*/) {}
+  void trace(std::size_t /*l*/, double tau, MazeTraceStep& step) const {
+    step.frustration = std::numeric_limits<double>::quiet_NaN();
+    step.temperature = tau;
+    step.regime = -1;
+  }
+};
 
 /// One batch step of kernel K (both phases over every vector of lanes): the per-target function
 /// the engine dispatches; true if some lane ended its epoch or was flagged by learn.
