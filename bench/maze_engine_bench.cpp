@@ -5,7 +5,7 @@
 //
 //   ./build/bench/soc_maze_engine_bench --benchmark_min_time=1
 //
-// BM_Engine/<agent>/<width>: 64 runs of the paper's maze (140 epochs, M1 then M2) per
+// BM_Engine/<agent>/<width> (BM_EngineFloat: in float lanes): 64 runs of the paper's maze (140 epochs, M1 then M2) per
 // iteration, in batches of `width` lanes (lanes refill as runs end). BM_Scalar/<agent>: one run
 // of soc::run_maze_once per iteration. Agents 0-3 are configs/maze.toml's (annealed-0.001,
 // annealed-0.05, constant-0.1, frustration), 4 is epsilon-greedy (epsilon 0.1), 5-7 are
@@ -66,7 +66,7 @@ std::int64_t steps_taken(const soc::MazeRun& run, int cap) {
   return n;
 }
 
-void BM_Engine(benchmark::State& state) {
+void engine_steps(benchmark::State& state, bool float_lanes) {
   const Setup& s = setup();
   const soc::NamedAgent& agent = s.agents[static_cast<std::size_t>(state.range(0))];
   const auto width = static_cast<std::size_t>(state.range(1));
@@ -81,15 +81,22 @@ void BM_Engine(benchmark::State& state) {
     std::iota(runs.begin(), runs.end(), first);
     first += kRuns;
     const auto out = soc::engine::run_maze_engine(maze, spec, {.experiment = "maze", .agent = agent.name}, runs,
-                                                  {.width = width, .threads = 1});
+                                                  {.width = width, .threads = 1, .float_lanes = float_lanes});
     for (const auto& r : out) steps += steps_taken(r, s.config.cap);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(steps);
-  state.SetLabel(agent.name + " " + soc::engine::dispatch_target_name());
+  state.SetLabel(agent.name + " " + soc::engine::dispatch_target_name() + (float_lanes ? " float" : ""));
 }
+void BM_Engine(benchmark::State& state) { engine_steps(state, false); }
 BENCHMARK(BM_Engine)
     ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {1, 4, 8, 16, 32, 64}})
+    ->Unit(benchmark::kMillisecond);
+// BM_EngineFloat/<agent>/<width>: BM_Engine in float lanes (EngineOptions::float_lanes; meta
+// and meta-simple, 6 and 7, have no float kernel and run in double lanes).
+void BM_EngineFloat(benchmark::State& state) { engine_steps(state, true); }
+BENCHMARK(BM_EngineFloat)
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 8, 9}, {1, 8, 16, 32, 64}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_Scalar(benchmark::State& state) {

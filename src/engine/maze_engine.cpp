@@ -48,6 +48,24 @@ LaneStepFunction lane_step_function(std::size_t type_index) {
   return kTable[type_index];
 }
 
+// The same for the float lanes: lane_step<K> for a type with float kernel K.
+template <class Spec>
+constexpr LaneStepFunctionOf<float> float_step_function_of() {
+  if constexpr (HasFloatLaneKernel<Spec>) {
+    return &lane_step<typename FloatLaneKernel<Spec>::type>;
+  } else {
+    return nullptr;
+  }
+}
+
+LaneStepFunctionOf<float> float_lane_step_function(std::size_t type_index) {
+  static constexpr auto kTable = []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array<LaneStepFunctionOf<float>, sizeof...(I)>{
+        float_step_function_of<std::variant_alternative_t<I, AgentSpec>>()...};
+  }(std::make_index_sequence<std::variant_size_v<AgentSpec>>{});
+  return kTable[type_index];
+}
+
 }  // namespace soc::engine::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -70,6 +88,7 @@ HWY_AFTER_NAMESPACE();
 namespace soc::engine {
 
 HWY_EXPORT(lane_step_function);
+HWY_EXPORT(float_lane_step_function);
 
 MazeTables::MazeTables(const MazeSchedule& schedule, int cap, const MazeRewards& rewards,
                        int epochs)
@@ -110,6 +129,7 @@ void MazeTables::build(const MazeSchedule& schedule) {
                             : to == m.goal() ? MazeEvent::kGoal
                                              : MazeEvent::kMove;
         codes_.push_back(std::int64_t{m.index(to)} * 4 + static_cast<std::int64_t>(e));
+        codes32_.push_back(static_cast<std::int32_t>(codes_.back()));
       }
     }
     starts_.push_back(m.index(m.start()));
@@ -134,6 +154,12 @@ bool has_lane_kernel(const AgentSpec& spec) {
 }
 
 namespace {
+bool has_float_lane_kernel(const AgentSpec& spec) {
+  return std::visit([](const auto& s) { return HasFloatLaneKernel<std::decay_t<decltype(s)>>; }, spec);
+}
+}  // namespace
+
+namespace {
 
 constexpr std::size_t kIdle = std::numeric_limits<std::size_t>::max();
 constexpr std::size_t kWaiting = kIdle - 1;  // takes the next run at the next even step (LaneBatch)
@@ -155,6 +181,8 @@ template <class K>
 class LaneBatch {
  public:
   using Spec = typename K::Spec;
+  using T = typename K::Real;
+  using Int = LaneInt<T>;
 
   LaneBatch(const MazeTables& maze, std::size_t lanes, std::span<const std::uint64_t> keys, std::span<MazeRun> out,
             const Spec& spec, std::vector<MazeTraceStep>* trace = nullptr)
@@ -164,25 +192,48 @@ class LaneBatch {
         out_(out),
         lanes_(lanes),
         row_stride_(static_cast<std::size_t>(maze.states()) * kMazeActions),
-        q_initial_(spec.q.initial),
-        fixed_alpha_(spec.q.alpha),
+        q_initial_(static_cast<T>(spec.q.initial)),
+        fixed_alpha_(static_cast<T>(spec.q.alpha)),
         kernel_(spec, lanes, maze.states()),
-        step_(HWY_DYNAMIC_DISPATCH(lane_step_function)(type_index<Spec>())),
-        aligned_(kernel_.one_word_per_step()) {
-    q_.assign(lanes * row_stride_, 0.0);
+        step_(step_function(type_index<Spec>())),
+        // Philox computes two words a block: see end_run. xoshiro128++ has no blocks.
+        aligned_(std::is_same_v<T, double> && kernel_.one_word_per_step()) {
+    if constexpr (!std::is_same_v<T, double>) {
+      // The float lanes' indices are 32-bit: the Q tables, the layouts' codes and a continuing
+      // run's steps must fit (the engine's mazes are far inside).
+      constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<Int>::max());
+      if (static_cast<std::uint64_t>(lanes) * row_stride_ > kMax || maze.code_count() > kMax ||
+          static_cast<std::uint64_t>(maze.run_steps()) > kMax) {
+        throw std::invalid_argument(
+            "float lanes: the Q tables of the batch, the maze's layouts or a continuing run's steps exceed 2^31 - 1; "
+            "use the double lanes ([run] engine = \"lanes\")");
+      }
+    }
+    q_.assign(lanes * row_stride_, T(0));
     base_.resize(lanes);
-    for (std::size_t l = 0; l < lanes; ++l) base_[l] = static_cast<std::int64_t>(l * row_stride_);
-    for (auto* v : {&row_, &tab_, &steps_, &done_, &action_, &clock_}) v->assign(lanes, 0);
-    caps_.assign(lanes, maze.cap());
-    for (auto* v : {&alpha_, &current_[0], &current_[1], &current_[2], &current_[3]}) v->assign(lanes, 0.0);
+    for (std::size_t l = 0; l < lanes; ++l) base_[l] = static_cast<Int>(l * row_stride_);
+    for (auto* v : {&row_, &tab_, &steps_, &done_, &action_}) v->assign(lanes, 0);
+    clock_.assign(lanes, 0);
+    caps_.assign(lanes, static_cast<Int>(maze.cap()));
+    for (auto* v : {&alpha_, &current_[0], &current_[1], &current_[2], &current_[3]}) v->assign(lanes, T(0));
     run_.assign(lanes, kIdle);
     epoch_.assign(lanes, 0);
-    streams_.key.assign(lanes, 0);
-    streams_.position.assign(lanes, 0);
-    streams_.spare.assign(lanes, 0);
+    if constexpr (std::is_same_v<T, double>) {
+      streams_.key.assign(lanes, 0);
+      streams_.position.assign(lanes, 0);
+      streams_.spare.assign(lanes, 0);
+    } else {
+      streams_.resize(lanes);
+    }
+    const Int* table = nullptr;
+    if constexpr (std::is_same_v<T, double>) {
+      table = maze.codes();
+    } else {
+      table = maze.codes32();
+    }
     s_ = {.lanes = lanes,
           .q = q_.data(),
-          .table = maze.codes(),
+          .table = table,
           .base = base_.data(),
           .row = row_.data(),
           .tab = tab_.data(),
@@ -194,11 +245,11 @@ class LaneBatch {
           .action = action_.data(),
           .tau = nullptr,
           .streams = &streams_,
-          .gamma = spec.q.gamma,
-          .reward = {maze.reward(0), maze.reward(1), maze.reward(2)}};
+          .gamma = static_cast<T>(spec.q.gamma),
+          .reward = {static_cast<T>(maze.reward(0)), static_cast<T>(maze.reward(1)), static_cast<T>(maze.reward(2))}};
     if (trace_ != nullptr) {
       if (lanes != 1) throw std::invalid_argument("a traced batch has one lane");
-      tau_.assign(lanes, 0.0);
+      tau_.assign(lanes, T(0));
       s_.tau = tau_.data();
     }
   }
@@ -236,6 +287,15 @@ class LaneBatch {
   }
 
  private:
+  // The dispatched batch step of kernel K (lanes.hpp).
+  static LaneStepFunctionOf<T> step_function(std::size_t type) {
+    if constexpr (std::is_same_v<T, double>) {
+      return HWY_DYNAMIC_DISPATCH(lane_step_function)(type);
+    } else {
+      return HWY_DYNAMIC_DISPATCH(float_lane_step_function)(type);
+    }
+  }
+
   // Lane l takes the next run of the queue, or goes idle (and keeps stepping its old state,
   // which nothing reads: its run is written, and no run comes after the queue's last).
   void take(std::size_t l) {
@@ -246,9 +306,13 @@ class LaneBatch {
     }
     const std::size_t r = next_++;
     run_[l] = r;
-    streams_.key[l] = keys_[r];
-    streams_.position[l] = 0;
-    streams_.spare[l] = 0;
+    if constexpr (std::is_same_v<T, double>) {
+      streams_.key[l] = keys_[r];
+      streams_.position[l] = 0;
+      streams_.spare[l] = 0;
+    } else {
+      streams_.seed(l, keys_[r]);
+    }
     std::fill_n(q_.begin() + static_cast<std::ptrdiff_t>(l * row_stride_), row_stride_, q_initial_);
     epoch_[l] = 0;
     clock_[l] = 0;
@@ -271,7 +335,7 @@ class LaneBatch {
                        .state = static_cast<int>(state_row / kMazeActions),
                        .action = static_cast<int>(action),
                        .event = static_cast<MazeEvent>(code & 3)};
-    kernel_.trace(0, tau_[0], step);
+    kernel_.trace(0, static_cast<double>(tau_[0]), step);
     trace_->push_back(step);
   }
 
@@ -280,10 +344,10 @@ class LaneBatch {
   // Lane l's epoch starts in `layout`; a continuing run's stops at the next switch or its end.
   void start_epoch(std::size_t l, std::size_t layout) {
     steps_[l] = 0;
-    row_[l] = base_[l] + std::int64_t{maze_.layout_start(layout)} * kMazeActions;
+    row_[l] = static_cast<Int>(base_[l] + Int{maze_.layout_start(layout)} * kMazeActions);
     for (std::size_t k = 0; k < kMazeActions; ++k) current_[k][l] = q_[static_cast<std::size_t>(row_[l]) + k];
-    tab_[l] = maze_.layout_offset(layout);
-    if (continuing()) caps_[l] = maze_.next_stop(clock_[l]) - clock_[l];
+    tab_[l] = static_cast<Int>(maze_.layout_offset(layout));
+    if (continuing()) caps_[l] = static_cast<Int>(maze_.next_stop(clock_[l]) - clock_[l]);
     kernel_.start_epoch(l);
   }
 
@@ -308,8 +372,8 @@ class LaneBatch {
       return;
     } else {
       // A switch inside the epoch: the lane moves on from where it is, in the next layout.
-      tab_[l] = maze_.layout_offset(maze_.layout_after_steps(now));
-      caps_[l] = maze_.next_stop(now) - clock_[l];
+      tab_[l] = static_cast<Int>(maze_.layout_offset(maze_.layout_after_steps(now)));
+      caps_[l] = static_cast<Int>(maze_.next_stop(now) - clock_[l]);
     }
     kernel_.after_step(l, s_);  // the step may have flagged the lane too
   }
@@ -363,32 +427,38 @@ class LaneBatch {
   std::span<MazeRun> out_;
   std::size_t lanes_;
   std::size_t row_stride_;
-  double q_initial_;
-  double fixed_alpha_;  // alpha at the start of a run (the kernel may change it)
+  T q_initial_;
+  T fixed_alpha_;  // alpha at the start of a run (the kernel may change it)
   K kernel_;
-  LaneStepFunction step_;
-  bool aligned_;  // the kernel draws one word per step
-  LaneShared s_;
-  std::vector<double> q_, alpha_, tau_;
-  std::vector<std::int64_t> base_, row_, tab_, steps_, caps_, done_, action_;
+  LaneStepFunctionOf<T> step_;
+  bool aligned_;  // the kernel draws one Philox word per step
+  LaneSharedOf<T> s_;
+  std::vector<T> q_, alpha_, tau_;
+  std::vector<Int> base_, row_, tab_, steps_, caps_, done_, action_;
   std::vector<std::int64_t> clock_;  // a continuing run's steps before its current epoch
-  std::array<std::vector<double>, 4> current_;  // Q(s, .) of each lane's state s
+  std::array<std::vector<T>, 4> current_;  // Q(s, .) of each lane's state s
   std::vector<std::size_t> run_;
   std::vector<int> epoch_;
-  PhiloxBatch streams_;
+  typename LaneTypes<T>::Streams streams_;
   std::size_t next_ = 0;
   std::size_t active_ = 0;
   std::uint64_t batch_steps_ = 0;  // calls of the batch step so far
   std::size_t waiting_ = 0;        // lanes in kWaiting
 };
 
-// f(LaneBatch<K> constructed for `spec`), K the lane kernel of spec's type; std::invalid_argument
-// for a type without one.
+// f(spec, (LaneBatch<K>*) nullptr), K the lane kernel of spec's type (its float kernel with
+// `float_lanes`, where it has one); std::invalid_argument for a type without a lane kernel.
 template <class F>
-void with_lane_batch(const AgentSpec& spec, F&& f) {
+void with_lane_batch(const AgentSpec& spec, bool float_lanes, F&& f) {
   std::visit(
       [&](const auto& s) {
         using S = std::decay_t<decltype(s)>;
+        if constexpr (HasFloatLaneKernel<S>) {
+          if (float_lanes) {
+            f(s, static_cast<LaneBatch<typename FloatLaneKernel<S>::type>*>(nullptr));
+            return;
+          }
+        }
         if constexpr (HasLaneKernel<S>) {
           f(s, static_cast<LaneBatch<typename LaneKernel<S>::type>*>(nullptr));
         } else {
@@ -402,7 +472,7 @@ void with_lane_batch(const AgentSpec& spec, F&& f) {
 
 void run_maze_lanes(const MazeTables& maze, const AgentSpec& agent,
                     std::span<const std::uint64_t> keys, std::size_t width,
-                    std::span<MazeRun> out, const std::atomic<bool>* stop) {
+                    std::span<MazeRun> out, const std::atomic<bool>* stop, bool float_lanes) {
   if (width == 0) throw std::invalid_argument("the engine's batch width must be >= 1");
   if (out.size() != keys.size()) {
     throw std::invalid_argument("run_maze_lanes: one output slot per stream key is needed");
@@ -412,7 +482,7 @@ void run_maze_lanes(const MazeTables& maze, const AgentSpec& agent,
   const std::size_t lanes = std::min(width, keys.size());
   // Each spec's validation, as its agent's constructor does it.
   { const std::unique_ptr<Agent> check = make_agent(agent, maze.states(), kMazeActions); }
-  with_lane_batch(agent, [&]<class Batch>(const auto& spec, Batch*) {
+  with_lane_batch(agent, float_lanes, [&]<class Batch>(const auto& spec, Batch*) {
     Batch batch(maze, lanes, keys, out, spec);
     batch.set_stop(stop);
     batch.run();
@@ -436,16 +506,24 @@ std::vector<MazeRun> run_maze_engine(const MazeTables& maze, const AgentSpec& ag
     const std::size_t first = t * chunk;
     const std::size_t n = std::min(chunk, runs.size() - first);
     run_maze_lanes(maze, agent, std::span(keys).subspan(first, n), options.width,
-                   std::span(out).subspan(first, n));
+                   std::span(out).subspan(first, n), nullptr, options.float_lanes);
   });
   return out;
 }
 
 Stepper stepper_of(const AgentSpec& spec, const EngineOptions& options) {
-  return options.reference || !has_lane_kernel(spec) ? Stepper::kReference : Stepper::kLanes;
+  if (options.reference || !has_lane_kernel(spec)) return Stepper::kReference;
+  return options.float_lanes && has_float_lane_kernel(spec) ? Stepper::kFloatLanes : Stepper::kLanes;
 }
 
-const char* stepper_name(Stepper s) noexcept { return s == Stepper::kLanes ? "lanes" : "reference"; }
+const char* stepper_name(Stepper s) noexcept {
+  switch (s) {
+    case Stepper::kLanes: return "lanes";
+    case Stepper::kFloatLanes: return "float lanes";
+    case Stepper::kReference: break;
+  }
+  return "reference";
+}
 
 nlohmann::json engine_record(std::span<const NamedAgent> agents, const EngineOptions& options) {
   nlohmann::json steppers = nlohmann::json::object();
@@ -481,7 +559,7 @@ void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, 
       tables[j].emplace(*job.schedule, job.cap, *job.rewards, job.epochs);
     }
     { const std::unique_ptr<Agent> check = make_agent(job.agent->spec, tables[j]->states(), kMazeActions); }
-    in_lanes[j] = stepper_of(job.agent->spec, options) == Stepper::kLanes ? 1 : 0;
+    in_lanes[j] = stepper_of(job.agent->spec, options) != Stepper::kReference ? 1 : 0;
   }
   const std::size_t chunk = options.runs_per_task != 0 ? options.runs_per_task : 4 * options.width;
   struct Task {
@@ -510,7 +588,7 @@ void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, 
     const auto out = job.out.subspan(task.first, task.count);
     if (in_lanes[task.job] != 0) {
       run_maze_lanes(*tables[task.job], job.agent->spec, keys, options.width, out,
-                     progress != nullptr ? progress->cancel_flag() : nullptr);
+                     progress != nullptr ? progress->cancel_flag() : nullptr, options.float_lanes);
     } else {
       for (std::size_t i = 0; i < keys.size(); ++i) out[i] = run_once(job, keys[i], nullptr);
     }
@@ -540,7 +618,7 @@ MazeRun trace_maze_run(const MazeJob& job, std::size_t run, const EngineOptions&
   const MazeTables tables = job.steps > 0 ? MazeTables(*job.schedule, *job.rewards, job.steps)
                                           : MazeTables(*job.schedule, job.cap, *job.rewards, job.epochs);
   std::vector<MazeRun> out(1);
-  with_lane_batch(job.agent->spec, [&]<class Batch>(const auto& spec, Batch*) {
+  with_lane_batch(job.agent->spec, options.float_lanes, [&]<class Batch>(const auto& spec, Batch*) {
     Batch(tables, 1, job.keys.subspan(run, 1), out, spec, &trace).run();
   });
   return std::move(out[0]);

@@ -42,7 +42,7 @@ CompareConfig parse_compare_config(Config& config) {
   CompareConfig c;
   ConfigSection root = config.root();
   c.run = read_run_settings(root.section("run"), 100);
-  c.reference = read_reference_engine(root.section("run"));
+  c.engine = read_engine(root.section("run"));
   ConfigSection rw = root.section("rewards");
   c.rewards.move = rw.number("move", 0.0);
   c.rewards.bump = rw.number("bump", -0.5);
@@ -155,7 +155,7 @@ Grid run_grid(const CompareConfig& c, const std::vector<NamedAgent>& agents, con
                       .agent = &agents[a], .keys = k, .out = g[m][a]});
     }
   }
-  engine::run_maze_jobs(jobs, engine::experiment_engine_options(c.reference, threads), progress);
+  engine::run_maze_jobs(jobs, engine::experiment_engine_options(c.engine, threads), progress);
   return g;
 }
 
@@ -467,7 +467,7 @@ std::vector<std::string> compare_figures(const CompareConfig& c) {
   return figures;
 }
 nlohmann::json compare_engine_record(const CompareConfig& c, int threads) {
-  return engine::engine_record(c.agents, engine::experiment_engine_options(c.reference, threads));
+  return engine::engine_record(c.agents, engine::experiment_engine_options(c.engine, threads));
 }
 
 const ExperimentSpec<CompareConfig, Grid>& compare_spec() {
@@ -571,7 +571,7 @@ void write_sweep_table(const fs::path& dir, const CompareSweep& s, const Grid& g
   t.close();
 }
 nlohmann::json sweep_engine_record(const CompareSweep& s, int threads) {
-  return engine::engine_record(s.variants, engine::experiment_engine_options(s.c.reference, threads));
+  return engine::engine_record(s.variants, engine::experiment_engine_options(s.c.engine, threads));
 }
 
 const ExperimentSpec<CompareSweep, Grid>& sweep_spec() {

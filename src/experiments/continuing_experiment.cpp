@@ -65,7 +65,7 @@ ContinuingConfig parse_continuing_config(Config& config) {
     c.baseline = vs.string("baseline", has_agent(c, "dyna-q+") ? "dyna-q+" : c.agents.front().name);
     if (!has_agent(c, c.baseline)) vs.fail("baseline", fmt::format("\"{}\" is not one of the [agents]", c.baseline));
   }
-  c.reference = read_reference_engine(root.section("run"));
+  c.engine = read_engine(root.section("run"));
   c.every = root.section("output").integer("every", 10, 1, c.steps);
   config.check_unknown();
   return c;
@@ -82,7 +82,7 @@ ContinuingResults run_continuing(const ContinuingConfig& c, int threads, Progres
     jobs.push_back({.schedule = &c.schedule, .rewards = &c.rewards, .steps = c.steps, .agent = &c.agents[a],
                     .keys = keys[a], .out = r.runs[a]});
   }
-  engine::run_maze_jobs(jobs, engine::experiment_engine_options(c.reference, threads), progress);
+  engine::run_maze_jobs(jobs, engine::experiment_engine_options(c.engine, threads), progress);
   return r;
 }
 
@@ -316,7 +316,7 @@ std::size_t continuing_tasks(const ContinuingConfig& c) {
   return c.agents.size() * static_cast<std::size_t>(c.run.runs);
 }
 nlohmann::json continuing_engine_record(const ContinuingConfig& c, int threads) {
-  return engine::engine_record(c.agents, engine::experiment_engine_options(c.reference, threads));
+  return engine::engine_record(c.agents, engine::experiment_engine_options(c.engine, threads));
 }
 
 const ExperimentSpec<ContinuingConfig, ContinuingResults>& continuing_spec() {

@@ -81,7 +81,7 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   c.rewards.bump = rewards.number("bump", -0.5);
   c.rewards.goal = rewards.number("goal", 10.0);
   c.agents = parse_agents(root.section("agents"), maze_outcome_events());
-  c.reference = read_reference_engine(root.section("run"));
+  c.engine = read_engine(root.section("run"));
   c.trace_runs = static_cast<int>(root.section("output").integer("trace_runs", 0, 0, 100));
   if (c.trace_runs > c.run.runs) {
     root.section("output").fail("trace_runs", fmt::format("traces {} runs of each agent, but it has only {} (run.runs)",
@@ -91,8 +91,9 @@ MazeExperimentConfig parse_maze_config(Config& config) {
   return c;
 }
 
-bool read_reference_engine(ConfigSection run) {
-  return run.string("engine", "lanes", {"lanes", "reference"}) == "reference";
+EngineKind read_engine(ConfigSection run) {
+  const std::string kind = run.string("engine", "lanes", {"lanes", "float", "reference"});
+  return kind == "reference" ? EngineKind::kReference : kind == "float" ? EngineKind::kFloatLanes : EngineKind::kLanes;
 }
 
 MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* progress) {
@@ -107,7 +108,7 @@ MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* 
     jobs.push_back({.schedule = &config.schedule, .cap = config.cap, .rewards = &config.rewards, .epochs = config.epochs,
                     .agent = &config.agents[a], .keys = keys[a], .out = r.runs[a]});
   }
-  const engine::EngineOptions options = engine::experiment_engine_options(config.reference, threads);
+  const engine::EngineOptions options = engine::experiment_engine_options(config.engine, threads);
   engine::run_maze_jobs(jobs, options, progress);
   // The traced runs, stepped again one lane at a time with every step recorded: the same runs.
   const auto traced = static_cast<std::size_t>(config.trace_runs);
@@ -601,7 +602,7 @@ WorkEstimate maze_work(const MazeExperimentConfig& c) {
 }
 std::size_t maze_tasks(const MazeExperimentConfig& c) { return c.agents.size() * static_cast<std::size_t>(c.run.runs); }
 nlohmann::json maze_engine_record(const MazeExperimentConfig& c, int threads) {
-  return engine::engine_record(c.agents, engine::experiment_engine_options(c.reference, threads));
+  return engine::engine_record(c.agents, engine::experiment_engine_options(c.engine, threads));
 }
 }  // namespace
 

@@ -13,6 +13,7 @@ add_executable(soc_engine_tests
   random_test.cpp
   stream_quality_test.cpp
   random_vector_test.cpp
+  xoshiro_test.cpp
   maze_engine_test.cpp
   oracle/oracle.cpp
   oracle/oracle_epsilon_greedy.cpp

@@ -9,7 +9,9 @@
 //     compiled in and supported by this CPU (each against the best target), for 37 runs (odd,
 //     so lanes refill unevenly); under the sanitizers a short maze and 13 runs;
 //   - the paper's claims on the changing maze (M1-M3 of include/soc/experiments/maze.hpp);
-//   - the same distribution as the scalar engine, soc::run_maze_once, at 200 runs per agent.
+//   - the same distribution as the scalar engine, soc::run_maze_once, at 200 runs per agent;
+//   - the float lanes: the same bytes at every width, thread count and target, the paper's
+//     claims, and the double lanes' distribution.
 #include "soc/engine/maze_engine.hpp"
 
 #include <gtest/gtest.h>
@@ -197,18 +199,19 @@ const Fixture& fixture() {
 const std::size_t kRuns = sanitized() ? 13 : 37;
 
 // The kRuns runs of a test agent at width 1, one thread, on the best target of this CPU (whatever
-// target a test has restricted dispatch to): the reference bytes the other widths, threads and
-// targets must reproduce. Made when first asked for.
-const std::vector<std::string>& width1(const std::string& name) {
-  static std::map<std::string, std::vector<std::string>> made;
-  auto it = made.find(name);
+// target a test has restricted dispatch to), in double or float lanes: the reference bytes the
+// other widths, threads and targets must reproduce. Made when first asked for.
+const std::vector<std::string>& width1(const std::string& name, bool float_lanes = false) {
+  static std::map<std::pair<std::string, bool>, std::vector<std::string>> made;
+  auto it = made.find({name, float_lanes});
   if (it == made.end()) {
     const std::int64_t restricted = hwy::SupportedTargets();
     hwy::SetSupportedTargetsForTest(0);
     const Fixture& fx = fixture();
     const NamedAgent& a = agent_named_in(fx.agents, name);
-    it = made.emplace(name, bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name},
-                                                  run_indices(kRuns), {.width = 1, .threads = 1})))
+    it = made.emplace(std::pair{name, float_lanes},
+                      bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, run_indices(kRuns),
+                                            {.width = 1, .threads = 1, .float_lanes = float_lanes})))
              .first;
     hwy::SetSupportedTargetsForTest(restricted);
   }
@@ -666,6 +669,154 @@ TEST(MazeEngine, SameDistributionAsTheScalarEngine) {
         "%.2f\n",
         a.name.c_str(), mx, std::sqrt(vx), my, std::sqrt(vy), t);
     EXPECT_LE(std::fabs(t), 3.5) << a.name;
+  }
+}
+
+// --- The float lanes (EngineOptions::float_lanes) -------------------------------------------------
+// Every agent type with a float kernel: the same bytes at every width, thread count and target
+// (the determinism contract of the double lanes), the paper's claims, and the double lanes'
+// distribution; the others run in double lanes, byte for byte.
+
+bool in_float_lanes(const NamedAgent& a) {
+  return stepper_of(a.spec, {.float_lanes = true}) == Stepper::kFloatLanes;
+}
+
+TEST(FloatLanes, WidthsAndThreadsGiveTheSameBytes) {
+  const Fixture& fx = fixture();
+  const auto runs = run_indices(kRuns);
+  std::size_t tested = 0;
+  for (const NamedAgent& a : fx.agents) {
+    if (!in_float_lanes(a)) continue;
+    ++tested;
+    const auto& expected = width1(a.name, true);
+    // 5 and 17: a full vector of 16 and the 8-, 4-, 2- and 1-lane rests; 32: two full vectors.
+    const std::vector<std::size_t> widths = sanitized() ? std::vector<std::size_t>{5, 16}
+                                                        : std::vector<std::size_t>{4, 8, 16, 5, 17, 32};
+    for (std::size_t width : widths) {
+      for (int threads : sanitized() ? std::vector<int>{2} : std::vector<int>{1, 2}) {
+        const auto got = bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
+                                               {.width = width, .threads = threads, .float_lanes = true}));
+        EXPECT_EQ(got, expected) << a.name << " width " << width << " threads " << threads;
+      }
+    }
+    const auto small = bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
+                                             {.width = 8, .threads = 2, .runs_per_task = 3, .float_lanes = true}));
+    EXPECT_EQ(small, expected) << a.name << " tasks of 3";
+    // Other runs than the double lanes' (another stream, float rounding).
+    EXPECT_NE(expected, width1(a.name)) << a.name;
+  }
+  EXPECT_EQ(tested, fx.agents.size() - 2);  // all but the two meta-learners
+}
+
+TEST(FloatLanes, AgentsWithoutAFloatKernelRunInDoubleLanes) {
+  const Fixture& fx = fixture();
+  for (const char* name : {"meta", "meta-simple"}) {
+    const NamedAgent& a = agent_named_in(fx.agents, name);
+    EXPECT_EQ(stepper_of(a.spec, {.float_lanes = true}), Stepper::kLanes) << name;
+    EXPECT_EQ(bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, run_indices(kRuns),
+                                    {.width = 16, .float_lanes = true})),
+              width1(name))
+        << name;
+  }
+  EXPECT_EQ(stepper_of(DynaSpec{}, {.float_lanes = true}), Stepper::kReference);
+  EXPECT_STREQ(stepper_name(Stepper::kFloatLanes), "float lanes");
+}
+
+// A traced run is the same run as in a batch, byte for byte (soc maze's trace_runs).
+TEST(FloatLanes, ATracedRunIsTheBatchsRun) {
+  const Fixture& fx = fixture();
+  const NamedAgent& a = agent_named(fx.config, "frustration");
+  std::vector<std::uint64_t> keys(3);
+  for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = stream_key(0, "maze", a.name, i);
+  std::vector<MazeRun> out(keys.size());
+  const MazeJob job{.schedule = &fx.config.schedule, .cap = fx.config.cap, .rewards = &fx.config.rewards,
+                    .epochs = fx.config.epochs, .agent = &a, .keys = keys, .out = out};
+  const EngineOptions options{.width = 16, .threads = 1, .float_lanes = true};
+  run_maze_jobs(std::span(&job, 1), options);
+  std::vector<MazeTraceStep> trace;
+  const MazeRun traced = trace_maze_run(job, 2, options, trace);
+  EXPECT_EQ(bytes(traced), bytes(out[2]));
+  ASSERT_FALSE(trace.empty());
+  std::size_t steps = 0;
+  for (const int n : traced.steps) steps += static_cast<std::size_t>(std::min(n, fx.config.cap));
+  EXPECT_EQ(trace.size(), steps);
+  EXPECT_FALSE(std::isnan(trace.back().frustration));
+}
+
+class FloatLaneTargets : public TargetTest {};
+
+TEST_P(FloatLaneTargets, EveryTargetGivesTheSameBytes) {
+  const Fixture& fx = fixture();
+  const auto runs = run_indices(kRuns);
+  RecordProperty("dispatched", dispatch_target_name());
+  for (const NamedAgent& a : fx.agents) {
+    if (!in_float_lanes(a) || a.name == "annealed-0.001") continue;  // as MazeEngineTargets
+    for (std::size_t width : sanitized() ? std::vector<std::size_t>{16} : std::vector<std::size_t>{1, 16, 17}) {
+      const auto got = bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
+                                             {.width = width, .float_lanes = true}));
+      EXPECT_EQ(got, width1(a.name, true)) << a.name << " width " << width << " on " << dispatch_target_name();
+    }
+  }
+}
+
+SOC_INSTANTIATE_FOR_TARGETS(FloatLaneTargets);
+
+// The claims M1-M3 on 50 runs in float lanes, as ReproducesThePapersChangingMaze.
+TEST(FloatLanes, ReproducesThePapersChangingMaze) {
+  SKIP_UNDER_SANITIZERS();
+  const Fixture& fx = paper_fixture();
+  const auto runs = run_indices(50);
+  const EngineOptions options{.width = 16, .threads = 2, .float_lanes = true};
+  const auto fru = run_maze_engine(fx.maze, agent_named(fx.config, "frustration").spec,
+                                   {.experiment = "maze", .agent = "frustration"}, runs, options);
+  EXPECT_LE(mean_over(fru, 61, 80), 1.5 * 12);    // M1
+  EXPECT_LE(mean_over(fru, 121, 140), 2.0 * 12);  // M3
+  const auto low = run_maze_engine(fx.maze, agent_named(fx.config, "annealed-0.001").spec,
+                                   {.experiment = "maze", .agent = "annealed-0.001"}, runs, options);
+  EXPECT_LE(mean_over(low, 61, 80), 1.5 * 12);
+  std::size_t capped = 0;
+  for (const MazeRun& r : low) {
+    for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
+  }
+  EXPECT_GE(static_cast<double>(capped) / (50.0 * 60.0), 0.9);  // M2
+}
+
+// The float lanes and the double lanes draw from the same distribution, as the double lanes and
+// the scalar engine do (SameDistributionAsTheScalarEngine, the same statistic and threshold
+// |t| <= 3.5, fixed before the first comparison): per agent, Welch's t of the 200 runs' mean steps
+// after the switch, and of the mean steps over epochs 1-80.
+TEST(FloatLanes, SameDistributionAsTheDoubleLanes) {
+  SKIP_UNDER_SANITIZERS();
+  const Fixture& fx = paper_fixture();
+  const std::size_t kN = 200;
+  const auto runs = run_indices(kN);
+  for (const NamedAgent& a : fx.agents) {
+    if (!in_float_lanes(a)) continue;
+    const auto in_float = run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
+                                          {.width = 16, .threads = 2, .float_lanes = true});
+    const auto in_double = run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
+                                           {.width = 16, .threads = 2});
+    for (const auto& [first, last] : {std::pair{1, 80}, std::pair{81, 140}}) {
+      auto sample = [&](const std::vector<MazeRun>& rs) {
+        std::vector<double> v;
+        for (const MazeRun& r : rs) v.push_back(mean_over({r}, first, last));
+        return v;
+      };
+      const std::vector<double> x = sample(in_float), y = sample(in_double);
+      auto mean_var = [](const std::vector<double>& v) {
+        const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+        double ss = 0.0;
+        for (double e : v) ss += (e - m) * (e - m);
+        return std::pair{m, ss / static_cast<double>(v.size() - 1)};
+      };
+      const auto [mx, vx] = mean_var(x);
+      const auto [my, vy] = mean_var(y);
+      const double se = std::sqrt(vx / kN + vy / kN);
+      const double t = se == 0.0 ? (mx == my ? 0.0 : INFINITY) : (mx - my) / se;
+      std::printf("  %-28s epochs %3d-%3d mean steps: float %.2f (sd %.2f), double %.2f (sd %.2f), Welch t = %.2f\n",
+                  a.name.c_str(), first, last, mx, std::sqrt(vx), my, std::sqrt(vy), t);
+      EXPECT_LE(std::fabs(t), 3.5) << a.name << " epochs " << first << "-" << last;
+    }
   }
 }
 

@@ -15,18 +15,21 @@
 // The rule, stated before the first run: every |z| below 5 (for independent words each |z| > 5
 // has probability about 6e-7; the draws are fixed, so the test is deterministic). The engine's
 // Philox4x32-10 and the 7 rounds Salmon et al. (2011) found the fewest to pass TestU01's
-// BigCrush must pass; with one or two rounds Philox is not random, and the same statistics must
-// say so (at least one |z| far above 5), or the test could not catch a broken stream.
+// BigCrush must pass, and so must xoshiro128++ (the float lanes' streams, 32-bit words: the top
+// and low 16 bits of each); with one or two rounds Philox is not random, and the same statistics
+// must say so (at least one |z| far above 5), or the test could not catch a broken stream.
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "soc/core/random.hpp"
 #include "soc/engine/random.hpp"
+#include "soc/engine/xoshiro.hpp"
 
 namespace soc::engine {
 namespace {
@@ -54,23 +57,54 @@ double chi_square_z(const std::vector<std::uint64_t>& counts, double n) {
   return (x2 - df) / std::sqrt(2.0 * df);
 }
 
+// The words of one stream as the engine draws them: Philox4x32-R's 64-bit words (two a block),
+// and xoshiro128++'s 32-bit words (the float lanes' streams, xoshiro.hpp).
 template <int kR>
-Quality measure() {
+struct PhiloxWords {
+  using Word = std::uint64_t;
+  static constexpr int kBits = 64;
+  explicit PhiloxWords(std::uint64_t k) : key(k) {}
+  Word next() {
+    if ((position & 1) == 0) {
+      const PhiloxBlock b = philox_block<kR>(key, 0, position >> 1);
+      spare = b.second;
+      ++position;
+      return b.first;
+    }
+    ++position;
+    return spare;
+  }
+  static double uniform(Word w) { return uniform_from_word(w); }
+  std::uint64_t key, position = 0, spare = 0;
+};
+struct XoshiroWords {
+  using Word = std::uint32_t;
+  static constexpr int kBits = 32;
+  explicit XoshiroWords(std::uint64_t key) : x(key) {}
+  Word next() { return x.next(); }
+  static double uniform(Word w) { return static_cast<double>(w >> 8) * 0x1.0p-24; }  // Xoshiro128pp::uniform
+  Xoshiro128pp x;
+};
+
+template <class Words>
+Quality measure(const std::string& name) {
+  constexpr int kShift16 = Words::kBits - 16, kShift8 = Words::kBits - 8;
   std::vector<std::uint64_t> high(1u << 16), low(1u << 16), pairs(1u << 16);
   std::vector<double> previous(kWords), current(kWords);
   double sxy = 0, sxx = 0, nx = 0;  // lag 1, centred at the uniform's mean 1/2
   double cxy = 0, cxx = 0, cyy = 0, nc = 0;  // neighbouring streams
   for (std::size_t r = 0; r < kStreams; ++r) {
-    const std::uint64_t key = stream_key(0, "quality", "streams", r);
-    for (std::size_t b = 0; b < kWords / 2; ++b) {
-      const PhiloxBlock block = philox_block<kR>(key, 0, b);
-      for (const std::uint64_t w : {block.first, block.second}) {
-        ++high[w >> 48];
+    Words stream(stream_key(0, "quality", "streams", r));
+    for (std::size_t k = 0; k < kWords; k += 2) {
+      const auto first = stream.next();
+      const auto second = stream.next();
+      for (const auto w : {first, second}) {
+        ++high[w >> kShift16];
         ++low[w & 0xFFFF];
       }
-      ++pairs[((block.first >> 56) << 8) | (block.second >> 56)];
-      current[2 * b] = uniform_from_word(block.first) - 0.5;
-      current[2 * b + 1] = uniform_from_word(block.second) - 0.5;
+      ++pairs[((first >> kShift8) << 8) | (second >> kShift8)];
+      current[k] = Words::uniform(first) - 0.5;
+      current[k + 1] = Words::uniform(second) - 0.5;
     }
     for (std::size_t k = 0; k + 1 < kWords; ++k) sxy += current[k] * current[k + 1];
     for (std::size_t k = 0; k < kWords; ++k) sxx += current[k] * current[k];
@@ -93,9 +127,13 @@ Quality measure() {
   // Correlations about the known mean 1/2; their standard errors are 1/sqrt(N) under independence.
   q.serial = sxy / (sxx * nx / n) * std::sqrt(nx);
   q.neighbour = cxy / std::sqrt(cxx * cyy) * std::sqrt(nc);
-  std::printf("Philox4x32-%d, %g words: z high16 %.2f, low16 %.2f, pairs %.2f, serial %.2f, neighbour %.2f\n", kR, n,
+  std::printf("%s, %g words: z high16 %.2f, low16 %.2f, pairs %.2f, serial %.2f, neighbour %.2f\n", name.c_str(), n,
               q.high16, q.low16, q.pairs, q.serial, q.neighbour);
   return q;
+}
+template <int kR>
+Quality measure() {
+  return measure<PhiloxWords<kR>>("Philox4x32-" + std::to_string(kR));
 }
 
 TEST(StreamQuality, TheEnginesStreamsLookIndependentAndUniform) {
@@ -107,6 +145,11 @@ TEST(StreamQuality, TheEnginesStreamsLookIndependentAndUniform) {
 }
 
 TEST(StreamQuality, SevenRoundsLookIndependentAndUniform) { EXPECT_LT(measure<7>().worst(), 5.0); }
+
+// The float lanes' streams.
+TEST(StreamQuality, TheFloatLanesStreamsLookIndependentAndUniform) {
+  EXPECT_LT(measure<XoshiroWords>("xoshiro128++").worst(), 5.0);
+}
 
 TEST(StreamQuality, TheTestsCatchABrokenStream) {
   EXPECT_GT(measure<1>().worst(), 50.0);

@@ -78,7 +78,7 @@ TEST(MazeExperiment, SameSeedSameResultsWhateverTheThreadCount) {
 TEST(MazeExperiment, TheReferenceEngineIsTheOneStepLoop) {
   // [run] engine = "reference": every run is soc::run_maze_once with the PCG64 stream of its key.
   MazeExperimentConfig c = paper(3);
-  c.reference = true;
+  c.engine = EngineKind::kReference;
   const MazeResults r = run_maze(c, 2);
   for (std::size_t a = 0; a < c.agents.size(); ++a) {
     for (std::uint64_t i = 0; i < 3; ++i) {
@@ -89,7 +89,7 @@ TEST(MazeExperiment, TheReferenceEngineIsTheOneStepLoop) {
     }
   }
   // The engine's runs are other runs of the same agents.
-  c.reference = false;
+  c.engine = EngineKind::kLanes;
   const MazeResults lanes = run_maze(c, 2);
   EXPECT_NE(lanes.runs[0][0].steps, r.runs[0][0].steps);
 }

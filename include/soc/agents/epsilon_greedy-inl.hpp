@@ -15,22 +15,29 @@
 
 namespace soc::engine {
 
-class EpsilonGreedyLanes : public LaneKernelHooks {
+template <class T>
+class EpsilonGreedyLanesOf : public LaneKernelHooks {
  public:
   using Spec = EpsilonGreedySpec;
-  EpsilonGreedyLanes(const EpsilonGreedySpec& spec, std::size_t /*lanes*/, int /*states*/) : epsilon(spec.epsilon) {}
+  using Real = T;
+  EpsilonGreedyLanesOf(const EpsilonGreedySpec& spec, std::size_t /*lanes*/, int /*states*/) : epsilon(T(spec.epsilon)) {}
 
   [[nodiscard]] bool one_word_per_step() const noexcept { return false; }  // ties and explorations draw more
   void trace(std::size_t l, double /*tau*/, MazeTraceStep& step) const {
     LaneKernelHooks::trace(l, std::numeric_limits<double>::quiet_NaN(), step);  // no temperature
   }
 
-  double epsilon;
+  T epsilon;
 };
+using EpsilonGreedyLanes = EpsilonGreedyLanesOf<double>;
 
 template <>
 struct LaneKernel<EpsilonGreedySpec> {
   using type = EpsilonGreedyLanes;
+};
+template <>
+struct FloatLaneKernel<EpsilonGreedySpec> {
+  using type = EpsilonGreedyLanesOf<float>;
 };
 
 }  // namespace soc::engine
@@ -50,10 +57,10 @@ HWY_BEFORE_NAMESPACE();
 namespace soc::engine::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-template <>
-struct LaneOps<EpsilonGreedyLanes> {
+template <class T>
+struct LaneOps<EpsilonGreedyLanesOf<T>> {
   template <class D>
-  static HWY_INLINE hn::Vec<hn::RebindToSigned<D>> choose(EpsilonGreedyLanes& c, DrawState<D>& st) {
+  static HWY_INLINE hn::Vec<hn::RebindToSigned<D>> choose(EpsilonGreedyLanesOf<T>& c, DrawState<D>& st) {
     const D d;
     // The explore uniform for every lane, then the greedy choice, whose call also draws the
     // exploring lanes' below(4).
@@ -62,7 +69,7 @@ struct LaneOps<EpsilonGreedyLanes> {
   }
 
   template <class D>
-  static HWY_INLINE bool learn(EpsilonGreedyLanes& /*c*/, LearnState<D>& /*st*/) {
+  static HWY_INLINE bool learn(EpsilonGreedyLanesOf<T>& /*c*/, LearnState<D>& /*st*/) {
     return false;
   }
 };

@@ -24,6 +24,7 @@ namespace soc::engine {
 class MetaLanes : public LaneKernelHooks {
  public:
   using Spec = MetaSpec;
+  using Real = double;  // double lanes only: its normal deviates and logarithm are double's
   MetaLanes(const MetaSpec& m, std::size_t lanes, int /*states*/)
       : perturb(m.perturb),
         tau_mid(m.tau_mid),

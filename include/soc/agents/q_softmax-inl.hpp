@@ -40,13 +40,18 @@
 
 namespace soc::engine {
 
-class QSoftmaxLanes : public LaneKernelHooks {
+/// The kernel over the lanes' number type T (lanes.hpp): double, or float for the float lanes,
+/// whose constants are the double ones rounded to float once.
+template <class T>
+class QSoftmaxLanesOf : public LaneKernelHooks {
  public:
   using Spec = QSoftmaxSpec;
+  using Real = T;
+  using Int = LaneInt<T>;
   enum class Kind { kConstant, kAnnealed, kFrustration };
 
-  QSoftmaxLanes(const QSoftmaxSpec& spec, std::size_t lanes, int /*states*/)
-      : outcome{spec.outcomes[0], spec.outcomes[1], spec.outcomes[2]} {
+  QSoftmaxLanesOf(const QSoftmaxSpec& spec, std::size_t lanes, int /*states*/)
+      : outcome{T(spec.outcomes[0]), T(spec.outcomes[1]), T(spec.outcomes[2])} {
     if (spec.controller) {
       const ControllerParams& p = *spec.controller;
       kind = Kind::kFrustration;
@@ -54,46 +59,46 @@ class QSoftmaxLanes : public LaneKernelHooks {
       // of glibc's (chosen by CPU): the exact scheme keep = e^(-L dt), gain = (1 - e^(-L dt)) / L
       // (dt when L = 0), the Euler scheme 1 - L dt and dt.
       const FrustrationParams& fp = p.frustration;
-      const auto keep_gain = [&fp](double leak, double& k, double& g) {
+      const auto keep_gain = [&fp](double leak, T& k, T& g) {
         if (fp.scheme == IntegrationScheme::kExact) {
-          k = exp_scalar(-leak * fp.dt);
-          g = leak == 0.0 ? fp.dt : -expm1_scalar(-leak * fp.dt) / leak;
+          k = T(exp_scalar(-leak * fp.dt));
+          g = T(leak == 0.0 ? fp.dt : -expm1_scalar(-leak * fp.dt) / leak);
         } else {
-          k = 1.0 - leak * fp.dt;
-          g = fp.dt;
+          k = T(1.0 - leak * fp.dt);
+          g = T(fp.dt);
         }
       };
       keep_gain(fp.leak, keep, gain);
-      surprise = p.signal.prediction_error;
+      surprise = T(p.signal.prediction_error);
       clamp = p.signal.minimum > -std::numeric_limits<double>::infinity();
-      minimum = p.signal.minimum;
+      minimum = T(p.signal.minimum);
       two = p.signal.slow_leak.has_value();
       if (two) {
         keep_gain(*p.signal.slow_leak, keep_slow, gain_slow);
-        slow_weight = soc::slow_weight(p);
-        initial_slow = slow_start(p);
+        slow_weight = T(soc::slow_weight(p));
+        initial_slow = T(slow_start(p));
       }
-      floor = p.temperature.floor;
-      scale = p.temperature.scale;
+      floor = T(p.temperature.floor);
+      scale = T(p.temperature.scale);
       scale_learning = p.learning_rate.kind == LearningRateKind::kFrustration;
-      alpha0 = p.learning_rate.alpha;
-      k = p.learning_rate.k;
+      alpha0 = T(p.learning_rate.alpha);
+      k = T(p.learning_rate.k);
       regimes = p.regimes;
-      initial_level = p.frustration.initial;
+      initial_level = T(p.frustration.initial);
     } else if (spec.temperature.kind == TemperatureKind::kAnnealed) {
       kind = Kind::kAnnealed;
-      floor = spec.temperature.floor;
-      decay = spec.temperature.decay;
-      initial_level = spec.temperature.tau0;
+      floor = T(spec.temperature.floor);
+      decay = T(spec.temperature.decay);
+      initial_level = T(spec.temperature.tau0);
       per_epoch_clock = spec.temperature.per_epoch;
     } else if (spec.temperature.kind == TemperatureKind::kConstant) {
-      value = spec.temperature.value;
+      value = T(spec.temperature.value);
     } else {
       const double sf = spec.temperature.scale * 0.0;
       const double t = spec.temperature.floor < sf ? sf : spec.temperature.floor;
-      value = std::min(t, std::numeric_limits<double>::max());
+      value = T(std::min(t, std::numeric_limits<double>::max()));
     }
-    for (auto* v : {&level, &slow, &f_sum, &previous}) v->assign(lanes, 0.0);
+    for (auto* v : {&level, &slow, &f_sum, &previous}) v->assign(lanes, T(0));
     for (auto* v : {&regime, &has_previous, &above_f, &above_h, &in_elation, &in_regime[0], &in_regime[1],
                     &in_regime[2], &in_regime[3]}) {
       v->assign(lanes, 0);
@@ -102,9 +107,9 @@ class QSoftmaxLanes : public LaneKernelHooks {
 
   [[nodiscard]] bool one_word_per_step() const noexcept { return true; }
 
-  void start_run(std::size_t l, LaneShared& s, MazeRun& out, std::size_t epochs) {
+  void start_run(std::size_t l, LaneSharedOf<T>& s, MazeRun& out, std::size_t epochs) {
     regime[l] = has_previous[l] = above_f[l] = above_h[l] = in_elation[l] = 0;
-    previous[l] = 0.0;
+    previous[l] = T(0);
     level[l] = initial_level;
     slow[l] = initial_slow;
     if (kind != Kind::kFrustration) return;
@@ -115,13 +120,13 @@ class QSoftmaxLanes : public LaneKernelHooks {
 
   void start_epoch(std::size_t l) {
     if (per_epoch_clock) level[l] = initial_level;  // the annealing clock restarts (clock = "epochs")
-    f_sum[l] = 0.0;
+    f_sum[l] = T(0);
     for (auto& c : in_regime) c[l] = 0;
   }
 
   void end_epoch(std::size_t l, std::size_t epoch, int steps, MazeRun& out) const {
     if (kind != Kind::kFrustration) return;
-    out.frustration_mean[epoch] = f_sum[l] / steps;
+    out.frustration_mean[epoch] = static_cast<double>(f_sum[l] / static_cast<T>(steps));
     std::size_t most = 0;  // the first regime with the most steps, as std::max_element
     for (std::size_t r = 1; r < 4; ++r) most = in_regime[r][l] > in_regime[most][l] ? r : most;
     out.regime[epoch] = static_cast<Regime>(most);
@@ -129,56 +134,61 @@ class QSoftmaxLanes : public LaneKernelHooks {
 
   void trace(std::size_t l, double tau, MazeTraceStep& step) const {
     const bool frustration = kind == Kind::kFrustration;
-    step.frustration = frustration ? signal(l) : std::numeric_limits<double>::quiet_NaN();
+    step.frustration = frustration ? static_cast<double>(signal(l)) : std::numeric_limits<double>::quiet_NaN();
     step.temperature = tau;
     step.regime = frustration ? static_cast<int>(regime[l]) : -1;
   }
 
   /// Lane l's frustration signal: f, or f - (L'/L) g with two integrators.
-  [[nodiscard]] double signal(std::size_t l) const noexcept { return two ? level[l] - slow_weight * slow[l] : level[l]; }
+  [[nodiscard]] T signal(std::size_t l) const noexcept { return two ? level[l] - slow_weight * slow[l] : level[l]; }
 
   /// alpha0 * clamp(E_f, 0, 1), E_f = 1 - exp(-f / k), as the vector step computes it.
-  [[nodiscard]] double learning_rate(double f) const noexcept {
-    const double ef = 1.0 - exp_scalar(-f / k);
-    return alpha0 * (ef < 0.0 ? 0.0 : 1.0 < ef ? 1.0 : ef);
+  [[nodiscard]] T learning_rate(T f) const noexcept {
+    const T ef = T(1) - exp_of(-f / k);
+    return alpha0 * (ef < T(0) ? T(0) : T(1) < ef ? T(1) : ef);
   }
 
   // The constants, as the vector step reads them.
   Kind kind = Kind::kConstant;
-  double value = 1.0;             // constant: tau
-  double floor = 0.0;             // annealed, frustration
-  double decay = 1.0;             // annealed
-  double scale = 1.0;             // frustration: tau = min(max(floor, scale * f), DBL_MAX)
-  double keep = 1.0, gain = 1.0;  // frustration: f = keep * f + gain * A_o
+  T value = 1;              // constant: tau
+  T floor = 0;              // annealed, frustration
+  T decay = 1;              // annealed
+  T scale = 1;              // frustration: tau = min(max(floor, scale * f), the largest T)
+  T keep = 1, gain = 1;     // frustration: f = keep * f + gain * A_o
   // The signal's variants (soc::SignalParams): x = A_o - surprise * delta; each integrator
   // clamped below at `minimum` when `clamp`; with `two`, a slow integrator g = keep_slow g +
   // gain_slow x and the signal f - slow_weight g (slow_weight = L' / L).
-  double surprise = 0.0;
+  T surprise = 0;
   bool clamp = false;
-  double minimum = 0.0;
+  T minimum = 0;
   bool two = false;
-  double keep_slow = 1.0, gain_slow = 1.0, slow_weight = 0.0;
-  bool scale_learning = false;   // learning_rate = "frustration"
-  double alpha0 = 1.0, k = 2.0;  // alpha = alpha0 * clamp(1 - exp(-f / k), 0, 1)
-  std::array<double, 3> outcome{};  // A_o by soc::MazeEvent
+  T keep_slow = 1, gain_slow = 1, slow_weight = 0;
+  bool scale_learning = false;  // learning_rate = "frustration"
+  T alpha0 = 1, k = 2;          // alpha = alpha0 * clamp(1 - exp(-f / k), 0, 1)
+  std::array<T, 3> outcome{};   // A_o by soc::MazeEvent
   RegimeParams regimes{};
-  double initial_level = 0.0;  // f (frustration) or T (annealed) at the start of a run
-  double initial_slow = 0.0;   // g (two integrators) at the start of a run
+  T initial_level = 0;  // f (frustration) or T (annealed) at the start of a run
+  T initial_slow = 0;   // g (two integrators) at the start of a run
   bool per_epoch_clock = false;  // annealed: T back to tau0 at every epoch
 
   // The lanes' state.
-  std::vector<double> level;  // f (frustration) or T (annealed)
-  std::vector<double> slow;   // g (two integrators)
-  std::vector<double> f_sum;  // sum of the signal over the epoch's steps
+  std::vector<T> level;  // f (frustration) or T (annealed)
+  std::vector<T> slow;   // g (two integrators)
+  std::vector<T> f_sum;  // sum of the signal over the epoch's steps
   // soc::RegimeClassifier's state, field by field, and the steps of the epoch in each regime.
-  std::vector<double> previous;
-  std::vector<std::int64_t> regime, has_previous, above_f, above_h, in_elation;
-  std::array<std::vector<std::int64_t>, 4> in_regime;
+  std::vector<T> previous;
+  std::vector<Int> regime, has_previous, above_f, above_h, in_elation;
+  std::array<std::vector<Int>, 4> in_regime;
 };
+using QSoftmaxLanes = QSoftmaxLanesOf<double>;
 
 template <>
 struct LaneKernel<QSoftmaxSpec> {
   using type = QSoftmaxLanes;
+};
+template <>
+struct FloatLaneKernel<QSoftmaxSpec> {
+  using type = QSoftmaxLanesOf<float>;
 };
 
 }  // namespace soc::engine
@@ -198,24 +208,25 @@ HWY_BEFORE_NAMESPACE();
 namespace soc::engine::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-template <>
-struct LaneOps<QSoftmaxLanes> {
-  using Kind = QSoftmaxLanes::Kind;
+template <class T>
+struct LaneOps<QSoftmaxLanesOf<T>> {
+  using Kernel = QSoftmaxLanesOf<T>;
+  using Kind = typename Kernel::Kind;
 
   template <class D>
-  static HWY_INLINE hn::Vec<hn::RebindToSigned<D>> choose(QSoftmaxLanes& c, DrawState<D>& st) {
+  static HWY_INLINE hn::Vec<hn::RebindToSigned<D>> choose(Kernel& c, DrawState<D>& st) {
     const D d;
     using V = hn::Vec<D>;
     V tau = hn::Set(d, c.value);
     if (c.kind == Kind::kFrustration) {
-      // min(max(floor, scale * sigma), DBL_MAX), sigma = f or f - (L'/L) g
+      // min(max(floor, scale * sigma), the largest T), sigma = f or f - (L'/L) g
       const V level = hn::LoadU(d, c.level.data() + st.i);
       const V sigma =
           c.two ? hn::Sub(level, hn::Mul(hn::Set(d, c.slow_weight), hn::LoadU(d, c.slow.data() + st.i))) : level;
       const V sf = hn::Mul(hn::Set(d, c.scale), sigma);
       const V floor = hn::Set(d, c.floor);
       const V t = hn::IfThenElse(hn::Lt(floor, sf), sf, floor);
-      const V big = hn::Set(d, std::numeric_limits<double>::max());
+      const V big = hn::Set(d, std::numeric_limits<T>::max());
       tau = hn::IfThenElse(hn::Lt(big, t), big, t);
     } else if (c.kind == Kind::kAnnealed) {
       const V level = hn::LoadU(d, c.level.data() + st.i);
@@ -227,7 +238,7 @@ struct LaneOps<QSoftmaxLanes> {
   }
 
   template <class D>
-  static HWY_INLINE bool learn(QSoftmaxLanes& c, LearnState<D>& st) {
+  static HWY_INLINE bool learn(Kernel& c, LearnState<D>& st) {
     const D d;
     const hn::RebindToSigned<D> di;
     using V = hn::Vec<D>;
@@ -240,12 +251,16 @@ struct LaneOps<QSoftmaxLanes> {
       return false;
     }
     if (c.kind != Kind::kFrustration) return false;
-    const V one = hn::Set(d, 1.0);
+    const V one = hn::Set(d, T(1));
     const V zero = hn::Zero(d);
     const VI ione = hn::Set(di, 1);
     const VI izero = hn::Zero(di);
     auto mask_i = [&](auto m) { return hn::RebindMask(di, m); };
     auto ge_i = [&](VI a, VI b) { return hn::Not(hn::Lt(a, b)); };
+    using Int = hn::TFromD<decltype(di)>;
+    // A count parameter as an index lane (32-bit in float lanes: a larger one is never reached,
+    // as float lanes take runs of fewer than 2^31 steps).
+    const auto count = [](std::int64_t n) { return static_cast<Int>(std::min<std::int64_t>(n, std::numeric_limits<Int>::max())); };
     // The integrator(s) (soc::FrustrationController::observe), then soc::RegimeClassifier::update
     // on the signal, statement by statement.
     V x = st.by_event(c.outcome);
@@ -269,21 +284,21 @@ struct LaneOps<QSoftmaxLanes> {
     VI in_elation = hn::LoadU(di, c.in_elation.data() + i);
     const VI regime = hn::LoadU(di, c.regime.data() + i);
     const auto sudden_fall = hn::And(hn::Ne(has_previous, izero),
-                                     mask_i(hn::Ge(hn::Sub(previous, f), hn::Set(d, p.elation_drop))));
-    const auto long_spell = ge_i(above_f, hn::Set(di, p.elation_after));
-    above_f = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, p.frustrated_above))), hn::Add(above_f, ione), izero);
-    above_h = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, p.helpless_above))), hn::Add(above_h, ione), izero);
-    const auto low = mask_i(hn::Lt(f, hn::Set(d, p.optimal_low)));
-    const VI elation = hn::Set(di, static_cast<std::int64_t>(Regime::kElation));
+                                     mask_i(hn::Ge(hn::Sub(previous, f), hn::Set(d, T(p.elation_drop)))));
+    const auto long_spell = ge_i(above_f, hn::Set(di, count(p.elation_after)));
+    above_f = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, T(p.frustrated_above)))), hn::Add(above_f, ione), izero);
+    above_h = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, T(p.helpless_above)))), hn::Add(above_h, ione), izero);
+    const auto low = mask_i(hn::Lt(f, hn::Set(d, T(p.optimal_low))));
+    const VI elation = hn::Set(di, static_cast<Int>(Regime::kElation));
     const auto enter = hn::And(hn::And(sudden_fall, long_spell), low);
     const auto was_elation = hn::AndNot(enter, hn::Eq(regime, elation));
     const VI counted = hn::Add(in_elation, ione);
-    const auto stay = hn::And(hn::And(was_elation, low), hn::Lt(counted, hn::Set(di, p.elation_max)));
-    const VI ordinary = hn::IfThenElse(ge_i(above_h, hn::Set(di, p.helpless_after)),
-                                       hn::Set(di, static_cast<std::int64_t>(Regime::kHelpless)),
+    const auto stay = hn::And(hn::And(was_elation, low), hn::Lt(counted, hn::Set(di, count(p.elation_max))));
+    const VI ordinary = hn::IfThenElse(ge_i(above_h, hn::Set(di, count(p.helpless_after))),
+                                       hn::Set(di, static_cast<Int>(Regime::kHelpless)),
                                        hn::IfThenElse(hn::Gt(above_f, izero),
-                                                      hn::Set(di, static_cast<std::int64_t>(Regime::kFrustrated)),
-                                                      hn::Set(di, static_cast<std::int64_t>(Regime::kControl))));
+                                                      hn::Set(di, static_cast<Int>(Regime::kFrustrated)),
+                                                      hn::Set(di, static_cast<Int>(Regime::kControl))));
     const VI new_regime = hn::IfThenElse(hn::Or(enter, stay), elation, ordinary);
     in_elation = hn::IfThenElse(enter, izero, hn::IfThenElse(was_elation, counted, in_elation));
     hn::StoreU(f, d, c.previous.data() + i);
@@ -292,14 +307,14 @@ struct LaneOps<QSoftmaxLanes> {
     hn::StoreU(above_h, di, c.above_h.data() + i);
     hn::StoreU(in_elation, di, c.in_elation.data() + i);
     hn::StoreU(new_regime, di, c.regime.data() + i);
-    for (std::int64_t r = 0; r < 4; ++r) {
-      std::int64_t* counts = c.in_regime[static_cast<std::size_t>(r)].data() + i;
+    for (Int r = 0; r < 4; ++r) {
+      Int* counts = c.in_regime[static_cast<std::size_t>(r)].data() + i;
       hn::StoreU(hn::Add(hn::LoadU(di, counts), hn::IfThenElseZero(hn::Eq(new_regime, hn::Set(di, r)), ione)), di,
                  counts);
     }
     if (c.scale_learning) {
       // alpha0 * clamp(1 - exp(-f / k), 0, 1)
-      const V ef = hn::Sub(one, exp_vector(d, hn::Div(hn::Neg(f), hn::Set(d, c.k))));
+      const V ef = hn::Sub(one, exp_lanes(d, hn::Div(hn::Neg(f), hn::Set(d, c.k))));
       const V clamped = hn::IfThenElse(hn::Lt(ef, zero), zero, hn::IfThenElse(hn::Lt(one, ef), one, ef));
       hn::StoreU(hn::Mul(hn::Set(d, c.alpha0), clamped), d, st.s.alpha + i);
     }

@@ -18,31 +18,38 @@
 
 namespace soc::engine {
 
-class VdbeLanes : public LaneKernelHooks {
+template <class T>
+class VdbeLanesOf : public LaneKernelHooks {
  public:
   using Spec = VdbeSpec;
-  VdbeLanes(const VdbeSpec& spec, std::size_t lanes, int states)
-      : tau(spec.tau),
-        sigma(spec.sigma),
-        epsilon0(spec.epsilon0),
+  using Real = T;
+  VdbeLanesOf(const VdbeSpec& spec, std::size_t lanes, int states)
+      : tau(T(spec.tau)),
+        sigma(T(spec.sigma)),
+        epsilon0(T(spec.epsilon0)),
         states(static_cast<std::size_t>(states)),
-        epsilon(lanes * this->states, 0.0),
-        epsilon_at(lanes, 0.0) {}
+        epsilon(lanes * this->states, T(0)),
+        epsilon_at(lanes, T(0)) {}
 
   [[nodiscard]] bool one_word_per_step() const noexcept { return false; }  // exploring and tied lanes draw more
-  void start_run(std::size_t l, LaneShared& /*s*/, MazeRun& /*out*/, std::size_t /*epochs*/) {
+  void start_run(std::size_t l, LaneSharedOf<T>& /*s*/, MazeRun& /*out*/, std::size_t /*epochs*/) {
     std::fill_n(epsilon.begin() + static_cast<std::ptrdiff_t>(l * states), states, epsilon0);
   }
 
-  double tau, sigma, epsilon0;
+  T tau, sigma, epsilon0;
   std::size_t states;
-  std::vector<double> epsilon;     // epsilon(s), lane after lane; lane l's state s is at row / 4
-  std::vector<double> epsilon_at;  // between the phases: epsilon(s) of the lane's state
+  std::vector<T> epsilon;     // epsilon(s), lane after lane; lane l's state s is at row / 4
+  std::vector<T> epsilon_at;  // between the phases: epsilon(s) of the lane's state
 };
+using VdbeLanes = VdbeLanesOf<double>;
 
 template <>
 struct LaneKernel<VdbeSpec> {
   using type = VdbeLanes;
+};
+template <>
+struct FloatLaneKernel<VdbeSpec> {
+  using type = VdbeLanesOf<float>;
 };
 
 }  // namespace soc::engine
@@ -64,10 +71,10 @@ HWY_BEFORE_NAMESPACE();
 namespace soc::engine::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-template <>
-struct LaneOps<VdbeLanes> {
+template <class T>
+struct LaneOps<VdbeLanesOf<T>> {
   template <class D>
-  static HWY_INLINE hn::Vec<hn::RebindToSigned<D>> choose(VdbeLanes& c, DrawState<D>& st) {
+  static HWY_INLINE hn::Vec<hn::RebindToSigned<D>> choose(VdbeLanesOf<T>& c, DrawState<D>& st) {
     const D d;
     const hn::RebindToSigned<D> di;
     const auto epsilon = hn::GatherIndex(d, c.epsilon.data(), hn::ShiftRight<2>(st.row));
@@ -81,15 +88,15 @@ struct LaneOps<VdbeLanes> {
   }
 
   template <class D>
-  static HWY_INLINE bool learn(VdbeLanes& c, LearnState<D>& st) {
+  static HWY_INLINE bool learn(VdbeLanesOf<T>& c, LearnState<D>& st) {
     const D d;
     using V = hn::Vec<D>;
-    const V one = hn::Set(d, 1.0);
+    const V one = hn::Set(d, T(1));
     // Tokic & Palm: x = exp(-|dQ| / sigma), f = (1 - x) / (1 + x), eps = f / 4 + (3/4) eps.
-    const V x = exp_vector(d, hn::Div(hn::Neg(hn::Abs(hn::Sub(st.updated, st.qa))), hn::Set(d, c.sigma)));
+    const V x = exp_lanes(d, hn::Div(hn::Neg(hn::Abs(hn::Sub(st.updated, st.qa))), hn::Set(d, c.sigma)));
     const V f = hn::Div(hn::Sub(one, x), hn::Add(one, x));
-    const V eps = hn::Add(hn::Mul(hn::Set(d, 1.0 / kMazeActions), f),
-                          hn::Mul(hn::Set(d, 1.0 - 1.0 / kMazeActions), hn::LoadU(d, c.epsilon_at.data() + st.i)));
+    const V eps = hn::Add(hn::Mul(hn::Set(d, T(1.0 / kMazeActions)), f),
+                          hn::Mul(hn::Set(d, T(1.0 - 1.0 / kMazeActions)), hn::LoadU(d, c.epsilon_at.data() + st.i)));
     hn::ScatterIndex(eps, d, c.epsilon.data(), hn::ShiftRight<2>(st.row));
     return false;
   }

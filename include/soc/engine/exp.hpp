@@ -228,6 +228,10 @@ inline float exp_scalar_f32(float x) noexcept {
   return (p * s1) * s2;
 }
 
+/// The engine's e^x in the lanes' number type: exp_scalar for double, exp_scalar_f32 for float.
+inline double exp_of(double x) noexcept { return exp_scalar(x); }
+inline float exp_of(float x) noexcept { return exp_scalar_f32(x); }
+
 /// out[i] = exp_scalar(x[i]) for every i, vectorised with Highway's dynamic dispatch (the best
 /// target this CPU supports). out.size() == x.size(); out may be x.
 void exp_array(std::span<const double> x, std::span<double> out);

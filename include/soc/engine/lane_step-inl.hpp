@@ -22,12 +22,14 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "hwy/highway.h"
 #include "soc/engine/exp-inl.hpp"
 #include "soc/core/softmax.hpp"
 #include "soc/engine/lanes.hpp"
 #include "soc/engine/random-inl.hpp"
+#include "soc/engine/xoshiro-inl.hpp"
 #include "soc/envs/maze.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -38,45 +40,81 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class K>
 struct LaneOps;
 
+/// A vector of Philox streams (random-inl.hpp) in the interface of XoshiroLanes
+/// (xoshiro-inl.hpp): the double lanes' streams. DU is a tag for uint64_t lanes.
+template <class DU>
+struct PhiloxLanes {
+  using VU = hn::Vec<DU>;
+  VU key, position, spare;
+  std::uint64_t substream = 0;
+
+  HWY_INLINE void load(const PhiloxBatch& b, std::size_t i) {
+    load_streams(DU(), b, i, key, position, spare);
+    substream = b.substream;
+  }
+  HWY_INLINE void store(PhiloxBatch& b, std::size_t i) const { store_streams(DU(), b, i, position, spare); }
+  template <class D>
+  HWY_INLINE hn::Vec<D> uniform(D d, hn::Mask<D> active) {
+    return uniform_vector(d, key, substream, position, spare, active);
+  }
+  HWY_INLINE VU below(VU n, hn::Mask<DU> active) {
+    return below_vector(DU(), key, substream, position, spare, n, active);
+  }
+};
+
+/// The streams of the lanes of tag D: Philox for double lanes, xoshiro128++ for float lanes.
+template <class D>
+using StreamLanes = std::conditional_t<sizeof(hn::TFromD<D>) == 8, PhiloxLanes<hn::RebindToUnsigned<D>>,
+                                       XoshiroLanes<hn::RebindToUnsigned<D>>>;
+
+/// e^x per lane, for double (exp_vector) or float lanes (exp_vector_f32).
+template <class D>
+HWY_INLINE hn::Vec<D> exp_lanes(D d, hn::Vec<D> x) {
+  if constexpr (sizeof(hn::TFromD<D>) == 4) {
+    return exp_vector_f32(d, x);
+  } else {
+    return exp_vector(d, x);
+  }
+}
+
 /// Phase 0, as the kernel's choose sees it: the lanes [i, i + Lanes(d)), their state's Q row q0..q3
 /// (in action order) and its maximum m, their streams.
 template <class D>
 struct DrawState {
+  using T = hn::TFromD<D>;
   using V = hn::Vec<D>;
   using DI = hn::RebindToSigned<D>;
   using DU = hn::RebindToUnsigned<D>;
   using VI = hn::Vec<DI>;
-  using VU = hn::Vec<DU>;
 
   std::size_t i;
-  LaneShared& s;
+  LaneSharedOf<T>& s;
   VI row;  // where each lane's state's row starts in s.q
   V q0, q1, q2, q3;
   V m;  // max of q0..q3 by q_k > m in action order (not hn::Max: equal zeros, NaNs)
-  VU key, position, spare;
+  StreamLanes<D> rng;
   V tau;  // the step's temperature, for a traced batch; the kernel sets it where it has one
 
-  /// The next uniform of each active lane (PhiloxStream::uniform); the others draw nothing.
-  HWY_INLINE V uniform(hn::Mask<D> active) {
-    return uniform_vector(D(), key, s.streams->substream, position, spare, active);
-  }
-  /// below(n) for each active lane (PhiloxStream::below).
+  /// The next uniform of each active lane (PhiloxStream::uniform, Xoshiro128pp::uniform); the
+  /// others draw nothing.
+  HWY_INLINE V uniform(hn::Mask<D> active) { return rng.uniform(D(), active); }
+  /// below(n) for each active lane (PhiloxStream::below, Xoshiro128pp::below).
   HWY_INLINE VI below(VI n, hn::Mask<DI> active) {
     const DU du;
-    return hn::BitCast(DI(), below_vector(du, key, s.streams->substream, position, spare, hn::BitCast(du, n),
-                                          hn::RebindMask(du, active)));
+    return hn::BitCast(DI(), rng.below(hn::BitCast(du, n), hn::RebindMask(du, active)));
   }
 };
 
 /// Phase 1, as the kernel's learn sees it: the move and the backup just made.
 template <class D>
 struct LearnState {
+  using T = hn::TFromD<D>;
   using V = hn::Vec<D>;
   using DI = hn::RebindToSigned<D>;
   using VI = hn::Vec<DI>;
 
   std::size_t i;
-  LaneShared& s;
+  LaneSharedOf<T>& s;
   VI row, a, next_row;  // the state's row, the action, the next state's row
   hn::Mask<DI> goal, bump;
   V r;        // the reward
@@ -86,7 +124,7 @@ struct LearnState {
   V alpha;    // the learning rate of the backup
 
   /// v[event] per lane (v by soc::MazeEvent).
-  HWY_INLINE V by_event(const std::array<double, 3>& v) const {
+  HWY_INLINE V by_event(const std::array<T, 3>& v) const {
     const D d;
     return hn::IfThenElse(hn::RebindMask(d, goal), hn::Set(d, v[2]),
                           hn::IfThenElse(hn::RebindMask(d, bump), hn::Set(d, v[1]), hn::Set(d, v[0])));
@@ -108,14 +146,15 @@ template <class D>
 HWY_INLINE hn::Vec<hn::RebindToSigned<D>> softmax_choice(DrawState<D>& st, hn::Vec<D> tau, hn::Mask<D> draw) {
   const D d;
   const hn::RebindToSigned<D> di;
+  using T = hn::TFromD<D>;
   using V = hn::Vec<D>;
   using VI = hn::Vec<decltype(di)>;
-  const V one = hn::Set(d, 1.0);
+  const V one = hn::Set(d, T(1));
   const V zero = hn::Zero(d);
   const VI ione = hn::Set(di, 1);
   const VI izero = hn::Zero(di);
   const V inv = hn::Div(one, tau);
-  const V negligible = hn::Set(d, kNegligibleExponent);  // docs/model.md 2.1: e^-38
+  const V negligible = hn::Set(d, T(kNegligibleExponent));  // docs/model.md 2.1: e^-38
   const V m = st.m;
   // The exponential only where some lane needs it: when every lane's weight is 1 (the maximum)
   // or 0 (below e^-38), as in most steps of a nearly greedy agent, its result would be selected
@@ -126,7 +165,7 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<D>> softmax_choice(DrawState<D>& st, hn::V
     const auto negligible_x = hn::Lt(x, negligible);
     const V fixed = hn::IfThenElseZero(at_max, one);
     if (hn::AllTrue(d, hn::Or(at_max, negligible_x))) return fixed;
-    return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, zero, exp_vector(d, x)));
+    return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, zero, exp_lanes(d, x)));
   };
   const V w0 = weight(st.q0), w1 = weight(st.q1), w2 = weight(st.q2), w3 = weight(st.q3);
   const V total = hn::Add(hn::Add(hn::Add(w0, w1), w2), w3);
@@ -173,7 +212,7 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<D>> greedy_choice(DrawState<D>& st, hn::Ma
   }
   const VI nth = hn::IfThenElseZero(tied, drawn);
   VI count = izero, greedy = izero;
-  std::int64_t k = 0;
+  hn::TFromD<decltype(di)> k = 0;
   for (const auto qk : {st.q0, st.q1, st.q2, st.q3}) {
     const auto maximal = hn::RebindMask(di, hn::Eq(qk, st.m));
     greedy = hn::IfThenElse(hn::And(maximal, hn::Eq(count, nth)), hn::Set(di, k), greedy);
@@ -186,9 +225,9 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<D>> greedy_choice(DrawState<D>& st, hn::Ma
 /// table[at] per lane: one scalar load per lane, then one vector load (on AVX-512 CPUs of this
 /// kind, Zen 4, faster than GatherIndex: bench/README.md); the same values as a gather.
 template <class DI, class VI = hn::Vec<DI>>
-HWY_INLINE VI lookup(DI di, const std::int64_t* HWY_RESTRICT table, VI at) {
-  HWY_ALIGN std::int64_t where[hn::MaxLanes(DI())];
-  HWY_ALIGN std::int64_t value[hn::MaxLanes(DI())];
+HWY_INLINE VI lookup(DI di, const hn::TFromD<DI>* HWY_RESTRICT table, VI at) {
+  HWY_ALIGN hn::TFromD<DI> where[hn::MaxLanes(DI())];
+  HWY_ALIGN hn::TFromD<DI> value[hn::MaxLanes(DI())];
   hn::Store(at, di, where);
   for (std::size_t j = 0; j < hn::Lanes(di); ++j) value[j] = table[where[j]];
   return hn::Load(di, value);
@@ -198,13 +237,14 @@ HWY_INLINE VI lookup(DI di, const std::int64_t* HWY_RESTRICT table, VI at) {
 /// lane's row is four adjacent values, read together and stored as a column, in place of four
 /// gathers (11-12% faster on this machine: bench/README.md); the same values as the gathers.
 template <class D, class VI = hn::Vec<hn::RebindToSigned<D>>, class V = hn::Vec<D>>
-HWY_INLINE void load_rows(D d, const double* HWY_RESTRICT q, VI row, V& q0, V& q1, V& q2, V& q3) {
+HWY_INLINE void load_rows(D d, const hn::TFromD<D>* HWY_RESTRICT q, VI row, V& q0, V& q1, V& q2, V& q3) {
+  using T = hn::TFromD<D>;
   constexpr std::size_t kMax = hn::MaxLanes(D());
-  HWY_ALIGN std::int64_t where[kMax];
-  HWY_ALIGN double column[4][kMax];
+  HWY_ALIGN hn::TFromD<hn::RebindToSigned<D>> where[kMax];
+  HWY_ALIGN T column[4][kMax];
   hn::Store(row, hn::RebindToSigned<D>(), where);
   for (std::size_t j = 0; j < hn::Lanes(d); ++j) {
-    const double* p = q + where[j];
+    const T* p = q + where[j];
     column[0][j] = p[0];
     column[1][j] = p[1];
     column[2][j] = p[2];
@@ -219,7 +259,9 @@ HWY_INLINE void load_rows(D d, const double* HWY_RESTRICT q, VI row, V& q0, V& q
 /// One phase of one step of the lanes [i, i + Lanes(d)) of kernel K. Phase 0 returns false;
 /// phase 1 whether some lane ended its epoch (done != 0) or was flagged by K's learn.
 template <int kPhase, class K, class D>
-HWY_INLINE bool lane_step_at(D d, K& kernel, LaneShared& s, std::size_t i) {
+HWY_INLINE bool lane_step_at(D d, K& kernel, LaneSharedOf<hn::TFromD<D>>& s, std::size_t i) {
+  using T = hn::TFromD<D>;
+  using Int = hn::TFromD<hn::RebindToSigned<D>>;
   using V = hn::Vec<D>;
   const hn::RebindToSigned<D> di;
   using VI = hn::Vec<decltype(di)>;
@@ -240,11 +282,10 @@ HWY_INLINE bool lane_step_at(D d, K& kernel, LaneShared& s, std::size_t i) {
     m = hn::IfThenElse(hn::Gt(q2, m), q2, m);
     m = hn::IfThenElse(hn::Gt(q3, m), q3, m);
     DrawState<D> st{.i = i, .s = s, .row = row, .q0 = q0, .q1 = q1, .q2 = q2, .q3 = q3, .m = m,
-                    .key = {}, .position = {}, .spare = {}, .tau = hn::Set(d, 1.0)};
-    const hn::RebindToUnsigned<D> du;
-    load_streams(du, *s.streams, i, st.key, st.position, st.spare);
+                    .rng = {}, .tau = hn::Set(d, T(1))};
+    st.rng.load(*s.streams, i);
     const VI a = LaneOps<K>::choose(kernel, st);
-    store_streams(du, *s.streams, i, st.position, st.spare);
+    st.rng.store(*s.streams, i);
     hn::StoreU(a, di, s.action + i);
     if (s.tau != nullptr) hn::StoreU(st.tau, d, s.tau + i);
     return false;
@@ -283,7 +324,7 @@ HWY_INLINE bool lane_step_at(D d, K& kernel, LaneShared& s, std::size_t i) {
     // changed only where s' = s (a bump), at the action taken.
     const auto same = hn::Eq(next_row, row);
     const V nk[4] = {n0, n1, n2, n3};
-    for (std::int64_t k = 0; k < 4; ++k) {
+    for (Int k = 0; k < 4; ++k) {
       const auto changed = hn::RebindMask(d, hn::And(same, hn::Eq(a, hn::Set(di, k))));
       hn::StoreU(hn::IfThenElse(changed, st.updated, nk[k]), d, s.current[static_cast<std::size_t>(k)] + i);
     }
@@ -298,26 +339,31 @@ HWY_INLINE bool lane_step_at(D d, K& kernel, LaneShared& s, std::size_t i) {
 /// independent, so their latency chains (the exponentials and the draw; the gathers of the move
 /// and the next row) overlap in the core instead of one vector's whole step waiting on the last's.
 template <int kPhase, class K>
-HWY_INLINE bool lane_phase(K& kernel, LaneShared& s) {
-  const hn::ScalableTag<double> d;
+HWY_INLINE bool lane_phase(K& kernel, LaneSharedOf<typename K::Real>& s) {
+  using T = typename K::Real;
+  const hn::ScalableTag<T> d;
   const std::size_t n = hn::Lanes(d);
   const std::size_t lanes = s.lanes;
   bool any = false;
   std::size_t i = 0;
   for (; i + n <= lanes; i += n) any |= lane_step_at<kPhase>(d, kernel, s, i);
-  // The rest in vectors of at most 4, 2 and 1 lanes (a width of 4 on AVX-512 is one half
-  // vector, not four single lanes).
-  const hn::CappedTag<double, 4> d4;
-  const hn::CappedTag<double, 2> d2;
+  // The rest in vectors of at most 8 (float lanes), 4, 2 and 1 lanes (a width of 4 on AVX-512
+  // is one half vector, not four single lanes).
+  if constexpr (sizeof(T) == 4) {
+    const hn::CappedTag<T, 8> d8;
+    for (; i + hn::Lanes(d8) <= lanes; i += hn::Lanes(d8)) any |= lane_step_at<kPhase>(d8, kernel, s, i);
+  }
+  const hn::CappedTag<T, 4> d4;
+  const hn::CappedTag<T, 2> d2;
   for (; i + hn::Lanes(d4) <= lanes; i += hn::Lanes(d4)) any |= lane_step_at<kPhase>(d4, kernel, s, i);
   for (; i + hn::Lanes(d2) <= lanes; i += hn::Lanes(d2)) any |= lane_step_at<kPhase>(d2, kernel, s, i);
-  for (; i < lanes; ++i) any |= lane_step_at<kPhase>(hn::CappedTag<double, 1>(), kernel, s, i);
+  for (; i < lanes; ++i) any |= lane_step_at<kPhase>(hn::CappedTag<T, 1>(), kernel, s, i);
   return any;
 }
 
-/// One batch step of kernel K: a LaneStepFunction.
+/// One batch step of kernel K: a LaneStepFunctionOf<K::Real>.
 template <class K>
-bool lane_step(void* kernel, LaneShared& s) {
+bool lane_step(void* kernel, LaneSharedOf<typename K::Real>& s) {
   K& k = *static_cast<K*>(kernel);
   lane_phase<0>(k, s);
   return lane_phase<1>(k, s);

@@ -7,18 +7,20 @@
 // Q backup, the step count and the end of an epoch. An agent type runs in lanes when its
 // `<name>-inl.hpp`, beside its header in agents/ and listed at the end of catalogue.hpp, defines
 // a kernel class K (the traits of the step, as Highway's vqsort is written once over its traits)
-// and specialises LaneKernel<Spec>:
+// and specialises LaneKernel<Spec> (`using type = K;`, the double lanes) and, for a kernel
+// written over the number type (K = KOf<T>), FloatLaneKernel<Spec> (`using type = KOf<float>;`):
 //
 //   compiled once (the scalar part, which soc::engine's LaneBatch<K> calls):
 //     using Spec = ...;                   the agent's spec
+//     using Real = double or float;       the lanes' number type
 //     K(const Spec&, std::size_t lanes, int states);  its constants and lane state, allocated
 //     bool one_word_per_step() const;     every step draws exactly one word (LaneBatch then starts
 //                                         runs at even steps, so one Philox block serves two)
-//     void start_run(l, LaneShared&, MazeRun&, epochs);  lane l starts a run (LaneShared's part is
+//     void start_run(l, LaneSharedOf<Real>&, MazeRun&, epochs);  lane l starts a run (LaneShared's part is
 //                                         done; alpha[l] is spec.q.alpha, the kernel may change it)
 //     void start_epoch(l);                lane l starts an epoch
 //     void end_epoch(l, epoch, steps, MazeRun&) const;  what the kernel records of an epoch
-//     void after_step(l, LaneShared&);    a lane the step flagged (learn's return) and which did
+//     void after_step(l, LaneSharedOf<Real>&);  a lane the step flagged (learn's return) and which did
 //                                         not end its epoch, or which just started the next one
 //     void trace(l, tau, MazeTraceStep&) const;  the kernel's fields of a traced step
 //   (LaneKernelHooks gives each of the last five a default: nothing to do, and a trace with no
@@ -31,8 +33,10 @@
 //                                         true if some lane needs after_step
 //     };
 //
-// Structure of arrays: entry l of every array is lane l. Integers are 64-bit so that an integer
-// lane lines up with a double lane on every target (one run per lane for both).
+// Structure of arrays: entry l of every array is lane l. A kernel is written once over the lanes'
+// number type T (double, or float for the float lanes; LaneTypes): its index lanes are as wide
+// as T, so that an index lane lines up with a number lane on every target (one run per lane
+// for both). A kernel class K<T> has `using Real = T;`.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -42,30 +46,54 @@
 #include "soc/engine/log.hpp"
 #include "soc/engine/maze_run.hpp"
 #include "soc/engine/random.hpp"
+#include "soc/engine/xoshiro.hpp"
 
 namespace soc::engine {
 
-/// Every lane's state that the shared step reads and writes (pointers into arrays of `lanes`
-/// entries owned by the batch), and the maze's constants.
-struct LaneShared {
-  std::size_t lanes = 0;
-  double* q = nullptr;                  // the Q tables, lane after lane
-  const std::int64_t* table = nullptr;  // every layout's moves: next * 4 + event
-  const std::int64_t* base = nullptr;   // where lane l's Q table starts in q
-  std::int64_t* row = nullptr;          // where its state's row starts in q
-  std::int64_t* tab = nullptr;          // where its epoch's layout starts in table
-  std::int64_t* steps = nullptr;        // steps taken in the epoch
-  const std::int64_t* caps = nullptr;   // steps of the epoch at which it stops: the cap, or the next
-                                        // switch or end of a continuing run
-  std::int64_t* done = nullptr;         // after a step: 0, 1 (at its cap) or 2 (reached the goal)
-  double* alpha = nullptr;              // the learning rate of the next backup
-  std::array<double*, 4> current{};     // Q(s, a) of the lane's state s, a = 0..3
-  std::int64_t* action = nullptr;       // between the step's two phases
-  double* tau = nullptr;                // when not null (a traced batch): the step's temperature
-  PhiloxBatch* streams = nullptr;
-  double gamma = 0.99;
-  std::array<double, 3> reward{};  // by soc::MazeEvent
+/// The lanes' number type: double (the default, 8 lanes per AVX-512 vector) or float (16: the
+/// float lanes, EngineOptions::float_lanes). Index lanes have the same width, so that an index
+/// lane lines up with a number lane on every target: 64-bit for double, 32-bit for float; and
+/// each has its stream (Philox for double, random.hpp; xoshiro128++ for float, xoshiro.hpp).
+template <class T>
+struct LaneTypes;
+template <>
+struct LaneTypes<double> {
+  using Int = std::int64_t;
+  using Streams = PhiloxBatch;
 };
+template <>
+struct LaneTypes<float> {
+  using Int = std::int32_t;
+  using Streams = XoshiroBatch;
+};
+template <class T>
+using LaneInt = typename LaneTypes<T>::Int;
+
+/// Every lane's state that the shared step reads and writes (pointers into arrays of `lanes`
+/// entries owned by the batch), and the maze's constants, in lanes of T.
+template <class T>
+struct LaneSharedOf {
+  using Real = T;
+  using Int = LaneInt<T>;
+  std::size_t lanes = 0;
+  T* q = nullptr;                 // the Q tables, lane after lane
+  const Int* table = nullptr;     // every layout's moves: next * 4 + event
+  const Int* base = nullptr;      // where lane l's Q table starts in q
+  Int* row = nullptr;             // where its state's row starts in q
+  Int* tab = nullptr;             // where its epoch's layout starts in table
+  Int* steps = nullptr;           // steps taken in the epoch
+  const Int* caps = nullptr;      // steps of the epoch at which it stops: the cap, or the next
+                                  // switch or end of a continuing run
+  Int* done = nullptr;            // after a step: 0, 1 (at its cap) or 2 (reached the goal)
+  T* alpha = nullptr;             // the learning rate of the next backup
+  std::array<T*, 4> current{};    // Q(s, a) of the lane's state s, a = 0..3
+  Int* action = nullptr;          // between the step's two phases
+  T* tau = nullptr;               // when not null (a traced batch): the step's temperature
+  typename LaneTypes<T>::Streams* streams = nullptr;
+  T gamma = T(0.99);
+  std::array<T, 3> reward{};  // by soc::MazeEvent
+};
+using LaneShared = LaneSharedOf<double>;
 
 /// The lane kernel of an agent type, where it has one: specialised with `using type = K;` in the
 /// type's -inl file. Without a specialisation the type runs in the reference stepper only.
@@ -73,13 +101,21 @@ template <class Spec>
 struct LaneKernel {};
 template <class Spec>
 concept HasLaneKernel = requires { typename LaneKernel<Spec>::type; };
+/// The float lanes' kernel of an agent type, where it has one (`using type = K<float>;`); the
+/// types without one run in double lanes when float lanes are asked for.
+template <class Spec>
+struct FloatLaneKernel {};
+template <class Spec>
+concept HasFloatLaneKernel = requires { typename FloatLaneKernel<Spec>::type; };
 
 /// The scalar hooks' defaults (above); a kernel's own hooks hide them.
 struct LaneKernelHooks {
-  void start_run(std::size_t /*l*/, LaneShared& /*s*/, MazeRun& /*out*/, std::size_t /*epochs*/) {}
+  template <class S>
+  void start_run(std::size_t /*l*/, S& /*s*/, MazeRun& /*out*/, std::size_t /*epochs*/) {}
   void start_epoch(std::size_t /*l*/) {}
   void end_epoch(std::size_t /*l*/, std::size_t /*epoch*/, int /*steps*/, MazeRun& /*out*/) const {}
-  void after_step(std::size_t /*l*/, LaneShared& /*s*/) {}
+  template <class S>
+  void after_step(std::size_t /*l*/, S& /*s*/) {}
   void trace(std::size_t /*l*/, double tau, MazeTraceStep& step) const {
     step.frustration = std::numeric_limits<double>::quiet_NaN();
     step.temperature = tau;
@@ -89,7 +125,9 @@ struct LaneKernelHooks {
 
 /// One batch step of kernel K (both phases over every vector of lanes): the per-target function
 /// the engine dispatches; true if some lane ended its epoch or was flagged by learn.
-using LaneStepFunction = bool (*)(void* kernel, LaneShared& shared);
+template <class T>
+using LaneStepFunctionOf = bool (*)(void* kernel, LaneSharedOf<T>& shared);
+using LaneStepFunction = LaneStepFunctionOf<double>;
 
 // PhiloxStream's draws on entry l of a batch (the state in its arrays), for the scalar part.
 inline std::uint64_t next_word(PhiloxBatch& b, std::size_t l) noexcept {

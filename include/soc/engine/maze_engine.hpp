@@ -123,6 +123,9 @@ class MazeTables {
   /// the same cell for a bump; event: soc::MazeEvent), [layout][state * 4 + action] layout after
   /// layout (the vector step gathers from it; layout_offset says where each starts).
   [[nodiscard]] const std::int64_t* codes() const noexcept { return codes_.data(); }
+  /// The same codes as 32-bit integers, for the float lanes.
+  [[nodiscard]] const std::int32_t* codes32() const noexcept { return codes32_.data(); }
+  [[nodiscard]] std::size_t code_count() const noexcept { return codes_.size(); }
 
  private:
   void build(const MazeSchedule& schedule);
@@ -134,6 +137,7 @@ class MazeTables {
   std::vector<std::int64_t> switch_steps_;    // the continuing protocol's
   std::array<double, kMazeEvents> rewards_{};
   std::vector<std::int64_t> codes_;           // per layout, concatenated
+  std::vector<std::int32_t> codes32_;         // the same
   std::vector<std::int32_t> starts_;          // per layout
   std::vector<std::size_t> layout_of_epoch_;  // per epoch, 0-based
 };
@@ -158,18 +162,24 @@ struct EngineOptions {
   /// agents, PCG64 streams, glibc's exp): the readable reference the engine is checked against.
   /// Its runs are other runs (another generator), from the same distribution.
   bool reference = false;
+  /// Step the agents that have a float lane kernel (q-softmax, epsilon-greedy, vdbe) in float
+  /// lanes: Q values, temperatures and frustration in float, 16 lanes per AVX-512 vector, with
+  /// xoshiro128++ streams (xoshiro.hpp) and the float exponential (exp_scalar_f32). Other runs
+  /// than the double lanes' (another generator, float rounding), with the same determinism
+  /// contract; the other agents stay in double lanes.
+  bool float_lanes = false;
 };
 
-/// The options soc maze and soc compare run the engine with, and record in the manifest.
-inline EngineOptions experiment_engine_options(bool reference, int threads) {
-  return {.threads = threads, .reference = reference};
+/// The options soc maze, compare and continuing run the engine with, and record in the manifest.
+inline EngineOptions experiment_engine_options(EngineKind kind, int threads) {
+  return {.threads = threads, .reference = kind == EngineKind::kReference, .float_lanes = kind == EngineKind::kFloatLanes};
 }
 
-/// How a run of an agent is stepped: by the engine's lanes, or by the one-step loop
-/// (soc::run_maze_once), for the agents without a lane kernel or on request.
-enum class Stepper { kLanes, kReference };
+/// How a run of an agent is stepped: by the engine's double or float lanes, or by the one-step
+/// loop (soc::run_maze_once), for the agents without a lane kernel or on request.
+enum class Stepper { kLanes, kFloatLanes, kReference };
 [[nodiscard]] Stepper stepper_of(const AgentSpec& spec, const EngineOptions& options);
-[[nodiscard]] const char* stepper_name(Stepper s) noexcept;  ///< "lanes", "reference"
+[[nodiscard]] const char* stepper_name(Stepper s) noexcept;  ///< "lanes", "float lanes", "reference"
 
 /// One group of runs for run_maze_jobs: one agent on one changing maze, the runs with these
 /// stream keys (soc::stream_key), results into `out` (out.size() == keys.size()). Every pointer
@@ -212,9 +222,10 @@ nlohmann::json engine_record(std::span<const NamedAgent> agents, const EngineOpt
 /// an invalid agent, an agent without a lane kernel, or width 0.
 /// With `stop`, the batch checks it every 4096 steps and throws soc::Cancelled once it is set (soc.run's
 /// Ctrl-C: a batch of capped runs takes a second and more).
+/// With `float_lanes`, an agent with a float lane kernel runs in float lanes (EngineOptions).
 void run_maze_lanes(const MazeTables& maze, const AgentSpec& agent,
                     std::span<const std::uint64_t> keys, std::size_t width, std::span<MazeRun> out,
-                    const std::atomic<bool>* stop = nullptr);
+                    const std::atomic<bool>* stop = nullptr, bool float_lanes = false);
 
 /// Runs `runs` (run indices) of one agent on a thread pool, each task a batch of
 /// options.runs_per_task consecutive runs written to their own slots: result[i] is run

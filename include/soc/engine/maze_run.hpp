@@ -14,6 +14,11 @@
 
 namespace soc {
 
+/// What steps an experiment's maze runs ([run] engine): the engine's double lanes ("lanes", the
+/// default), its float lanes ("float": 16 lanes per AVX-512 vector, for the agents with a float
+/// kernel, the others in double lanes) or the one-step reference loop ("reference").
+enum class EngineKind { kLanes, kFloatLanes, kReference };
+
 /// One run of one agent: per epoch, the steps recorded (cap + 1 when capped),
 /// and for frustration agents the mean frustration over the epoch's steps and
 /// the regime it spent most steps in.

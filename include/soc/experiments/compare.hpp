@@ -23,6 +23,7 @@
 
 #include "soc/envs/maze.hpp"
 #include "soc/agents/catalogue.hpp"
+#include "soc/engine/maze_run.hpp"
 #include "soc/experiments/common.hpp"
 #include "soc/experiments/experiment.hpp"
 
@@ -49,7 +50,7 @@ struct CompareConfig {
   std::int64_t sweep_runs = 50;
   std::vector<SweepSpec> sweeps;
   RunSettings run{};
-  bool reference = false;  ///< [run] engine = "reference" (soc::read_reference_engine)
+  EngineKind engine = EngineKind::kLanes;  ///< [run] engine (soc::read_engine)
   /// [versus] baseline: the agent every other is compared with in versus.csv (default: the paper's
   /// frustration agent when the configuration has one, else its first agent).
   std::string baseline;
