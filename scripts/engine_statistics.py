@@ -1,14 +1,16 @@
 #!/usr/bin/python3
 """Two sets of runs of the same agents against each other: the same science, other runs.
 
-By default, the lockstep engine against the reference engine of one build. The engine (Philox
-streams, the engine's own exp) and the reference engine ([run] engine = "reference":
+By default, the lockstep engine (its float lanes, the experiments' default) against the reference
+engine of one build. The engine and the reference engine ([run] engine = "reference":
 soc::MazeEnv and the agents, PCG64, glibc's exp; bit for bit the builds before the engine,
-tests/golden) draw different runs of the same agents. With --against OLD_SOC, the engine of this
-build against the engine of another (a change that alters every run: a new stream, an exponential,
-float lanes), both at the same seed. With --seeds A B, this build's engine at two seeds (the null
-case: nothing changed but the draws, so nothing should be found; run it to see the rule's false
-alarms).
+tests/golden) draw different runs of the same agents. With --engines NEW OLD, this build's engine
+NEW against its engine OLD (float against double: the change to float lanes). With --against
+OLD_SOC, the engine of this build against the engine of another (a change that alters every run:
+a new stream, an exponential), both at the same seed; the builds before the float lanes call their
+engine "lanes" (--engines float lanes, the default with --against). With --seeds A B, this build's
+engine at two seeds (the null case: nothing changed but the draws, so nothing should be found; run
+it to see the rule's false alarms).
 
 It runs `soc maze` and `soc compare` at 1000 runs with each and tests, for every agent (and every
 maze of compare), what was stated before the first measurement:
@@ -23,7 +25,8 @@ maze of compare), what was stated before the first measurement:
      (Dyna-Q+ is stepped by the reference engine in every mode and is left out: its runs are the
      same).
 
-Usage: scripts/engine_statistics.py [SOC_BIN] [--against OLD_SOC_BIN | --seeds A B] [--runs N] [--out DIR]
+Usage: scripts/engine_statistics.py [SOC_BIN] [--against OLD_SOC_BIN | --seeds A B] [--engines NEW OLD]
+                                    [--runs N] [--out DIR]
 Needs python3-numpy and python3-scipy (Debian). Prints a Markdown table (docs/results.md).
 """
 import argparse
@@ -80,18 +83,22 @@ def main():
     which = p.add_mutually_exclusive_group()
     which.add_argument("--against", metavar="OLD_SOC", help="this build's engine against OLD_SOC's engine")
     which.add_argument("--seeds", nargs=2, type=int, metavar=("A", "B"), help="this build's engine at two seeds")
+    p.add_argument("--engines", nargs=2, metavar=("NEW", "OLD"), help="[run] engine of each side")
     p.add_argument("--runs", type=int, default=1000)
     p.add_argument("--out", help="keep the outputs here (default: a temporary folder)")
     a = p.parse_args()
     if a.against:
-        sides = (("new", a.soc, "lanes", 0), ("old", a.against, "lanes", 0))
+        new, old = a.engines or ("float", "lanes")
+        sides = (("new", a.soc, new, 0), ("old", a.against, old, 0))
         names = ("this build", "the other build")
     elif a.seeds:
-        sides = (("new", a.soc, "lanes", a.seeds[0]), ("old", a.soc, "lanes", a.seeds[1]))
+        new, old = a.engines or ("float", "float")
+        sides = (("new", a.soc, new, a.seeds[0]), ("old", a.soc, old, a.seeds[1]))
         names = (f"seed {a.seeds[0]}", f"seed {a.seeds[1]}")
     else:
-        sides = (("new", a.soc, "lanes", 0), ("old", a.soc, "reference", 0))
-        names = ("engine", "reference")
+        new, old = a.engines or ("float", "reference")
+        sides = (("new", a.soc, new, 0), ("old", a.soc, old, 0))
+        names = (f"engine {new}", f"engine {old}")
     base = a.out or tempfile.mkdtemp(prefix="soc-engine-statistics-")
     rows = []
     for experiment, samples in (("maze", maze_samples), ("compare", compare_samples)):

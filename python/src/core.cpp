@@ -120,7 +120,7 @@ void init_core(py::module_& m) {
           py::arg("seed"), py::arg("experiment"), py::arg("agent"), py::arg("run"),
           "The PCG64 stream of run `run` of `agent` in `experiment` with root seed `seed`: the numbers the "
           "soc command draws for that run with run.engine = \"reference\" (the lockstep engine draws its "
-          "own Philox stream from the same key).")
+          "own stream from the same key: xoshiro128++ in its float lanes, Philox in its double lanes).")
       .def("uniform", &Rng::uniform, "A uniform double in [0, 1) (53 random bits).")
       .def(
           "below",

@@ -16,7 +16,7 @@ ROOT = os.environ.get("SOC_SOURCE", os.path.join(os.path.dirname(__file__), ".."
 SOC_BIN = os.environ.get("SOC_BIN", os.path.join(ROOT, "build", "soc"))
 
 
-def cli_steps(runs, seed=0, engine="lanes"):
+def cli_steps(runs, seed=0, engine="float"):
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "m")
         subprocess.run([SOC_BIN, "maze", "--runs", str(runs), "--seed", str(seed), "--quiet", "--out", out,

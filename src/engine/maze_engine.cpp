@@ -80,6 +80,7 @@ HWY_AFTER_NAMESPACE();
 #include <memory>
 #include <stdexcept>
 
+#include "soc/core/error.hpp"
 #include "soc/core/random.hpp"
 #include "soc/engine/dispatch.hpp"
 #include "soc/core/parallel.hpp"
@@ -149,6 +150,17 @@ std::int64_t MazeTables::next_stop(std::int64_t steps) const noexcept {
   return run_steps_;
 }
 
+void check_float_lanes(const MazeTables& maze, std::size_t lanes) {
+  constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max());
+  const std::uint64_t q = static_cast<std::uint64_t>(lanes) * static_cast<std::uint64_t>(maze.states()) * kMazeActions;
+  if (q > kMax || maze.code_count() > kMax) {
+    throw ConfigError(fmt::format(
+        "float lanes: {} Q values in a batch of {} lanes or {} transitions exceed their 32-bit indices (2^31 - 1); "
+        "use the double lanes ([run] engine = \"double\")",
+        q, lanes, maze.code_count()));
+  }
+}
+
 bool has_lane_kernel(const AgentSpec& spec) {
   return std::visit([](const auto& s) { return HasLaneKernel<std::decay_t<decltype(s)>>; }, spec);
 }
@@ -198,17 +210,7 @@ class LaneBatch {
         step_(step_function(type_index<Spec>())),
         // Philox computes two words a block: see end_run. xoshiro128++ has no blocks.
         aligned_(std::is_same_v<T, double> && kernel_.one_word_per_step()) {
-    if constexpr (!std::is_same_v<T, double>) {
-      // The float lanes' indices are 32-bit: the Q tables, the layouts' codes and a continuing
-      // run's steps must fit (the engine's mazes are far inside).
-      constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<Int>::max());
-      if (static_cast<std::uint64_t>(lanes) * row_stride_ > kMax || maze.code_count() > kMax ||
-          static_cast<std::uint64_t>(maze.run_steps()) > kMax) {
-        throw std::invalid_argument(
-            "float lanes: the Q tables of the batch, the maze's layouts or a continuing run's steps exceed 2^31 - 1; "
-            "use the double lanes ([run] engine = \"lanes\")");
-      }
-    }
+    if constexpr (!std::is_same_v<T, double>) check_float_lanes(maze, lanes);
     q_.assign(lanes * row_stride_, T(0));
     base_.resize(lanes);
     for (std::size_t l = 0; l < lanes; ++l) base_[l] = static_cast<Int>(l * row_stride_);
@@ -518,7 +520,7 @@ Stepper stepper_of(const AgentSpec& spec, const EngineOptions& options) {
 
 const char* stepper_name(Stepper s) noexcept {
   switch (s) {
-    case Stepper::kLanes: return "lanes";
+    case Stepper::kLanes: return "double lanes";
     case Stepper::kFloatLanes: return "float lanes";
     case Stepper::kReference: break;
   }
@@ -559,7 +561,9 @@ void run_maze_jobs(std::span<const MazeJob> jobs, const EngineOptions& options, 
       tables[j].emplace(*job.schedule, job.cap, *job.rewards, job.epochs);
     }
     { const std::unique_ptr<Agent> check = make_agent(job.agent->spec, tables[j]->states(), kMazeActions); }
-    in_lanes[j] = stepper_of(job.agent->spec, options) != Stepper::kReference ? 1 : 0;
+    const Stepper stepper = stepper_of(job.agent->spec, options);
+    if (stepper == Stepper::kFloatLanes) check_float_lanes(*tables[j], std::min(options.width, job.keys.size()));
+    in_lanes[j] = stepper != Stepper::kReference ? 1 : 0;
   }
   const std::size_t chunk = options.runs_per_task != 0 ? options.runs_per_task : 4 * options.width;
   struct Task {

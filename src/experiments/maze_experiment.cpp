@@ -92,8 +92,8 @@ MazeExperimentConfig parse_maze_config(Config& config) {
 }
 
 EngineKind read_engine(ConfigSection run) {
-  const std::string kind = run.string("engine", "lanes", {"lanes", "float", "reference"});
-  return kind == "reference" ? EngineKind::kReference : kind == "float" ? EngineKind::kFloatLanes : EngineKind::kLanes;
+  const std::string kind = run.string("engine", "float", {"float", "double", "reference"});
+  return kind == "reference" ? EngineKind::kReference : kind == "double" ? EngineKind::kLanes : EngineKind::kFloatLanes;
 }
 
 MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* progress) {

@@ -127,7 +127,7 @@ head -1 t1/steps.csv | grep -qx 'agent,run,epoch,steps,reached,frustration_mean,
 [ "$(wc -l < t1/steps.csv)" -eq $((4 * 12 * 140 + 1)) ] && ok "steps.csv rows" || bad "steps.csv rows" "$(wc -l < t1/steps.csv)"
 head -1 t1/summary.csv | grep -qx 'agent,epoch,mean,ci_low,ci_high,median,capped_fraction' && ok "summary.csv header" || bad "summary.csv header"
 grep -q '"runs": 12' t1/manifest.json && grep -q '"leak": 1.0' t1/manifest.json && ok "manifest has the resolved configuration" || bad "manifest has the resolved configuration" "$(head -30 t1/manifest.json)"
-grep -q '"stepper": {' t1/manifest.json && grep -q '"frustration": "lanes"' t1/manifest.json \
+grep -q '"stepper": {' t1/manifest.json && grep -q '"frustration": "float lanes"' t1/manifest.json \
   && grep -q '"target": "' t1/manifest.json && ok "manifest records what stepped the runs" \
   || bad "manifest records what stepped the runs" "$(grep -A8 '"engine"' t1/manifest.json)"
 config_sha=$(sha256sum "$SOC_SOURCE/configs/maze.toml" | cut -d' ' -f1)
@@ -159,8 +159,11 @@ setup "maze --out tunprinted" -- maze --runs 3 --set maze.cap=3000 --quiet --out
 cmp -s tprinted/steps.csv tunprinted/steps.csv && ok "the printed configuration runs the same runs" \
   || bad "the printed configuration runs the same runs"
 expect "--print-config checks the configuration" 2 "maze.capp" -- maze --print-config --set maze.capp=3
-expect "run.engine must be lanes or reference" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
+expect "run.engine must be float, double or reference" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
 [ ! -e tbad ] && ok "a bad run.engine writes nothing" || bad "a bad run.engine writes nothing"
+expect "the double lanes run" 0 "wrote" -- maze --runs 2 --quiet --out tdouble --set 'run.engine="double"'
+grep -q '"frustration": "double lanes"' tdouble/manifest.json && ok "the manifest names the double lanes" \
+  || bad "the manifest names the double lanes" "$(grep -A8 '"stepper"' tdouble/manifest.json)"
 expect "the reference engine runs" 0 "wrote" -- maze --runs 2 --quiet --out tref --set 'run.engine="reference"'
 grep -q '"frustration": "reference"' tref/manifest.json && ok "manifest says reference" || bad "manifest says reference"
 setup "maze --out t2" -- maze --runs 12 --threads 2 --quiet --out t2
@@ -179,7 +182,7 @@ expect "--strict: a failed claim exits 1" 1 "M2: measured" -- maze --runs 2 --qu
 [ -s tfail/steps.csv ] && ok "--strict: the run is written all the same" || bad "--strict: the run is written all the same"
 expect "--strict with every claim passing exits 0" 0 "4 of 4 tested claims reproduced" -- maze --runs 2 --quiet --out tfail \
   --strict --agents frustration,annealed-0.001
-expect "a two-sided claim prints its band" 0 "M4 +FAIL +0.2.* in \[0.5, 1\]" -- maze --runs 4 --quiet --out tband
+expect "a two-sided claim prints its band" 0 "M4 +FAIL +0\.[0-9]+ .* in \[0.5, 1\]" -- maze --runs 4 --quiet --out tband
 # --strict, for every experiment and replicate: exit 1 exactly when claims.csv holds a failed claim
 # (a test claim not reproduced or undecided, a by-construction one whose value misses; whatever
 # the claims of a 3-run run say), 0 otherwise, and the run written either way. Both

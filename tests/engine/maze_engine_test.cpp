@@ -30,6 +30,7 @@
 #include <variant>
 #include <vector>
 
+#include "soc/core/error.hpp"
 #include "soc/core/random.hpp"
 #include "soc/engine/dispatch.hpp"
 #include "soc/engine/exp.hpp"
@@ -720,6 +721,29 @@ TEST(FloatLanes, AgentsWithoutAFloatKernelRunInDoubleLanes) {
   }
   EXPECT_EQ(stepper_of(DynaSpec{}, {.float_lanes = true}), Stepper::kReference);
   EXPECT_STREQ(stepper_name(Stepper::kFloatLanes), "float lanes");
+  EXPECT_STREQ(stepper_name(Stepper::kLanes), "double lanes");
+}
+
+// Batches past the float lanes' 32-bit indices are refused, naming the double lanes; a run of
+// more than 2^31 steps is not (the step counts that could pass 2^31 saturate).
+TEST(FloatLanes, RefusesBatchesPastItsIndices) {
+  const Fixture& fx = fixture();
+  const std::size_t row = static_cast<std::size_t>(fx.maze.states()) * kMazeActions;
+  EXPECT_NO_THROW(check_float_lanes(fx.maze, 16));
+  EXPECT_NO_THROW(check_float_lanes(fx.maze, (std::size_t{1} << 31) / row - 1));
+  try {
+    check_float_lanes(fx.maze, (std::size_t{1} << 31) / row + 1);
+    ADD_FAILURE() << "a batch of more than 2^31 Q values was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("engine = \"double\""), std::string::npos) << e.what();
+  }
+  const NamedAgent& a = agent_named(fx.config, "frustration");
+  std::vector<std::uint64_t> keys{stream_key(0, "maze", a.name, 0)};
+  std::vector<MazeRun> out(1);
+  const MazeJob job{.schedule = &fx.config.schedule, .cap = 20'000'000, .rewards = &fx.config.rewards,
+                    .epochs = 140, .agent = &a, .keys = keys, .out = out};  // up to 2.8e9 steps
+  run_maze_jobs(std::span(&job, 1), {.width = 16, .float_lanes = true});
+  EXPECT_EQ(out[0].steps.size(), 140u);
 }
 
 // A traced run is the same run as in a batch, byte for byte (soc maze's trace_runs).

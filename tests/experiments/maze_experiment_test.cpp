@@ -88,10 +88,16 @@ TEST(MazeExperiment, TheReferenceEngineIsTheOneStepLoop) {
       EXPECT_EQ(once.frustration_mean, r.runs[a][i].frustration_mean) << c.agents[a].name;
     }
   }
-  // The engine's runs are other runs of the same agents.
+  // The engine's runs, in float lanes (the default) and in double lanes, are other runs of the
+  // same agents.
   c.engine = EngineKind::kLanes;
   const MazeResults lanes = run_maze(c, 2);
   EXPECT_NE(lanes.runs[0][0].steps, r.runs[0][0].steps);
+  EXPECT_EQ(MazeExperimentConfig{}.engine, EngineKind::kFloatLanes);
+  c.engine = EngineKind::kFloatLanes;
+  const MazeResults floats = run_maze(c, 2);
+  EXPECT_NE(floats.runs[0][0].steps, r.runs[0][0].steps);
+  EXPECT_NE(floats.runs[0][0].steps, lanes.runs[0][0].steps);
 }
 
 TEST(MazeExperiment, EveryAgentLearnsTheFirstMaze) {

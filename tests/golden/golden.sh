@@ -6,7 +6,9 @@
 #
 # maze-reference and compare-reference are the same runs stepped by the reference engine
 # ([run] engine = "reference": soc::MazeEnv and the agents, PCG64, glibc's exp), whose hashes
-# are those of the builds before the lockstep engine: it is that engine, bit for bit.
+# are those of the builds before the lockstep engine: it is that engine, bit for bit. maze-double
+# and compare-double are the engine's double lanes ([run] engine = "double"), whose hashes are
+# those of the builds before the float lanes became the default (the double lanes are that engine).
 set -euo pipefail
 soc=$(realpath "${SOC_BIN:?SOC_BIN must name the soc executable}")
 here=$(cd "$(dirname "$0")" && pwd)
@@ -20,13 +22,16 @@ run infants --runs 3 --out infants
 run helplessness --runs 3 --out helplessness
 run compare --runs 2 --out compare
 run maze --runs 3 --out maze-reference --set 'run.engine="reference"'
+run maze --runs 3 --out maze-double --set 'run.engine="double"'
+run compare --runs 2 --out compare-double --set 'run.engine="double"'
 run compare --runs 2 --out compare-reference --set 'run.engine="reference"'
 run continuing --runs 3 --out continuing
 run continuing --runs 3 --out continuing-reference --set 'run.engine="reference"'
 files=(maze/steps.csv maze/claims.csv reaching/trials.csv reaching/claims.csv infants/trials.csv
        infants/claims.csv helplessness/epochs.csv helplessness/claims.csv compare/curves.csv compare/metrics.csv
        compare/runs.csv maze-reference/steps.csv maze-reference/claims.csv compare-reference/curves.csv
-       compare-reference/metrics.csv continuing/episodes.csv continuing/cumulative.csv
+       compare-reference/metrics.csv maze-double/steps.csv compare-double/curves.csv
+       continuing/episodes.csv continuing/cumulative.csv
        continuing-reference/episodes.csv)
 if [ "${1:-}" = --update ]; then
   sha256sum "${files[@]}" > "$here/SHA256SUMS"

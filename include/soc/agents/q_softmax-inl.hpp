@@ -258,8 +258,8 @@ struct LaneOps<QSoftmaxLanesOf<T>> {
     auto mask_i = [&](auto m) { return hn::RebindMask(di, m); };
     auto ge_i = [&](VI a, VI b) { return hn::Not(hn::Lt(a, b)); };
     using Int = hn::TFromD<decltype(di)>;
-    // A count parameter as an index lane (32-bit in float lanes: a larger one is never reached,
-    // as float lanes take runs of fewer than 2^31 steps).
+    // A count parameter as an index lane (32-bit in the float lanes, where a larger one is read as
+    // 2^31 - 1: the counts saturate there).
     const auto count = [](std::int64_t n) { return static_cast<Int>(std::min<std::int64_t>(n, std::numeric_limits<Int>::max())); };
     // The integrator(s) (soc::FrustrationController::observe), then soc::RegimeClassifier::update
     // on the signal, statement by statement.
@@ -286,8 +286,17 @@ struct LaneOps<QSoftmaxLanesOf<T>> {
     const auto sudden_fall = hn::And(hn::Ne(has_previous, izero),
                                      mask_i(hn::Ge(hn::Sub(previous, f), hn::Set(d, T(p.elation_drop)))));
     const auto long_spell = ge_i(above_f, hn::Set(di, count(p.elation_after)));
-    above_f = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, T(p.frustrated_above)))), hn::Add(above_f, ione), izero);
-    above_h = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, T(p.helpless_above)))), hn::Add(above_h, ione), izero);
+    // The counts of consecutive steps above a threshold, saturating at the index lane's largest
+    // value (a no-op in 64 bits; in the float lanes' 32 bits, a run of more than 2^31 steps).
+    auto counted_up = [&](VI n) HWY_ATTR {
+      if constexpr (sizeof(Int) == 4) {
+        return hn::Add(n, hn::IfThenElseZero(hn::Lt(n, hn::Set(di, std::numeric_limits<Int>::max())), ione));
+      } else {
+        return hn::Add(n, ione);
+      }
+    };
+    above_f = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, T(p.frustrated_above)))), counted_up(above_f), izero);
+    above_h = hn::IfThenElse(mask_i(hn::Gt(f, hn::Set(d, T(p.helpless_above)))), counted_up(above_h), izero);
     const auto low = mask_i(hn::Lt(f, hn::Set(d, T(p.optimal_low))));
     const VI elation = hn::Set(di, static_cast<Int>(Regime::kElation));
     const auto enter = hn::And(hn::And(sudden_fall, long_spell), low);

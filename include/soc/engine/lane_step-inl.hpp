@@ -92,6 +92,7 @@ struct DrawState {
   VI row;  // where each lane's state's row starts in s.q
   V q0, q1, q2, q3;
   V m;  // max of q0..q3 by q_k > m in action order (not hn::Max: equal zeros, NaNs)
+  hn::Mask<D> g1, g2, g3;  // q_k > the maximum of q_0..q_(k-1): k is the first maximum so far
   StreamLanes<D> rng;
   V tau;  // the step's temperature, for a traced batch; the kernel sets it where it has one
 
@@ -156,18 +157,39 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<D>> softmax_choice(DrawState<D>& st, hn::V
   const V inv = hn::Div(one, tau);
   const V negligible = hn::Set(d, T(kNegligibleExponent));  // docs/model.md 2.1: e^-38
   const V m = st.m;
-  // The exponential only where some lane needs it: when every lane's weight is 1 (the maximum)
-  // or 0 (below e^-38), as in most steps of a nearly greedy agent, its result would be selected
-  // away in every lane. Forced inline: at one lane GCC would call it (6% slower).
-  auto weight = [&](V qk) HWY_ATTR __attribute__((always_inline)) {
-    const V x = hn::Mul(hn::Sub(qk, m), inv);
-    const auto at_max = hn::Eq(qk, m);
-    const auto negligible_x = hn::Lt(x, negligible);
-    const V fixed = hn::IfThenElseZero(at_max, one);
-    if (hn::AllTrue(d, hn::Or(at_max, negligible_x))) return fixed;
-    return hn::IfThenElse(at_max, one, hn::IfThenElse(negligible_x, zero, exp_lanes(d, x)));
+  // w_k = 1 where q_k is the maximum, else 0 where x_k < -38, else e^(x_k). The exponential
+  // only for the three values other than each lane's first maximum (the fourth weighs 1 in every
+  // lane: e^0 is not computed), gathered in action order into slots o1..o3, and for a slot only
+  // where some lane needs it: when every lane's weight in it is 1 (a tied maximum) or 0 (below
+  // e^-38), as in most steps of a nearly greedy agent, its exponential would be selected away in
+  // every lane. The weights are those of computing each e^(x_k): the same bits.
+  const V x[4] = {hn::Mul(hn::Sub(st.q0, m), inv), hn::Mul(hn::Sub(st.q1, m), inv), hn::Mul(hn::Sub(st.q2, m), inv),
+                  hn::Mul(hn::Sub(st.q3, m), inv)};
+  const hn::Mask<D> at_max[4] = {hn::Eq(st.q0, m), hn::Eq(st.q1, m), hn::Eq(st.q2, m), hn::Eq(st.q3, m)};
+  const hn::Mask<D> small[4] = {hn::Lt(x[0], negligible), hn::Lt(x[1], negligible), hn::Lt(x[2], negligible),
+                                hn::Lt(x[3], negligible)};
+  // The first maximum's index i: i <= 2 unless g3, i <= 1 unless g2 or g3, i = 0 unless g1, g2 or g3.
+  const auto le2 = hn::Not(st.g3);
+  const auto le1 = hn::AndNot(st.g2, le2);
+  const auto eq0 = hn::AndNot(st.g1, le1);
+  // Slot j holds the j-th value other than the first maximum: o1 = q1 if i = 0 else q0; o2 = q2 if
+  // i <= 1 else q1; o3 = q3 if i <= 2 else q2.
+  auto needed = [&](std::size_t k) HWY_ATTR { return hn::Not(hn::Or(at_max[k], small[k])); };
+  auto pick_mask = [&](hn::Mask<D> c, hn::Mask<D> a, hn::Mask<D> b) HWY_ATTR {
+    return hn::Or(hn::And(c, a), hn::AndNot(c, b));
   };
-  const V w0 = weight(st.q0), w1 = weight(st.q1), w2 = weight(st.q2), w3 = weight(st.q3);
+  // Forced inline: at one lane GCC would call it (6% slower).
+  auto slot = [&](hn::Mask<D> need, V xo) HWY_ATTR __attribute__((always_inline)) {
+    return hn::AllFalse(d, need) ? zero : exp_lanes(d, xo);
+  };
+  const V e1 = slot(pick_mask(eq0, needed(1), needed(0)), hn::IfThenElse(eq0, x[1], x[0]));
+  const V e2 = slot(pick_mask(le1, needed(2), needed(1)), hn::IfThenElse(le1, x[2], x[1]));
+  const V e3 = slot(pick_mask(le2, needed(3), needed(2)), hn::IfThenElse(le2, x[3], x[2]));
+  // Back in action order: q0 is in slot 1 unless it is the first maximum; q1 in slot 1 if i = 0,
+  // else in slot 2; q2 in slot 2 if i <= 1, else in slot 3; q3 in slot 3 unless it is the maximum.
+  const V e[4] = {e1, hn::IfThenElse(eq0, e1, e2), hn::IfThenElse(le1, e2, e3), e3};
+  auto weight = [&](std::size_t k) HWY_ATTR { return hn::IfThenElse(at_max[k], one, hn::IfThenElseZero(hn::Not(small[k]), e[k])); };
+  const V w0 = weight(0), w1 = weight(1), w2 = weight(2), w3 = weight(3);
   const V total = hn::Add(hn::Add(hn::Add(w0, w1), w2), w3);
   const V u = hn::Mul(st.uniform(draw), total);
   auto counted = [&](V cum) { return hn::IfThenElseZero(hn::RebindMask(di, hn::Le(cum, u)), ione); };
@@ -278,10 +300,14 @@ HWY_INLINE bool lane_step_at(D d, K& kernel, LaneSharedOf<hn::TFromD<D>>& s, std
   const V q3 = hn::LoadU(d, s.current[3] + i);
   if constexpr (kPhase == 0) {
     V m = q0;
-    m = hn::IfThenElse(hn::Gt(q1, m), q1, m);
-    m = hn::IfThenElse(hn::Gt(q2, m), q2, m);
-    m = hn::IfThenElse(hn::Gt(q3, m), q3, m);
+    const auto g1 = hn::Gt(q1, m);
+    m = hn::IfThenElse(g1, q1, m);
+    const auto g2 = hn::Gt(q2, m);
+    m = hn::IfThenElse(g2, q2, m);
+    const auto g3 = hn::Gt(q3, m);
+    m = hn::IfThenElse(g3, q3, m);
     DrawState<D> st{.i = i, .s = s, .row = row, .q0 = q0, .q1 = q1, .q2 = q2, .q3 = q3, .m = m,
+                    .g1 = g1, .g2 = g2, .g3 = g3,
                     .rng = {}, .tau = hn::Set(d, T(1))};
     st.rng.load(*s.streams, i);
     const VI a = LaneOps<K>::choose(kernel, st);

@@ -146,6 +146,13 @@ class MazeTables {
 /// catalogue's list, soc/agents/catalogue.hpp). The others run in the reference stepper.
 [[nodiscard]] bool has_lane_kernel(const AgentSpec& spec);
 
+/// The float lanes' indices are 32-bit: a batch of `lanes` lanes on this maze must have fewer
+/// than 2^31 Q values and the maze fewer than 2^31 transitions; soc::ConfigError otherwise (a
+/// configuration the float lanes cannot run, which names the double lanes). run_maze_jobs checks
+/// it before any run starts. (A run's step counts are 32-bit too: an epoch has at most the cap,
+/// below 2^31, and the regime classifier's counts of consecutive steps saturate at 2^31 - 1.)
+void check_float_lanes(const MazeTables& maze, std::size_t lanes);
+
 /// What a run's stream key is made of, with the run index: soc::stream_key(seed, experiment,
 /// agent, run).
 struct RunStreams {
@@ -166,7 +173,9 @@ struct EngineOptions {
   /// lanes: Q values, temperatures and frustration in float, 16 lanes per AVX-512 vector, with
   /// xoshiro128++ streams (xoshiro.hpp) and the float exponential (exp_scalar_f32). Other runs
   /// than the double lanes' (another generator, float rounding), with the same determinism
-  /// contract; the other agents stay in double lanes.
+  /// contract; the other agents stay in double lanes. The experiments' default ([run] engine =
+  /// "float"); the library's default stays the double lanes, which the oracle tests check bit for
+  /// bit (tests/engine/oracle).
   bool float_lanes = false;
 };
 
@@ -179,7 +188,7 @@ inline EngineOptions experiment_engine_options(EngineKind kind, int threads) {
 /// loop (soc::run_maze_once), for the agents without a lane kernel or on request.
 enum class Stepper { kLanes, kFloatLanes, kReference };
 [[nodiscard]] Stepper stepper_of(const AgentSpec& spec, const EngineOptions& options);
-[[nodiscard]] const char* stepper_name(Stepper s) noexcept;  ///< "lanes", "float lanes", "reference"
+[[nodiscard]] const char* stepper_name(Stepper s) noexcept;  ///< "double lanes", "float lanes", "reference"
 
 /// One group of runs for run_maze_jobs: one agent on one changing maze, the runs with these
 /// stream keys (soc::stream_key), results into `out` (out.size() == keys.size()). Every pointer

@@ -14,9 +14,9 @@
 
 namespace soc {
 
-/// What steps an experiment's maze runs ([run] engine): the engine's double lanes ("lanes", the
-/// default), its float lanes ("float": 16 lanes per AVX-512 vector, for the agents with a float
-/// kernel, the others in double lanes) or the one-step reference loop ("reference").
+/// What steps an experiment's maze runs ([run] engine): the engine's float lanes ("float", the
+/// default: 16 lanes per AVX-512 vector for the agents with a float kernel, the others in double
+/// lanes), its double lanes ("double") or the one-step reference loop ("reference").
 enum class EngineKind { kLanes, kFloatLanes, kReference };
 
 /// One run of one agent: per epoch, the steps recorded (cap + 1 when capped),

@@ -50,7 +50,7 @@ struct CompareConfig {
   std::int64_t sweep_runs = 50;
   std::vector<SweepSpec> sweeps;
   RunSettings run{};
-  EngineKind engine = EngineKind::kLanes;  ///< [run] engine (soc::read_engine)
+  EngineKind engine = EngineKind::kFloatLanes;  ///< [run] engine (soc::read_engine)
   /// [versus] baseline: the agent every other is compared with in versus.csv (default: the paper's
   /// frustration agent when the configuration has one, else its first agent).
   std::string baseline;

@@ -42,7 +42,7 @@ struct ContinuingConfig {
   MazeRewards rewards{.move = 0.0, .bump = 0.0, .goal = 1.0};
   std::vector<NamedAgent> agents;
   RunSettings run{};
-  EngineKind engine = EngineKind::kLanes;  ///< [run] engine (soc::read_engine)
+  EngineKind engine = EngineKind::kFloatLanes;  ///< [run] engine (soc::read_engine)
   std::int64_t every = 10;   ///< [output] every: the step between rows of cumulative.csv
   std::string family;        ///< [maze] family, or empty for layout files
   std::string baseline;      ///< [versus] baseline: versus.csv compares every agent with it

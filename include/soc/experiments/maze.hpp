@@ -35,14 +35,15 @@ struct MazeExperimentConfig {
   MazeRewards rewards{};
   std::vector<NamedAgent> agents;
   RunSettings run{};
-  EngineKind engine = EngineKind::kLanes;  ///< [run] engine (soc::read_engine)
+  EngineKind engine = EngineKind::kFloatLanes;  ///< [run] engine (soc::read_engine)
   int trace_runs = 0;      ///< [output] trace_runs: every step of runs 0..N-1 of each agent (trace.csv)
   std::string family;      ///< [maze] family: a generated maze (maze_seed, rows, cols) instead of layouts
 };
 
-/// [run] engine of the maze, compare and continuing configurations: "lanes" (the engine's double
-/// lanes, the default), "float" (its float lanes, soc::engine::EngineOptions::float_lanes) or
-/// "reference" (every run through the one-step API, soc::run_maze_once).
+/// [run] engine of the maze, compare and continuing configurations: "float" (the engine's float
+/// lanes, soc::engine::EngineOptions::float_lanes, the default), "double" (its double lanes, which
+/// the engine's oracle tests check bit for bit) or "reference" (every run through the one-step API,
+/// soc::run_maze_once).
 EngineKind read_engine(ConfigSection run);
 
 /// Reads the whole configuration and rejects unknown keys (soc::ConfigError).
