@@ -17,6 +17,7 @@ add_executable(soc_engine_tests
   maze_engine_test.cpp
   oracle/oracle.cpp
   oracle/oracle_epsilon_greedy.cpp
+  oracle/oracle_float.cpp
   oracle/oracle_meta.cpp
   oracle/oracle_q_softmax.cpp
   oracle/oracle_vdbe.cpp

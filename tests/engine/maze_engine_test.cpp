@@ -10,8 +10,9 @@
 //     so lanes refill unevenly); under the sanitizers a short maze and 13 runs;
 //   - the paper's claims on the changing maze (M1-M3 of include/soc/experiments/maze.hpp);
 //   - the same distribution as the scalar engine, soc::run_maze_once, at 200 runs per agent;
-//   - the float lanes: the same bytes at every width, thread count and target, the paper's
-//     claims, and the double lanes' distribution.
+//   - the float lanes: against their own oracle (oracle/oracle_float.cpp, binary32 and
+//     xoshiro128++) bit for bit, the same bytes at every width, thread count and target, the
+//     paper's claims, and the double lanes' distribution.
 #include "soc/engine/maze_engine.hpp"
 
 #include <gtest/gtest.h>
@@ -680,6 +681,25 @@ TEST(MazeEngine, SameDistributionAsTheScalarEngine) {
 
 bool in_float_lanes(const NamedAgent& a) {
   return stepper_of(a.spec, {.float_lanes = true}) == Stepper::kFloatLanes;
+}
+
+// Every float agent against the float oracle (oracle/oracle_float.cpp), bit for bit: alone in a
+// batch of one lane, and among the 37 runs of a batch of 16 lanes that refill.
+TEST(FloatLanes, MatchTheFloatOracleBitForBit) {
+  const Fixture& fx = fixture();
+  for (const NamedAgent& a : fx.agents) {
+    if (!in_float_lanes(a)) continue;
+    const auto& batch = width1(a.name, true);
+    const auto wide = bytes(run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name},
+                                            run_indices(kRuns), {.width = 16, .float_lanes = true}));
+    for (std::uint64_t run : {0u, 1u, 29u}) {
+      if (run >= kRuns) continue;
+      const std::string expected = bytes(float_oracle_run(fx.config.schedule, fx.config.cap, fx.config.rewards,
+                                                          fx.config.epochs, a.spec, stream_key(0, "maze", a.name, run)));
+      EXPECT_EQ(batch[run], expected) << a.name << " run " << run << " width 1";
+      EXPECT_EQ(wide[run], expected) << a.name << " run " << run << " width 16";
+    }
+  }
 }
 
 TEST(FloatLanes, WidthsAndThreadsGiveTheSameBytes) {

@@ -65,6 +65,12 @@ MazeRun oracle_run(const MazeSchedule& schedule, int cap, const MazeRewards& rew
 MazeRun oracle_run_continuing(const MazeSchedule& schedule, const MazeRewards& rewards, std::int64_t total,
                               const AgentSpec& spec, std::uint64_t key);
 
+/// One run of an agent type with a float kernel (q-softmax, epsilon-greedy, vdbe) as the float
+/// lanes define it (docs/model.md 6.3), in binary32 with the xoshiro128++ stream of `key`
+/// (oracle_float.cpp): what the float lanes must give, bit for bit.
+MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
+                         const AgentSpec& spec, std::uint64_t key);
+
 // The choices the agents share, as maze_engine.hpp defines them.
 double max4(const double* q);
 /// The softmax draw at temperature tau (one uniform).
