@@ -203,14 +203,13 @@ class LaneBatch {
         keys_(keys),
         out_(out),
         lanes_(lanes),
-        row_stride_(static_cast<std::size_t>(maze.states()) * kMazeActions),
+        row_stride_(checked_stride(maze, lanes)),
         q_initial_(static_cast<T>(spec.q.initial)),
         fixed_alpha_(static_cast<T>(spec.q.alpha)),
         kernel_(spec, lanes, maze.states()),
         step_(step_function(type_index<Spec>())),
         // Philox computes two words a block: see end_run. xoshiro128++ has no blocks.
         aligned_(std::is_same_v<T, double> && kernel_.one_word_per_step()) {
-    if constexpr (!std::is_same_v<T, double>) check_float_lanes(maze, lanes);
     q_.assign(lanes * row_stride_, T(0));
     base_.resize(lanes);
     for (std::size_t l = 0; l < lanes; ++l) base_[l] = static_cast<Int>(l * row_stride_);
@@ -289,6 +288,13 @@ class LaneBatch {
   }
 
  private:
+  // A lane's Q table's size; the float lanes' bounds are checked first, before the kernel
+  // allocates its own per-lane tables.
+  static std::size_t checked_stride(const MazeTables& maze, std::size_t lanes) {
+    if constexpr (!std::is_same_v<T, double>) check_float_lanes(maze, lanes);
+    return static_cast<std::size_t>(maze.states()) * kMazeActions;
+  }
+
   // The dispatched batch step of kernel K (lanes.hpp).
   static LaneStepFunctionOf<T> step_function(std::size_t type) {
     if constexpr (std::is_same_v<T, double>) {

@@ -92,8 +92,11 @@ MazeExperimentConfig parse_maze_config(Config& config) {
 }
 
 EngineKind read_engine(ConfigSection run) {
-  const std::string kind = run.string("engine", "float", {"float", "double", "reference"});
-  return kind == "reference" ? EngineKind::kReference : kind == "double" ? EngineKind::kLanes : EngineKind::kFloatLanes;
+  // "lanes": the double lanes' name before the float lanes, kept for the configurations and sweep
+  // stores of that time (a store whose cells say engine = "lanes" resumes with it).
+  const std::string kind = run.string("engine", "float", {"float", "double", "reference", "lanes"});
+  if (kind == "reference") return EngineKind::kReference;
+  return kind == "float" ? EngineKind::kFloatLanes : EngineKind::kLanes;
 }
 
 MazeResults run_maze(const MazeExperimentConfig& config, int threads, Progress* progress) {

@@ -159,9 +159,11 @@ setup "maze --out tunprinted" -- maze --runs 3 --set maze.cap=3000 --quiet --out
 cmp -s tprinted/steps.csv tunprinted/steps.csv && ok "the printed configuration runs the same runs" \
   || bad "the printed configuration runs the same runs"
 expect "--print-config checks the configuration" 2 "maze.capp" -- maze --print-config --set maze.capp=3
-expect "run.engine must be float, double or reference" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
+expect "run.engine must be float, double, reference or lanes" 2 "run.engine" -- maze --runs 2 --quiet --out tbad --set 'run.engine="fast"'
 [ ! -e tbad ] && ok "a bad run.engine writes nothing" || bad "a bad run.engine writes nothing"
 expect "the double lanes run" 0 "wrote" -- maze --runs 2 --quiet --out tdouble --set 'run.engine="double"'
+expect "lanes, the double lanes' old name, runs" 0 "wrote" -- maze --runs 2 --quiet --out tlanes --set 'run.engine="lanes"'
+cmp -s tdouble/steps.csv tlanes/steps.csv && ok "lanes are the double lanes" || bad "lanes are the double lanes"
 grep -q '"frustration": "double lanes"' tdouble/manifest.json && ok "the manifest names the double lanes" \
   || bad "the manifest names the double lanes" "$(grep -A8 '"stepper"' tdouble/manifest.json)"
 expect "the reference engine runs" 0 "wrote" -- maze --runs 2 --quiet --out tref --set 'run.engine="reference"'

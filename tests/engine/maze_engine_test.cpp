@@ -702,6 +702,69 @@ TEST(FloatLanes, MatchTheFloatOracleBitForBit) {
   }
 }
 
+// The continuing protocol in float lanes against the float oracle, alone and in a batch of 5
+// lanes, and the same bytes at width 17 on every thread count.
+TEST(FloatLanes, ContinuingMatchesTheFloatOracleBitForBit) {
+  const Continuing ct = Continuing::make();
+  const Fixture& fx = fixture();
+  for (const NamedAgent& a : fx.agents) {
+    if (!in_float_lanes(a)) continue;
+    const auto batch = run_maze_engine(ct.maze, a.spec, {.experiment = "continuing", .agent = a.name},
+                                       run_indices(kRuns), {.width = 5, .threads = 2, .float_lanes = true});
+    const auto wide = run_maze_engine(ct.maze, a.spec, {.experiment = "continuing", .agent = a.name},
+                                      run_indices(kRuns), {.width = 17, .threads = 1, .float_lanes = true});
+    EXPECT_EQ(bytes(batch), bytes(wide)) << a.name;
+    for (std::uint64_t run : {0u, 1u, 6u, 29u}) {
+      if (run >= kRuns) continue;
+      const std::uint64_t key = stream_key(0, "continuing", a.name, run);
+      const std::string want = bytes(float_oracle_run_continuing(ct.schedule, ct.rewards, ct.steps, a.spec, key));
+      const std::vector<std::uint64_t> one{run};
+      EXPECT_EQ(bytes(run_maze_engine(ct.maze, a.spec, {.experiment = "continuing", .agent = a.name}, one,
+                                      {.width = 1, .float_lanes = true})
+                          .at(0)),
+                want)
+          << a.name << " run " << run;
+      EXPECT_EQ(bytes(batch.at(run)), want) << a.name << " run " << run << " in a batch of 5";
+    }
+  }
+}
+
+// The epoch's mean frustration in float lanes is a compensated sum. A random walk (Q frozen at
+// alpha = 0) on an open 200 x 200 maze from one corner to the other makes one epoch of hundreds of
+// thousands of steps; its mean against the traced signal summed in double.
+TEST(FloatLanes, TheMeanOfALongEpochIsAccurate) {
+  SKIP_UNDER_SANITIZERS();
+  std::string text;
+  for (int r = 0; r < 200; ++r) {
+    for (int col = 0; col < 200; ++col) text += r == 199 && col == 0 ? 'S' : r == 0 && col == 199 ? 'G' : '.';
+    text += '\n';
+  }
+  const MazeSchedule open{.layouts = {MazeLayout::parse(text, "open")}, .switch_after = {}, .switch_after_steps = {}};
+  NamedAgent walker = agent_named(fixture().config, "frustration");
+  std::get<QSoftmaxSpec>(walker.spec).q.alpha = 0.0;
+  const std::vector<std::uint64_t> keys{stream_key(0, "maze", walker.name, 0)};
+  std::vector<MazeRun> out(1);
+  const MazeRewards rewards = fixture().config.rewards;
+  const MazeJob job{.schedule = &open, .cap = 50'000'000, .rewards = &rewards, .epochs = 1, .agent = &walker,
+                    .keys = keys, .out = out};
+  std::vector<MazeTraceStep> trace;
+  const MazeRun run = trace_maze_run(job, 0, {.width = 1, .float_lanes = true}, trace);
+  ASSERT_GE(trace.size(), 100'000u);
+  double exact = 0.0;
+  float plain = 0.0f;
+  for (const MazeTraceStep& t : trace) {
+    exact += t.frustration;
+    plain += static_cast<float>(t.frustration);
+  }
+  const double n = static_cast<double>(trace.size());
+  const double want = exact / n;
+  const double compensated = std::fabs(run.frustration_mean[0] - want) / want;
+  const double uncompensated = std::fabs(static_cast<double>(plain) / n - want) / want;
+  std::printf("  mean f over %zu steps: %.9g; relative error compensated %.2e, a plain float sum %.2e\n",
+              trace.size(), want, compensated, uncompensated);
+  EXPECT_LT(compensated, 1e-6);
+}
+
 TEST(FloatLanes, WidthsAndThreadsGiveTheSameBytes) {
   const Fixture& fx = fixture();
   const auto runs = run_indices(kRuns);
@@ -744,8 +807,10 @@ TEST(FloatLanes, AgentsWithoutAFloatKernelRunInDoubleLanes) {
   EXPECT_STREQ(stepper_name(Stepper::kLanes), "double lanes");
 }
 
-// Batches past the float lanes' 32-bit indices are refused, naming the double lanes; a run of
-// more than 2^31 steps is not (the step counts that could pass 2^31 saturate).
+// Batches past the float lanes' 32-bit indices are refused, naming the double lanes; a
+// configuration whose runs could take more than 2^31 steps (140 epochs x a cap of 2e7) is not
+// refused (this run reaches the goal in every epoch long before; the classifier's counts that
+// could pass 2^31 saturate, which no test reaches).
 TEST(FloatLanes, RefusesBatchesPastItsIndices) {
   const Fixture& fx = fixture();
   const std::size_t row = static_cast<std::size_t>(fx.maze.states()) * kMazeActions;
@@ -761,7 +826,7 @@ TEST(FloatLanes, RefusesBatchesPastItsIndices) {
   std::vector<std::uint64_t> keys{stream_key(0, "maze", a.name, 0)};
   std::vector<MazeRun> out(1);
   const MazeJob job{.schedule = &fx.config.schedule, .cap = 20'000'000, .rewards = &fx.config.rewards,
-                    .epochs = 140, .agent = &a, .keys = keys, .out = out};  // up to 2.8e9 steps
+                    .epochs = 140, .agent = &a, .keys = keys, .out = out};  // up to 2.8e9 steps: accepted
   run_maze_jobs(std::span(&job, 1), {.width = 16, .float_lanes = true});
   EXPECT_EQ(out[0].steps.size(), 140u);
 }

@@ -7,8 +7,9 @@
 # maze-reference and compare-reference are the same runs stepped by the reference engine
 # ([run] engine = "reference": soc::MazeEnv and the agents, PCG64, glibc's exp), whose hashes
 # are those of the builds before the lockstep engine: it is that engine, bit for bit. maze-double
-# and compare-double are the engine's double lanes ([run] engine = "double"), whose hashes are
-# those of the builds before the float lanes became the default (the double lanes are that engine).
+# compare-double and continuing-double are the engine's double lanes ([run] engine = "double"),
+# whose hashes are those of the builds before the float lanes became the default (the double lanes
+# are that engine).
 set -euo pipefail
 soc=$(realpath "${SOC_BIN:?SOC_BIN must name the soc executable}")
 here=$(cd "$(dirname "$0")" && pwd)
@@ -27,12 +28,14 @@ run compare --runs 2 --out compare-double --set 'run.engine="double"'
 run compare --runs 2 --out compare-reference --set 'run.engine="reference"'
 run continuing --runs 3 --out continuing
 run continuing --runs 3 --out continuing-reference --set 'run.engine="reference"'
+run continuing --runs 3 --out continuing-double --set 'run.engine="double"'
 files=(maze/steps.csv maze/claims.csv reaching/trials.csv reaching/claims.csv infants/trials.csv
        infants/claims.csv helplessness/epochs.csv helplessness/claims.csv compare/curves.csv compare/metrics.csv
        compare/runs.csv maze-reference/steps.csv maze-reference/claims.csv compare-reference/curves.csv
        compare-reference/metrics.csv maze-double/steps.csv compare-double/curves.csv
        continuing/episodes.csv continuing/cumulative.csv
-       continuing-reference/episodes.csv)
+       continuing-reference/episodes.csv continuing-double/episodes.csv continuing-double/cumulative.csv
+       maze-double/claims.csv compare-double/metrics.csv compare-double/runs.csv)
 if [ "${1:-}" = --update ]; then
   sha256sum "${files[@]}" > "$here/SHA256SUMS"
   echo "golden: wrote $here/SHA256SUMS"

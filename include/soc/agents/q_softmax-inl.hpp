@@ -29,6 +29,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "soc/agents/q_softmax.hpp"
@@ -98,7 +99,7 @@ class QSoftmaxLanesOf : public LaneKernelHooks {
       const double t = spec.temperature.floor < sf ? sf : spec.temperature.floor;
       value = T(std::min(t, std::numeric_limits<double>::max()));
     }
-    for (auto* v : {&level, &slow, &f_sum, &previous}) v->assign(lanes, T(0));
+    for (auto* v : {&level, &slow, &f_sum, &f_low, &previous}) v->assign(lanes, T(0));
     for (auto* v : {&regime, &has_previous, &above_f, &above_h, &in_elation, &in_regime[0], &in_regime[1],
                     &in_regime[2], &in_regime[3]}) {
       v->assign(lanes, 0);
@@ -120,13 +121,17 @@ class QSoftmaxLanesOf : public LaneKernelHooks {
 
   void start_epoch(std::size_t l) {
     if (per_epoch_clock) level[l] = initial_level;  // the annealing clock restarts (clock = "epochs")
-    f_sum[l] = T(0);
+    f_sum[l] = f_low[l] = T(0);
     for (auto& c : in_regime) c[l] = 0;
   }
 
   void end_epoch(std::size_t l, std::size_t epoch, int steps, MazeRun& out) const {
     if (kind != Kind::kFrustration) return;
-    out.frustration_mean[epoch] = static_cast<double>(f_sum[l] / static_cast<T>(steps));
+    if constexpr (std::is_same_v<T, double>) {
+      out.frustration_mean[epoch] = f_sum[l] / steps;
+    } else {
+      out.frustration_mean[epoch] = static_cast<double>(f_sum[l]) / steps;  // steps past 2^24 are not floats
+    }
     std::size_t most = 0;  // the first regime with the most steps, as std::max_element
     for (std::size_t r = 1; r < 4; ++r) most = in_regime[r][l] > in_regime[most][l] ? r : most;
     out.regime[epoch] = static_cast<Regime>(most);
@@ -175,6 +180,10 @@ class QSoftmaxLanesOf : public LaneKernelHooks {
   std::vector<T> level;  // f (frustration) or T (annealed)
   std::vector<T> slow;   // g (two integrators)
   std::vector<T> f_sum;  // sum of the signal over the epoch's steps
+  // The float lanes' sum is compensated (Kahan): f_low holds what the last addition lost, so that
+  // the mean of an epoch of 10^8 steps is as good as of 10^3 (a plain float sum stops growing
+  // near 2^24 times its terms). Unused in the double lanes.
+  std::vector<T> f_low;
   // soc::RegimeClassifier's state, field by field, and the steps of the epoch in each regime.
   std::vector<T> previous;
   std::vector<Int> regime, has_previous, above_f, above_h, in_elation;
@@ -327,7 +336,16 @@ struct LaneOps<QSoftmaxLanesOf<T>> {
       const V clamped = hn::IfThenElse(hn::Lt(ef, zero), zero, hn::IfThenElse(hn::Lt(one, ef), one, ef));
       hn::StoreU(hn::Mul(hn::Set(d, c.alpha0), clamped), d, st.s.alpha + i);
     }
-    hn::StoreU(hn::Add(hn::LoadU(d, c.f_sum.data() + i), f), d, c.f_sum.data() + i);
+    if constexpr (sizeof(T) == 4) {
+      // Kahan: y = f - low; t = sum + y; low = (t - sum) - y; sum = t.
+      const V sum = hn::LoadU(d, c.f_sum.data() + i);
+      const V y = hn::Sub(f, hn::LoadU(d, c.f_low.data() + i));
+      const V t = hn::Add(sum, y);
+      hn::StoreU(hn::Sub(hn::Sub(t, sum), y), d, c.f_low.data() + i);
+      hn::StoreU(t, d, c.f_sum.data() + i);
+    } else {
+      hn::StoreU(hn::Add(hn::LoadU(d, c.f_sum.data() + i), f), d, c.f_sum.data() + i);
+    }
     return false;
   }
 };

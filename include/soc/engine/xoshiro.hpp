@@ -28,7 +28,7 @@
 //   below(n) = Lemire's multiply-and-reject on the word's top 24 bits, for 1 <= n <= 256:
 //              m = (word >> 8) * n (below 2^32), accepted when m mod 2^24 >= 2^24 mod n, the
 //              result m >> 24; exactly uniform on [0, n), one word per attempt (rejected with
-//              probability (2^24 mod n) / 2^24, at most 2^-17 for n <= 4).
+//              probability (2^24 mod n) / 2^24: 2^-24 for n = 3, 0 for n = 1, 2 and 4).
 #include <cstddef>
 #include <cstdint>
 #include <span>

@@ -43,7 +43,7 @@ struct MazeExperimentConfig {
 /// [run] engine of the maze, compare and continuing configurations: "float" (the engine's float
 /// lanes, soc::engine::EngineOptions::float_lanes, the default), "double" (its double lanes, which
 /// the engine's oracle tests check bit for bit) or "reference" (every run through the one-step API,
-/// soc::run_maze_once).
+/// soc::run_maze_once); "lanes", the double lanes' name before the float lanes, is read as "double".
 EngineKind read_engine(ConfigSection run);
 
 /// Reads the whole configuration and rejects unknown keys (soc::ConfigError).

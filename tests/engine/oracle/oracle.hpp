@@ -70,6 +70,9 @@ MazeRun oracle_run_continuing(const MazeSchedule& schedule, const MazeRewards& r
 /// (oracle_float.cpp): what the float lanes must give, bit for bit.
 MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
                          const AgentSpec& spec, std::uint64_t key);
+/// The continuing protocol in float lanes, as oracle_run_continuing.
+MazeRun float_oracle_run_continuing(const MazeSchedule& schedule, const MazeRewards& rewards, std::int64_t total,
+                                    const AgentSpec& spec, std::uint64_t key);
 
 // The choices the agents share, as maze_engine.hpp defines them.
 double max4(const double* q);

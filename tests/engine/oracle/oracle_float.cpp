@@ -1,7 +1,9 @@
 // The float lanes' oracle (docs/model.md 6.3): one run of an agent type with a float kernel
 // (q-softmax with every temperature and signal variant, epsilon-greedy, VDBE-Softmax) written from
 // the equations in binary32, one scalar step after another, with the scalar xoshiro128++ stream
-// (xoshiro.hpp) and exp_scalar_f32. None of it is the engine's code. The float lanes' contract
+// (xoshiro.hpp) and exp_scalar_f32, the definitions the engine's vector streams and exponential
+// are tested against (xoshiro_test.cpp, exp_float_test.cpp); the rest is not the engine's code.
+// The float lanes' contract
 // that it follows: every constant of a spec is its double value rounded to float once (the
 // integrator's keep and gain computed in double, as the double lanes compute them), and every
 // operation of the definitions is a float operation in the definitions' order.
@@ -169,15 +171,19 @@ class FloatAgent {
     const float s = sigma();
     ++in_regime_[static_cast<std::size_t>(regimes_->update(s))];
     if (scaled_) alpha_ = rate(s);
-    f_sum_ += s;
+    // The epoch's sum, compensated (Kahan).
+    const float y = s - f_low_;
+    const float t = f_sum_ + y;
+    f_low_ = (t - f_sum_) - y;
+    f_sum_ = t;
   }
 
   void start_epoch() {
     if (kind_ == Kind::kAnnealed && per_epoch_) level_ = tau0_;
-    f_sum_ = 0.0f;
+    f_sum_ = f_low_ = 0.0f;
     in_regime_ = {};
   }
-  [[nodiscard]] double epoch_mean(int steps) const { return static_cast<double>(f_sum_ / static_cast<float>(steps)); }
+  [[nodiscard]] double epoch_mean(int steps) const { return static_cast<double>(f_sum_) / steps; }
   [[nodiscard]] Regime epoch_regime() const {
     return static_cast<Regime>(std::max_element(in_regime_.begin(), in_regime_.end()) - in_regime_.begin());
   }
@@ -252,9 +258,28 @@ class FloatAgent {
   bool clamp_ = false, two_ = false, scaled_ = false;
   float f_ = 0.0f, g_ = 0.0f, scale_ = 1.0f, alpha0_ = 1.0f, k_ = 2.0f;
   std::optional<RegimesF> regimes_;
-  float f_sum_ = 0.0f;
+  float f_sum_ = 0.0f, f_low_ = 0.0f;
   std::array<int, 4> in_regime_{};
 };
+
+// One step from `at` in layout m: the choice, the move, the backup, the agent's updates; the
+// event, and `at` moved.
+MazeEvent float_step(FloatAgent& agent, std::vector<float>& Q, const MazeLayout& m, Cell& at, Xoshiro128pp& rng,
+                     const float (&reward)[3]) {
+  const auto gamma = static_cast<float>(agent.q().gamma);
+  const int s = m.index(at);
+  const int a = agent.act(&Q[static_cast<std::size_t>(s) * 4], s, rng);
+  const Cell to = m.target(at, static_cast<MazeAction>(a));
+  const MazeEvent event = to == m.goal() ? MazeEvent::kGoal : to == at ? MazeEvent::kBump : MazeEvent::kMove;
+  const float r = reward[static_cast<std::size_t>(event)];
+  const float target = event == MazeEvent::kGoal ? r : r + gamma * max4f(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
+  float& qa = Q[static_cast<std::size_t>(s) * 4 + static_cast<std::size_t>(a)];
+  const float before = qa;
+  qa = qa + agent.alpha() * (target - qa);
+  agent.learn(s, event, target, before, qa);
+  at = to;
+  return event;
+}
 
 }  // namespace
 
@@ -263,7 +288,6 @@ MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeReward
   Xoshiro128pp rng(key);
   const int states = schedule.layouts.front().cells();
   FloatAgent agent(spec, states);
-  const auto gamma = static_cast<float>(agent.q().gamma);
   const float reward[3] = {static_cast<float>(rewards.move), static_cast<float>(rewards.bump),
                            static_cast<float>(rewards.goal)};
   std::vector<float> Q(static_cast<std::size_t>(states) * 4, static_cast<float>(agent.q().initial));
@@ -280,19 +304,8 @@ MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeReward
     bool reached = false;
     agent.start_epoch();
     while (true) {
-      const int s = m.index(at);
-      const int a = agent.act(&Q[static_cast<std::size_t>(s) * 4], s, rng);
-      const Cell to = m.target(at, static_cast<MazeAction>(a));
-      const MazeEvent event = to == m.goal() ? MazeEvent::kGoal : to == at ? MazeEvent::kBump : MazeEvent::kMove;
-      const float r = reward[static_cast<std::size_t>(event)];
+      const MazeEvent event = float_step(agent, Q, m, at, rng, reward);
       ++steps;
-      const float target =
-          event == MazeEvent::kGoal ? r : r + gamma * max4f(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
-      float& qa = Q[static_cast<std::size_t>(s) * 4 + static_cast<std::size_t>(a)];
-      const float before = qa;
-      qa = qa + agent.alpha() * (target - qa);
-      agent.learn(s, event, target, before, qa);
-      at = to;
       if (event == MazeEvent::kGoal) {
         reached = true;
         break;
@@ -304,6 +317,45 @@ MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeReward
     if (agent.records()) {
       out.frustration_mean[ei] = agent.epoch_mean(steps);
       out.regime[ei] = agent.epoch_regime();
+    }
+  }
+  return out;
+}
+
+MazeRun float_oracle_run_continuing(const MazeSchedule& schedule, const MazeRewards& rewards, std::int64_t total,
+                                    const AgentSpec& spec, std::uint64_t key) {
+  Xoshiro128pp rng(key);
+  const int states = schedule.layouts.front().cells();
+  FloatAgent agent(spec, states);
+  const float reward[3] = {static_cast<float>(rewards.move), static_cast<float>(rewards.bump),
+                           static_cast<float>(rewards.goal)};
+  std::vector<float> Q(static_cast<std::size_t>(states) * 4, static_cast<float>(agent.q().initial));
+  auto layout_after = [&](std::int64_t t) -> const MazeLayout& {
+    std::size_t i = 0;
+    while (i < schedule.switch_after_steps.size() && t >= schedule.switch_after_steps[i]) ++i;
+    return schedule.layouts[i];
+  };
+  MazeRun out;
+  std::int64_t t = 0;
+  while (t < total) {
+    Cell at = layout_after(t).start();
+    int steps = 0;
+    bool reached = false;
+    agent.start_epoch();
+    while (t < total) {
+      const MazeEvent event = float_step(agent, Q, layout_after(t), at, rng, reward);  // a switch can fall inside
+      ++steps;
+      ++t;
+      if (event == MazeEvent::kGoal) {
+        reached = true;
+        break;
+      }
+    }
+    if (!reached) break;  // the run ended inside the epoch
+    out.steps.push_back(steps);
+    if (agent.records()) {
+      out.frustration_mean.push_back(agent.epoch_mean(steps));
+      out.regime.push_back(agent.epoch_regime());
     }
   }
   return out;
