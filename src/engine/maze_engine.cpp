@@ -30,40 +30,29 @@
 HWY_BEFORE_NAMESPACE();
 namespace soc::engine::HWY_NAMESPACE {
 
-// The batch step of each type of soc::AgentSpec, by index: lane_step<K> for a type with kernel
-// K, nullptr for the others.
-template <class Spec>
-constexpr LaneStepFunction step_function_of() {
-  if constexpr (HasLaneKernel<Spec>) {
-    return &lane_step<typename LaneKernel<Spec>::type>;
+// The batch step in lanes of T of each type of soc::AgentSpec, by index: lane_step<K> for a type
+// with kernel K in those lanes, nullptr for the others.
+template <class Spec, class T>
+constexpr LaneStepFunctionOf<T> step_function_of() {
+  if constexpr (HasKernelOf<Spec, T>) {
+    return &lane_step<typename KernelOf<Spec, T>::type>;
   } else {
     return nullptr;
   }
 }
 
-LaneStepFunction lane_step_function(std::size_t type_index) {
+template <class T>
+LaneStepFunctionOf<T> step_function_in(std::size_t type_index) {
   static constexpr auto kTable = []<std::size_t... I>(std::index_sequence<I...>) {
-    return std::array<LaneStepFunction, sizeof...(I)>{step_function_of<std::variant_alternative_t<I, AgentSpec>>()...};
+    return std::array<LaneStepFunctionOf<T>, sizeof...(I)>{
+        step_function_of<std::variant_alternative_t<I, AgentSpec>, T>()...};
   }(std::make_index_sequence<std::variant_size_v<AgentSpec>>{});
   return kTable[type_index];
 }
-
-// The same for the float lanes: lane_step<K> for a type with float kernel K.
-template <class Spec>
-constexpr LaneStepFunctionOf<float> float_step_function_of() {
-  if constexpr (HasFloatLaneKernel<Spec>) {
-    return &lane_step<typename FloatLaneKernel<Spec>::type>;
-  } else {
-    return nullptr;
-  }
-}
-
+// Named per lane type for HWY_EXPORT.
+LaneStepFunction lane_step_function(std::size_t type_index) { return step_function_in<double>(type_index); }
 LaneStepFunctionOf<float> float_lane_step_function(std::size_t type_index) {
-  static constexpr auto kTable = []<std::size_t... I>(std::index_sequence<I...>) {
-    return std::array<LaneStepFunctionOf<float>, sizeof...(I)>{
-        float_step_function_of<std::variant_alternative_t<I, AgentSpec>>()...};
-  }(std::make_index_sequence<std::variant_size_v<AgentSpec>>{});
-  return kTable[type_index];
+  return step_function_in<float>(type_index);
 }
 
 }  // namespace soc::engine::HWY_NAMESPACE
@@ -161,15 +150,14 @@ void check_float_lanes(const MazeTables& maze, std::size_t lanes) {
   }
 }
 
-bool has_lane_kernel(const AgentSpec& spec) {
-  return std::visit([](const auto& s) { return HasLaneKernel<std::decay_t<decltype(s)>>; }, spec);
-}
-
 namespace {
-bool has_float_lane_kernel(const AgentSpec& spec) {
-  return std::visit([](const auto& s) { return HasFloatLaneKernel<std::decay_t<decltype(s)>>; }, spec);
+template <class T>
+bool has_kernel_in(const AgentSpec& spec) {
+  return std::visit([](const auto& s) { return HasKernelOf<std::decay_t<decltype(s)>, T>; }, spec);
 }
 }  // namespace
+
+bool has_lane_kernel(const AgentSpec& spec) { return has_kernel_in<double>(spec); }
 
 namespace {
 
@@ -219,22 +207,10 @@ class LaneBatch {
     for (auto* v : {&alpha_, &current_[0], &current_[1], &current_[2], &current_[3]}) v->assign(lanes, T(0));
     run_.assign(lanes, kIdle);
     epoch_.assign(lanes, 0);
-    if constexpr (std::is_same_v<T, double>) {
-      streams_.key.assign(lanes, 0);
-      streams_.position.assign(lanes, 0);
-      streams_.spare.assign(lanes, 0);
-    } else {
-      streams_.resize(lanes);
-    }
-    const Int* table = nullptr;
-    if constexpr (std::is_same_v<T, double>) {
-      table = maze.codes();
-    } else {
-      table = maze.codes32();
-    }
+    streams_.resize(lanes);
     s_ = {.lanes = lanes,
           .q = q_.data(),
-          .table = table,
+          .table = maze.codes_as<Int>(),
           .base = base_.data(),
           .row = row_.data(),
           .tab = tab_.data(),
@@ -314,13 +290,7 @@ class LaneBatch {
     }
     const std::size_t r = next_++;
     run_[l] = r;
-    if constexpr (std::is_same_v<T, double>) {
-      streams_.key[l] = keys_[r];
-      streams_.position[l] = 0;
-      streams_.spare[l] = 0;
-    } else {
-      streams_.seed(l, keys_[r]);
-    }
+    streams_.seed(l, keys_[r]);
     std::fill_n(q_.begin() + static_cast<std::ptrdiff_t>(l * row_stride_), row_stride_, q_initial_);
     epoch_[l] = 0;
     clock_[l] = 0;
@@ -521,7 +491,7 @@ std::vector<MazeRun> run_maze_engine(const MazeTables& maze, const AgentSpec& ag
 
 Stepper stepper_of(const AgentSpec& spec, const EngineOptions& options) {
   if (options.reference || !has_lane_kernel(spec)) return Stepper::kReference;
-  return options.float_lanes && has_float_lane_kernel(spec) ? Stepper::kFloatLanes : Stepper::kLanes;
+  return options.float_lanes && has_kernel_in<float>(spec) ? Stepper::kFloatLanes : Stepper::kLanes;
 }
 
 const char* stepper_name(Stepper s) noexcept {

@@ -82,7 +82,8 @@ struct XoshiroWords {
   static constexpr int kBits = 32;
   explicit XoshiroWords(std::uint64_t key) : x(key) {}
   Word next() { return x.next(); }
-  static double uniform(Word w) { return static_cast<double>(w >> 8) * 0x1.0p-24; }  // Xoshiro128pp::uniform
+  // Xoshiro128pp::uniform's map of a word (the float, exactly, as a double).
+  static double uniform(Word w) { return Xoshiro128pp::uniform_from_word(w); }
   Xoshiro128pp x;
 };
 

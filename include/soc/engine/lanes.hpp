@@ -42,6 +42,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "soc/engine/log.hpp"
 #include "soc/engine/maze_run.hpp"
@@ -107,6 +108,11 @@ template <class Spec>
 struct FloatLaneKernel {};
 template <class Spec>
 concept HasFloatLaneKernel = requires { typename FloatLaneKernel<Spec>::type; };
+/// The kernel of Spec's type in lanes of T, and whether it has one.
+template <class Spec, class T>
+using KernelOf = std::conditional_t<std::is_same_v<T, double>, LaneKernel<Spec>, FloatLaneKernel<Spec>>;
+template <class Spec, class T>
+concept HasKernelOf = requires { typename KernelOf<Spec, T>::type; };
 
 /// The scalar hooks' defaults (above); a kernel's own hooks hide them.
 struct LaneKernelHooks {

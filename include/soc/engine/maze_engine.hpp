@@ -123,8 +123,15 @@ class MazeTables {
   /// the same cell for a bump; event: soc::MazeEvent), [layout][state * 4 + action] layout after
   /// layout (the vector step gathers from it; layout_offset says where each starts).
   [[nodiscard]] const std::int64_t* codes() const noexcept { return codes_.data(); }
-  /// The same codes as 32-bit integers, for the float lanes.
-  [[nodiscard]] const std::int32_t* codes32() const noexcept { return codes32_.data(); }
+  /// The same codes as Int (std::int64_t for the double lanes, std::int32_t for the float lanes).
+  template <class Int>
+  [[nodiscard]] const Int* codes_as() const noexcept {
+    if constexpr (sizeof(Int) == 8) {
+      return codes_.data();
+    } else {
+      return codes32_.data();
+    }
+  }
   [[nodiscard]] std::size_t code_count() const noexcept { return codes_.size(); }
 
  private:

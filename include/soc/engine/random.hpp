@@ -167,6 +167,18 @@ struct PhiloxBatch {
         spare(keys.size(), 0),
         substream(sub) {}
   std::size_t size() const noexcept { return key.size(); }
+  /// n entries, each at the start of the stream of key 0.
+  void resize(std::size_t n) {
+    key.assign(n, 0);
+    position.assign(n, 0);
+    spare.assign(n, 0);
+  }
+  /// Entry i starts the stream of `key` (position 0).
+  void seed(std::size_t i, std::uint64_t stream_key) {
+    key[i] = stream_key;
+    position[i] = 0;
+    spare[i] = 0;
+  }
 };
 
 /// One uniform for every run of the batch (out.size() == batch.size()), vectorised with Highway's

@@ -87,7 +87,11 @@ class Xoshiro128pp {
     return result;
   }
   /// Uniform float in [0, 1) with 24 random bits; one word.
-  constexpr float uniform() noexcept { return static_cast<float>(next() >> 8) * 0x1.0p-24f; }
+  constexpr float uniform() noexcept { return uniform_from_word(next()); }
+  /// A word's uniform: its top 24 bits times 2^-24 (both steps exact).
+  static constexpr float uniform_from_word(std::uint32_t word) noexcept {
+    return static_cast<float>(word >> 8) * 0x1.0p-24f;
+  }
   /// Uniform integer in [0, n), 1 <= n <= 256 (xoshiro::kMaxBound), exactly; one word per attempt.
   constexpr std::uint32_t below(std::uint32_t n) noexcept {
     std::uint32_t m = (next() >> 8) * n;
