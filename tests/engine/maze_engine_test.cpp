@@ -584,12 +584,19 @@ double mean_over(const std::vector<MazeRun>& runs, int first, int last) {
   return sum / static_cast<double>(n);
 }
 
-// The claims M1-M3 of include/soc/experiments/maze.hpp on 50 runs of the batched engine.
-TEST(MazeEngine, ReproducesThePapersChangingMaze) {
-  SKIP_UNDER_SANITIZERS();
+// The fraction of the runs' epochs after the switch (81-140) that hit the paper's cap of 5000.
+double capped_after_switch(const std::vector<MazeRun>& runs) {
+  std::size_t capped = 0;
+  for (const MazeRun& r : runs) {
+    for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
+  }
+  return static_cast<double>(capped) / (static_cast<double>(runs.size()) * 60.0);
+}
+
+// The claims M1-M3 of include/soc/experiments/maze.hpp on 50 runs stepped with `options`.
+void expect_the_papers_changing_maze(const EngineOptions& options) {
   const Fixture& fx = paper_fixture();
   const auto runs = run_indices(50);
-  const EngineOptions options{.width = 16, .threads = 2};
   const auto fru = run_maze_engine(fx.maze, agent_named(fx.config, "frustration").spec,
                                    {.experiment = "maze", .agent = "frustration"}, runs, options);
   EXPECT_LE(mean_over(fru, 61, 80), 1.5 * 12);    // M1: the path of M1 learned
@@ -598,11 +605,39 @@ TEST(MazeEngine, ReproducesThePapersChangingMaze) {
       run_maze_engine(fx.maze, agent_named(fx.config, "annealed-0.001").spec,
                       {.experiment = "maze", .agent = "annealed-0.001"}, runs, options);
   EXPECT_LE(mean_over(low, 61, 80), 1.5 * 12);
-  std::size_t capped = 0;
-  for (const MazeRun& r : low) {
-    for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
-  }
-  EXPECT_GE(static_cast<double>(capped) / (50.0 * 60.0), 0.9);  // M2
+  EXPECT_GE(capped_after_switch(low), 0.9);  // M2
+}
+
+// Welch's t of two samples, with their means and standard deviations; 0 when both are constant
+// and equal, infinite when constant and different.
+struct Welch {
+  double mean_x, sd_x, mean_y, sd_y, t;
+};
+Welch welch(const std::vector<double>& x, const std::vector<double>& y) {
+  auto mean_var = [](const std::vector<double>& v) {
+    const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    double ss = 0.0;
+    for (double e : v) ss += (e - m) * (e - m);
+    return std::pair{m, ss / static_cast<double>(v.size() - 1)};
+  };
+  const auto [mx, vx] = mean_var(x);
+  const auto [my, vy] = mean_var(y);
+  const double se = std::sqrt(vx / static_cast<double>(x.size()) + vy / static_cast<double>(y.size()));
+  const double t = se == 0.0 ? (mx == my ? 0.0 : INFINITY) : (mx - my) / se;
+  return {mx, std::sqrt(vx), my, std::sqrt(vy), t};
+}
+
+// Per run, the mean steps over epochs first..last.
+std::vector<double> run_means(const std::vector<MazeRun>& runs, int first, int last) {
+  std::vector<double> v;
+  for (const MazeRun& r : runs) v.push_back(mean_over({r}, first, last));
+  return v;
+}
+
+// The claims M1-M3 of include/soc/experiments/maze.hpp on 50 runs of the batched engine.
+TEST(MazeEngine, ReproducesThePapersChangingMaze) {
+  SKIP_UNDER_SANITIZERS();
+  expect_the_papers_changing_maze({.width = 16, .threads = 2});
 }
 
 // Prolonged non-reward (docs/model.md 12): frustration that grows while no goal comes and falls to
@@ -616,14 +651,10 @@ TEST(MazeEngine, TheNonRewardVariantRelearnsAfterTheSwitch) {
   const auto out = run_maze_engine(fx.maze, nr.spec, {.experiment = "maze", .agent = nr.name}, runs, {.width = 16, .threads = 2});
   EXPECT_LE(mean_over(out, 61, 80), 1.5 * 12);    // M1's path
   EXPECT_LE(mean_over(out, 121, 140), 1.5 * 12);  // M2's path
-  std::size_t capped = 0;
-  for (const MazeRun& r : out) {
-    for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
-  }
   // Rarely capped (f saturates at a / L = 3 here, a temperature at which a walk of 5000 steps can
   // still miss the goal): 1 of the 3000 epochs after the switch in these runs, the paper's agent
   // about 17%.
-  EXPECT_LE(static_cast<double>(capped) / (50.0 * 60.0), 0.01);
+  EXPECT_LE(capped_after_switch(out), 0.01);
   // The paper's agent, on the same runs' keys, needs more steps after the switch.
   const auto paper = run_maze_engine(fx.maze, agent_named(fx.config, "frustration").spec,
                                      {.experiment = "maze", .agent = "frustration"}, runs, {.width = 16, .threads = 2});
@@ -650,27 +681,12 @@ TEST(MazeEngine, SameDistributionAsTheScalarEngine) {
       scalar[i] = run_maze_once(fx.config.schedule, fx.config.cap, fx.config.rewards,
                                 fx.config.epochs, a, make_stream(0, "maze", a.name, i));
     });
-    auto post = [](const std::vector<MazeRun>& rs) {
-      std::vector<double> v;
-      for (const MazeRun& r : rs) v.push_back(mean_over({r}, 81, 140));
-      return v;
-    };
-    const std::vector<double> x = post(batched), y = post(scalar);
-    auto mean_var = [](const std::vector<double>& v) {
-      const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-      double ss = 0.0;
-      for (double e : v) ss += (e - m) * (e - m);
-      return std::pair{m, ss / static_cast<double>(v.size() - 1)};
-    };
-    const auto [mx, vx] = mean_var(x);
-    const auto [my, vy] = mean_var(y);
-    const double se = std::sqrt(vx / kN + vy / kN);
-    const double t = se == 0.0 ? (mx == my ? 0.0 : INFINITY) : (mx - my) / se;
+    const Welch w = welch(run_means(batched, 81, 140), run_means(scalar, 81, 140));
     std::printf(
         "  %-16s post-switch mean steps: batched %.2f (sd %.2f), scalar %.2f (sd %.2f), Welch t = "
         "%.2f\n",
-        a.name.c_str(), mx, std::sqrt(vx), my, std::sqrt(vy), t);
-    EXPECT_LE(std::fabs(t), 3.5) << a.name;
+        a.name.c_str(), w.mean_x, w.sd_x, w.mean_y, w.sd_y, w.t);
+    EXPECT_LE(std::fabs(w.t), 3.5) << a.name;
   }
 }
 
@@ -873,21 +889,7 @@ SOC_INSTANTIATE_FOR_TARGETS(FloatLaneTargets);
 // The claims M1-M3 on 50 runs in float lanes, as ReproducesThePapersChangingMaze.
 TEST(FloatLanes, ReproducesThePapersChangingMaze) {
   SKIP_UNDER_SANITIZERS();
-  const Fixture& fx = paper_fixture();
-  const auto runs = run_indices(50);
-  const EngineOptions options{.width = 16, .threads = 2, .float_lanes = true};
-  const auto fru = run_maze_engine(fx.maze, agent_named(fx.config, "frustration").spec,
-                                   {.experiment = "maze", .agent = "frustration"}, runs, options);
-  EXPECT_LE(mean_over(fru, 61, 80), 1.5 * 12);    // M1
-  EXPECT_LE(mean_over(fru, 121, 140), 2.0 * 12);  // M3
-  const auto low = run_maze_engine(fx.maze, agent_named(fx.config, "annealed-0.001").spec,
-                                   {.experiment = "maze", .agent = "annealed-0.001"}, runs, options);
-  EXPECT_LE(mean_over(low, 61, 80), 1.5 * 12);
-  std::size_t capped = 0;
-  for (const MazeRun& r : low) {
-    for (int e = 81; e <= 140; ++e) capped += r.steps[static_cast<std::size_t>(e - 1)] > 5000;
-  }
-  EXPECT_GE(static_cast<double>(capped) / (50.0 * 60.0), 0.9);  // M2
+  expect_the_papers_changing_maze({.width = 16, .threads = 2, .float_lanes = true});
 }
 
 // The float lanes and the double lanes draw from the same distribution, as the double lanes and
@@ -906,25 +908,10 @@ TEST(FloatLanes, SameDistributionAsTheDoubleLanes) {
     const auto in_double = run_maze_engine(fx.maze, a.spec, {.experiment = "maze", .agent = a.name}, runs,
                                            {.width = 16, .threads = 2});
     for (const auto& [first, last] : {std::pair{1, 80}, std::pair{81, 140}}) {
-      auto sample = [&](const std::vector<MazeRun>& rs) {
-        std::vector<double> v;
-        for (const MazeRun& r : rs) v.push_back(mean_over({r}, first, last));
-        return v;
-      };
-      const std::vector<double> x = sample(in_float), y = sample(in_double);
-      auto mean_var = [](const std::vector<double>& v) {
-        const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-        double ss = 0.0;
-        for (double e : v) ss += (e - m) * (e - m);
-        return std::pair{m, ss / static_cast<double>(v.size() - 1)};
-      };
-      const auto [mx, vx] = mean_var(x);
-      const auto [my, vy] = mean_var(y);
-      const double se = std::sqrt(vx / kN + vy / kN);
-      const double t = se == 0.0 ? (mx == my ? 0.0 : INFINITY) : (mx - my) / se;
+      const Welch w = welch(run_means(in_float, first, last), run_means(in_double, first, last));
       std::printf("  %-28s epochs %3d-%3d mean steps: float %.2f (sd %.2f), double %.2f (sd %.2f), Welch t = %.2f\n",
-                  a.name.c_str(), first, last, mx, std::sqrt(vx), my, std::sqrt(vy), t);
-      EXPECT_LE(std::fabs(t), 3.5) << a.name << " epochs " << first << "-" << last;
+                  a.name.c_str(), first, last, w.mean_x, w.sd_x, w.mean_y, w.sd_y, w.t);
+      EXPECT_LE(std::fabs(w.t), 3.5) << a.name << " epochs " << first << "-" << last;
     }
   }
 }

@@ -25,41 +25,6 @@ bool register_oracle(std::string_view type, OracleFactory factory) {
 
 bool has_oracle(std::string_view type) { return oracles().contains(type); }
 
-double max4(const double* q) {
-  double m = q[0];
-  for (int i = 1; i < 4; ++i) m = q[i] > m ? q[i] : m;
-  return m;
-}
-
-int softmax_draw(const double* q, double tau, PhiloxStream& rng) {
-  const double mx = max4(q);
-  const double inv = 1.0 / tau;
-  double w[4];
-  for (int i = 0; i < 4; ++i) {
-    const double x = (q[i] - mx) * inv;
-    w[i] = q[i] == mx ? 1.0 : x < -38.0 ? 0.0 : exp_scalar(x);
-  }
-  const double total = ((w[0] + w[1]) + w[2]) + w[3];
-  const double u = rng.uniform() * total;
-  double cum = 0.0;
-  int a = 0;
-  for (int i = 0; i < 3; ++i) {
-    cum += w[i];
-    if (cum <= u) ++a;
-  }
-  while (a > 0 && w[a] == 0.0) --a;
-  return a;
-}
-
-int greedy_draw(const double* q, PhiloxStream& rng) {
-  const double best = max4(q);
-  std::vector<int> ties;
-  for (int i = 0; i < 4; ++i) {
-    if (q[i] == best) ties.push_back(i);
-  }
-  return ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
-}
-
 double normal_deviate(PhiloxStream& rng) {
   while (true) {
     const double u = 2.0 * rng.uniform() - 1.0, v = 2.0 * rng.uniform() - 1.0;

@@ -9,9 +9,11 @@
 #include <cstdint>
 #include <memory>
 #include <string_view>
+#include <vector>
 
 #include "soc/agents/catalogue.hpp"
 #include "soc/core/regime.hpp"
+#include "soc/engine/exp.hpp"
 #include "soc/engine/maze_run.hpp"
 #include "soc/engine/random.hpp"
 #include "soc/envs/maze.hpp"
@@ -74,12 +76,45 @@ MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeReward
 MazeRun float_oracle_run_continuing(const MazeSchedule& schedule, const MazeRewards& rewards, std::int64_t total,
                                     const AgentSpec& spec, std::uint64_t key);
 
-// The choices the agents share, as maze_engine.hpp defines them.
-double max4(const double* q);
-/// The softmax draw at temperature tau (one uniform).
-int softmax_draw(const double* q, double tau, PhiloxStream& rng);
+// The choices the agents share, as maze_engine.hpp defines them, in doubles with a PhiloxStream
+// (the double lanes) or in floats with an Xoshiro128pp (the float lanes).
+template <class T>
+T max4(const T* q) {
+  T m = q[0];
+  for (int i = 1; i < 4; ++i) m = q[i] > m ? q[i] : m;
+  return m;
+}
+/// The softmax draw at temperature tau (one uniform), with the engine's exponential in T.
+template <class T, class Rng>
+int softmax_draw(const T* q, T tau, Rng& rng) {
+  const T mx = max4(q);
+  const T inv = T(1) / tau;
+  T w[4];
+  for (int i = 0; i < 4; ++i) {
+    const T x = (q[i] - mx) * inv;
+    w[i] = q[i] == mx ? T(1) : x < T(-38) ? T(0) : exp_of(x);
+  }
+  const T total = ((w[0] + w[1]) + w[2]) + w[3];
+  const T u = rng.uniform() * total;
+  T cum = 0;
+  int a = 0;
+  for (int i = 0; i < 3; ++i) {
+    cum += w[i];
+    if (cum <= u) ++a;
+  }
+  while (a > 0 && w[a] == T(0)) --a;
+  return a;
+}
 /// The greedy action, ties by below(ties).
-int greedy_draw(const double* q, PhiloxStream& rng);
+template <class T, class Rng>
+int greedy_draw(const T* q, Rng& rng) {
+  const T best = max4(q);
+  std::vector<int> ties;
+  for (int i = 0; i < 4; ++i) {
+    if (q[i] == best) ties.push_back(i);
+  }
+  return ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
+}
 /// Marsaglia's polar method, the first deviate of each accepted pair, with log_scalar.
 double normal_deviate(PhiloxStream& rng);
 

@@ -26,41 +26,6 @@
 namespace soc::engine::test {
 namespace {
 
-float max4f(const float* q) {
-  float m = q[0];
-  for (int i = 1; i < 4; ++i) m = q[i] > m ? q[i] : m;
-  return m;
-}
-
-int softmax_draw_f(const float* q, float tau, Xoshiro128pp& rng) {
-  const float mx = max4f(q);
-  const float inv = 1.0f / tau;
-  float w[4];
-  for (int i = 0; i < 4; ++i) {
-    const float x = (q[i] - mx) * inv;
-    w[i] = q[i] == mx ? 1.0f : x < -38.0f ? 0.0f : exp_scalar_f32(x);
-  }
-  const float total = ((w[0] + w[1]) + w[2]) + w[3];
-  const float u = rng.uniform() * total;
-  float cum = 0.0f;
-  int a = 0;
-  for (int i = 0; i < 3; ++i) {
-    cum += w[i];
-    if (cum <= u) ++a;
-  }
-  while (a > 0 && w[a] == 0.0f) --a;
-  return a;
-}
-
-int greedy_draw_f(const float* q, Xoshiro128pp& rng) {
-  const float best = max4f(q);
-  std::vector<int> ties;
-  for (int i = 0; i < 4; ++i) {
-    if (q[i] == best) ties.push_back(i);
-  }
-  return ties.size() == 1 ? ties[0] : ties[rng.below(static_cast<std::uint32_t>(ties.size()))];
-}
-
 // soc::RegimeClassifier::update's statements on a float signal, the thresholds rounded to float.
 class RegimesF {
  public:
@@ -133,16 +98,16 @@ class FloatAgent {
   int act(const float* q, int state, Xoshiro128pp& rng) {
     switch (kind_) {
       case Kind::kEpsilon:
-        return rng.uniform() < epsilon_ ? static_cast<int>(rng.below(4)) : greedy_draw_f(q, rng);
+        return rng.uniform() < epsilon_ ? static_cast<int>(rng.below(4)) : greedy_draw(q, rng);
       case Kind::kVdbe:
-        return rng.uniform() < table_[static_cast<std::size_t>(state)] ? softmax_draw_f(q, tau_, rng)
-                                                                       : greedy_draw_f(q, rng);
+        return rng.uniform() < table_[static_cast<std::size_t>(state)] ? softmax_draw(q, tau_, rng)
+                                                                       : greedy_draw(q, rng);
       case Kind::kConstant:
-        return softmax_draw_f(q, tau_, rng);
+        return softmax_draw(q, tau_, rng);
       case Kind::kAnnealed:
-        return softmax_draw_f(q, std::max(floor_, level_), rng);
+        return softmax_draw(q, std::max(floor_, level_), rng);
       case Kind::kFrustration:
-        return softmax_draw_f(q, std::min(std::max(floor_, scale_ * sigma()), std::numeric_limits<float>::max()), rng);
+        return softmax_draw(q, std::min(std::max(floor_, scale_ * sigma()), std::numeric_limits<float>::max()), rng);
     }
     return 0;
   }
@@ -262,35 +227,43 @@ class FloatAgent {
   std::array<int, 4> in_regime_{};
 };
 
-// One step from `at` in layout m: the choice, the move, the backup, the agent's updates; the
-// event, and `at` moved.
-MazeEvent float_step(FloatAgent& agent, std::vector<float>& Q, const MazeLayout& m, Cell& at, Xoshiro128pp& rng,
-                     const float (&reward)[3]) {
-  const auto gamma = static_cast<float>(agent.q().gamma);
-  const int s = m.index(at);
-  const int a = agent.act(&Q[static_cast<std::size_t>(s) * 4], s, rng);
-  const Cell to = m.target(at, static_cast<MazeAction>(a));
-  const MazeEvent event = to == m.goal() ? MazeEvent::kGoal : to == at ? MazeEvent::kBump : MazeEvent::kMove;
-  const float r = reward[static_cast<std::size_t>(event)];
-  const float target = event == MazeEvent::kGoal ? r : r + gamma * max4f(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
-  float& qa = Q[static_cast<std::size_t>(s) * 4 + static_cast<std::size_t>(a)];
-  const float before = qa;
-  qa = qa + agent.alpha() * (target - qa);
-  agent.learn(s, event, target, before, qa);
-  at = to;
-  return event;
-}
+// One run's stream, agent, rewards and Q table, and its step: from `at` in layout m, the choice,
+// the move, the backup and the agent's updates; the event, and `at` moved.
+struct FloatRun {
+  FloatRun(const MazeSchedule& schedule, const MazeRewards& rewards, const AgentSpec& spec, std::uint64_t key)
+      : rng(key),
+        agent(spec, schedule.layouts.front().cells()),
+        reward{static_cast<float>(rewards.move), static_cast<float>(rewards.bump), static_cast<float>(rewards.goal)},
+        Q(static_cast<std::size_t>(schedule.layouts.front().cells()) * 4, static_cast<float>(agent.q().initial)) {}
+
+  MazeEvent step(const MazeLayout& m, Cell& at) {
+    const auto gamma = static_cast<float>(agent.q().gamma);
+    const int s = m.index(at);
+    const int a = agent.act(&Q[static_cast<std::size_t>(s) * 4], s, rng);
+    const Cell to = m.target(at, static_cast<MazeAction>(a));
+    const MazeEvent event = to == m.goal() ? MazeEvent::kGoal : to == at ? MazeEvent::kBump : MazeEvent::kMove;
+    const float r = reward[static_cast<std::size_t>(event)];
+    const float target = event == MazeEvent::kGoal ? r : r + gamma * max4(&Q[static_cast<std::size_t>(m.index(to)) * 4]);
+    float& qa = Q[static_cast<std::size_t>(s) * 4 + static_cast<std::size_t>(a)];
+    const float before = qa;
+    qa = qa + agent.alpha() * (target - qa);
+    agent.learn(s, event, target, before, qa);
+    at = to;
+    return event;
+  }
+
+  Xoshiro128pp rng;
+  FloatAgent agent;
+  std::array<float, 3> reward;
+  std::vector<float> Q;
+};
 
 }  // namespace
 
 MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeRewards& rewards, int epochs,
                          const AgentSpec& spec, std::uint64_t key) {
-  Xoshiro128pp rng(key);
-  const int states = schedule.layouts.front().cells();
-  FloatAgent agent(spec, states);
-  const float reward[3] = {static_cast<float>(rewards.move), static_cast<float>(rewards.bump),
-                           static_cast<float>(rewards.goal)};
-  std::vector<float> Q(static_cast<std::size_t>(states) * 4, static_cast<float>(agent.q().initial));
+  FloatRun run(schedule, rewards, spec, key);
+  FloatAgent& agent = run.agent;
   MazeRun out;
   out.steps.resize(static_cast<std::size_t>(epochs));
   if (agent.records()) {
@@ -304,7 +277,7 @@ MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeReward
     bool reached = false;
     agent.start_epoch();
     while (true) {
-      const MazeEvent event = float_step(agent, Q, m, at, rng, reward);
+      const MazeEvent event = run.step(m, at);
       ++steps;
       if (event == MazeEvent::kGoal) {
         reached = true;
@@ -324,12 +297,8 @@ MazeRun float_oracle_run(const MazeSchedule& schedule, int cap, const MazeReward
 
 MazeRun float_oracle_run_continuing(const MazeSchedule& schedule, const MazeRewards& rewards, std::int64_t total,
                                     const AgentSpec& spec, std::uint64_t key) {
-  Xoshiro128pp rng(key);
-  const int states = schedule.layouts.front().cells();
-  FloatAgent agent(spec, states);
-  const float reward[3] = {static_cast<float>(rewards.move), static_cast<float>(rewards.bump),
-                           static_cast<float>(rewards.goal)};
-  std::vector<float> Q(static_cast<std::size_t>(states) * 4, static_cast<float>(agent.q().initial));
+  FloatRun run(schedule, rewards, spec, key);
+  FloatAgent& agent = run.agent;
   auto layout_after = [&](std::int64_t t) -> const MazeLayout& {
     std::size_t i = 0;
     while (i < schedule.switch_after_steps.size() && t >= schedule.switch_after_steps[i]) ++i;
@@ -343,7 +312,7 @@ MazeRun float_oracle_run_continuing(const MazeSchedule& schedule, const MazeRewa
     bool reached = false;
     agent.start_epoch();
     while (t < total) {
-      const MazeEvent event = float_step(agent, Q, layout_after(t), at, rng, reward);  // a switch can fall inside
+      const MazeEvent event = run.step(layout_after(t), at);  // a switch can fall inside
       ++steps;
       ++t;
       if (event == MazeEvent::kGoal) {
